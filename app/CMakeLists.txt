@@ -1,0 +1,22 @@
+# Composition root: the two executables.
+add_executable(specscan-cli
+  cli/specscan_cli_main.cpp
+  cli/cli_info.h cli/cli_info.cpp
+  cli/cli_common.h cli/cli_common.cpp
+)
+specscan_target_defaults(specscan-cli)
+target_link_libraries(specscan-cli PRIVATE specscan_core specscan_devices Qt5::Core)
+install(TARGETS specscan-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+if(SPECSCAN_BUILD_UI)
+  # --- GUI executable (owned by the UI work; keep edits inside this block) ---
+  add_executable(specscan
+    gui/specscan_main.cpp
+  )
+  specscan_target_defaults(specscan)
+  set_target_properties(specscan PROPERTIES AUTOMOC ON AUTORCC ON)
+  target_link_libraries(specscan PRIVATE specscan_ui specscan_devices specscan_core Qt5::Widgets)
+  add_dependencies(specscan specscan_translations)
+  install(TARGETS specscan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  # --- end GUI block ---
+endif()

@@ -1,0 +1,57 @@
+// specscan-cli: the headless entry point. `specscan-cli <subcommand> [options]`.
+#include <QCoreApplication>
+#include <QStringList>
+#include <cstdio>
+#include <cstring>
+
+#include "app/cli/cli_common.h"
+#include "app/cli/cli_info.h"
+#include "core/common/log.h"
+#include "core/version.h"
+
+namespace {
+
+constexpr const char* kUsage =
+    "Usage: specscan-cli <command> [options]\n"
+    "\n"
+    "Commands:\n"
+    "  info MESH     size, topology and import report of a mesh or CAD file (or demo:NAME)\n"
+    "\n"
+    "Options:\n"
+    "  -h, --help     this text; `specscan-cli <command> --help` for a command's options\n"
+    "  -v, --version  version and build\n"
+    "\n"
+    "Exit codes: 0 success (pass), 1 inspection failed (defects found), 2 error (reason on stderr).\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QCoreApplication app(argc, argv);
+  QCoreApplication::setApplicationName("specscan-cli");
+  QCoreApplication::setOrganizationName("SpecScan");
+  QCoreApplication::setApplicationVersion(specscan::core::versionString());
+
+  // Warnings from the core go to stderr; stdout stays machine-readable.
+  specscan::core::addLogSink([](const specscan::core::LogRecord& r) {
+    if (r.level >= specscan::core::LogLevel::kWarning)
+      std::fprintf(stderr, "specscan-cli: %s: %s\n", specscan::core::logLevelName(r.level), r.message.c_str());
+  });
+
+  QStringList args = QCoreApplication::arguments();
+  args.removeFirst();
+  if (args.isEmpty()) {
+    std::fputs(kUsage, stderr);
+    return specscan::app::kExitError;
+  }
+  const QString command = args.takeFirst();
+  if (command == "-h" || command == "--help" || command == "help") {
+    std::fputs(kUsage, stdout);
+    return specscan::app::kExitOk;
+  }
+  if (command == "-v" || command == "--version") {
+    std::printf("%s\n%s", specscan::core::buildDescription(), specscan::core::coreLibraryVersions());
+    return specscan::app::kExitOk;
+  }
+  if (command == "info") return specscan::app::runInfo(args);
+  return specscan::app::reportUsageError(QString("unknown command '%1' (see specscan-cli --help)").arg(command));
+}

@@ -11,7 +11,9 @@ specscan_add_test(NAME core.CadReader SOURCES core/tst_cad_reader.cpp
 target_include_directories(tst_core_CadReader SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 
 # The command-line tool as a user runs it: exit codes and output.
-specscan_add_test(NAME app.CliInfo SOURCES app/tst_cli_info.cpp LIBS specscan_core LABELS app)
+specscan_add_test(NAME app.CliInfo SOURCES app/tst_cli_info.cpp
+                  LIBS specscan_core TKernel TKMath TKBRep TKPrim TKTopAlgo TKXSBase TKSTEP TKIGES LABELS app)
+target_include_directories(tst_app_CliInfo SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_definitions(tst_app_CliInfo PRIVATE SPECSCAN_CLI_PATH="$<TARGET_FILE:specscan-cli>")
 add_dependencies(tst_app_CliInfo specscan-cli)
 

@@ -9,6 +9,9 @@
 #include <IGESControl_Reader.hxx>
 #include <IMeshTools_Parameters.hxx>
 #include <Interface_Static.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <Message_PrinterOStream.hxx>
 #include <Message_ProgressIndicator.hxx>
 #include <Message_ProgressRange.hxx>
 #include <Message_ProgressScope.hxx>
@@ -68,6 +71,15 @@ constexpr double kMeshEnd = 0.90;
 std::mutex& xstepMutex() {
   static std::mutex mutex;
   return mutex;
+}
+
+// Open CASCADE's default messenger prints reader statistics to stdout, which would corrupt machine-readable
+// output (specscan-cli --json). Its printers are removed once, under the reader lock.
+void silenceOpenCascadeMessages() {
+  static bool done = false;
+  if (done) return;
+  Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
+  done = true;
 }
 
 enum class CadFormat { kStep, kIges, kUnknown };
@@ -221,14 +233,17 @@ int countFreeEdges(const TopoDS_Shape& shape) {
 /// and no mesh could be watertight. Sewing joins them into shells; closed shells become solids oriented
 /// outward, since sewing makes a shell's faces consistent with each other but not necessarily outward.
 /// A single loose face is sewn too: IGES writes the seam of a periodic face as two coincident edges.
-TopoDS_Shape sewLooseFaces(const TopoDS_Shape& shape, std::vector<std::string>* warnings) {
+TopoDS_Shape sewLooseFaces(const TopoDS_Shape& shape, JobContext* job, std::vector<std::string>* warnings) {
   int looseFaces = 0;
   for (TopExp_Explorer ex(shape, TopAbs_FACE, TopAbs_SHELL); ex.More(); ex.Next()) ++looseFaces;
   if (looseFaces == 0 || countFreeEdges(shape) == 0) return shape;
 
   BRepBuilderAPI_Sewing sewing(kSewingToleranceMm);
   sewing.Load(shape);
-  sewing.Perform();
+  // Sewing large IGES models takes seconds; the indicator only carries the user's break to it.
+  Handle(JobProgressIndicator) indicator = new JobProgressIndicator(job, kTransferEnd, kTransferEnd, "sewing");
+  sewing.Perform(indicator->Start());
+  if (isCancelled(job)) return shape;  // the caller checks the token next
   const TopoDS_Shape sewn = sewing.SewedShape();
   if (sewn.IsNull()) {
     warn(warnings, "could not sew " + std::to_string(looseFaces) + " loose faces; the mesh will have open edges");
@@ -351,13 +366,15 @@ Result<Mesh> readCadFileImpl(const std::string& path, const CadTessellation& tes
   TopoDS_Shape shape;
   {
     std::lock_guard<std::mutex> lock(xstepMutex());
+    silenceOpenCascadeMessages();
     Result<TopoDS_Shape> read = format == CadFormat::kStep ? readStep(path, job) : readIges(path, job);
     if (!read) return std::move(read.error());
     shape = std::move(read.value());
   }
   if (isCancelled(job)) return JobContext::cancelledError("transferring CAD");
 
-  shape = sewLooseFaces(shape, warnings);
+  shape = sewLooseFaces(shape, job, warnings);
+  if (isCancelled(job)) return JobContext::cancelledError("sewing");
   int faceCount = 0;
   for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next()) ++faceCount;
   if (faceCount == 0)

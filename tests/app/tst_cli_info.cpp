@@ -5,6 +5,11 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <BRepPrimAPI_MakeBox.hxx>
+#include <IGESControl_Controller.hxx>
+#include <IGESControl_Writer.hxx>
+#include <STEPControl_Writer.hxx>
+
 class TestCliInfo : public QObject {
   Q_OBJECT
 
@@ -53,6 +58,29 @@ class TestCliInfo : public QObject {
     QCOMPARE(run({"info"}).exitCode, 2);
     QCOMPARE(run({"frobnicate"}).exitCode, 2);
     QCOMPARE(run({}).exitCode, 2);
+  }
+  // Open CASCADE prints reader statistics by default; stdout must stay one JSON object.
+  void cadJsonIsClean() {
+    QTemporaryDir dir;
+    const TopoDS_Shape box = BRepPrimAPI_MakeBox(100, 50, 20).Shape();
+    STEPControl_Writer step;
+    step.Transfer(box, STEPControl_AsIs);
+    QCOMPARE(step.Write(dir.filePath("box.step").toLocal8Bit().constData()), IFSelect_RetDone);
+    IGESControl_Controller::Init();
+    IGESControl_Writer iges;
+    iges.AddShape(box);
+    iges.ComputeModel();
+    QVERIFY(iges.Write(dir.filePath("box.igs").toLocal8Bit().constData()));
+    for (const char* name : {"box.step", "box.igs"}) {
+      const auto r = run({"info", dir.filePath(name), "--json"});
+      QCOMPARE(r.exitCode, 0);
+      QJsonParseError pe{};
+      const auto o = QJsonDocument::fromJson(r.out, &pe).object();
+      QVERIFY2(pe.error == QJsonParseError::NoError, r.out.constData());
+      QVERIFY(o["watertight"].toBool());
+      QCOMPARE(o["size_mm"].toArray()[0].toDouble(), 100.0);
+      QCOMPARE(o["triangles"].toDouble(), 12.0);
+    }
   }
   void helpAndVersion() {
     QCOMPARE(run({"--help"}).exitCode, 0);

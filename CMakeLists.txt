@@ -25,13 +25,15 @@ endif()
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(assimp REQUIRED)
+find_package(embree 3 REQUIRED)
 find_package(OpenCASCADE REQUIRED COMPONENTS FoundationClasses ModelingData ModelingAlgorithms
              Visualization ApplicationFramework DataExchange)
 find_package(Qt5 5.15 REQUIRED COMPONENTS Core Concurrent Test)
 if(SPECSCAN_BUILD_UI)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Gui Widgets LinguistTools)
   find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore FiltersSources RenderingCore
-               RenderingOpenGL2 RenderingAnnotation InteractionStyle InteractionWidgets GUISupportQt IOImage)
+               RenderingOpenGL2 RenderingAnnotation RenderingFreeType InteractionStyle InteractionWidgets
+               GUISupportQt IOImage)
 endif()
 
 # Where the product's data (shipped parts) lives in the source tree and once installed.

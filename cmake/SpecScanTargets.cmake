@@ -13,8 +13,10 @@ function(specscan_target_defaults target)
 endfunction()
 
 # specscan_add_test(NAME core.MeshLoader SOURCES tst_x.cpp LIBS specscan_core LABELS core [TIMEOUT 60] [XVFB])
+# XVFB: the test needs an X display with OpenGL; it runs under its own `xvfb-run -a` so it passes with or
+# without a display (and under scripts/test's Xvfb).
 function(specscan_add_test)
-  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "XVFB" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   string(REPLACE "." "_" exe "tst_${T_NAME}")
   add_executable(${exe} ${T_SOURCES})
   specscan_target_defaults(${exe})
@@ -23,7 +25,12 @@ function(specscan_add_test)
   target_compile_definitions(${exe} PRIVATE
     SPECSCAN_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
     SPECSCAN_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
-  add_test(NAME ${T_NAME} COMMAND ${exe})
+  if(T_XVFB)
+    find_program(SPECSCAN_XVFB_RUN xvfb-run REQUIRED)
+    add_test(NAME ${T_NAME} COMMAND ${SPECSCAN_XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:${exe}>)
+  else()
+    add_test(NAME ${T_NAME} COMMAND ${exe})
+  endif()
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 120)
   endif()

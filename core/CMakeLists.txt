@@ -20,7 +20,7 @@ target_include_directories(specscan_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(specscan_core SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(specscan_core
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE assimp::assimp TKernel TKMath TKBRep TKG3d TKMesh TKTopAlgo TKXSBase TKSTEP TKIGES TKShHealing)
+  PRIVATE assimp::assimp embree TKernel TKMath TKBRep TKG3d TKMesh TKTopAlgo TKXSBase TKSTEP TKIGES TKShHealing)
 target_compile_definitions(specscan_core PRIVATE
   SPECSCAN_SOURCE_DATA_DIR="${SPECSCAN_SOURCE_DATA_DIR}"
   SPECSCAN_INSTALL_DATA_DIR="${SPECSCAN_INSTALL_DATA_DIR}")

@@ -19,7 +19,7 @@ add_dependencies(tst_app_CliInfo specscan-cli)
 
 if(SPECSCAN_BUILD_UI)
   specscan_add_test(NAME ui.MainWindow SOURCES ui/tst_main_window.cpp LIBS specscan_ui specscan_core LABELS ui
-                    TIMEOUT 180)
+                    TIMEOUT 180 XVFB)
 endif()
 
 # Layering: a module must not include a layer above it (house style).

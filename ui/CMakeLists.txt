@@ -1,0 +1,33 @@
+# specscan_ui: Qt Widgets + VTK. The only module that includes VTK; VTK stays PRIVATE (no VTK in public headers).
+add_library(specscan_ui STATIC
+  settings_keys.h
+  main/app_translations.h main/app_translations.cpp
+  main/main_window.h main/main_window.cpp
+  main/log_dock.h main/log_dock.cpp
+  main/part_info_dock.h main/part_info_dock.cpp
+  main/about_dialog.h main/about_dialog.cpp
+  main/recent_files.h main/recent_files.cpp
+  main/mesh_load_job.h main/mesh_load_job.cpp
+  main/error_text.h main/error_text.cpp
+  views/part_view.h views/part_view.cpp
+  ${PROJECT_SOURCE_DIR}/resources/resources.qrc
+)
+specscan_target_defaults(specscan_ui)
+set_target_properties(specscan_ui PROPERTIES AUTOMOC ON AUTORCC ON)
+target_include_directories(specscan_ui PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(specscan_ui
+  PUBLIC specscan_core Qt5::Core Qt5::Gui Qt5::Widgets
+  PRIVATE Qt5::Concurrent ${VTK_LIBRARIES})
+# Registers the OpenGL2 / FreeType object factories for the VTK modules this library uses.
+vtk_module_autoinit(TARGETS specscan_ui MODULES ${VTK_LIBRARIES})
+# Where the translations target writes its .qm files, searched before the installed location.
+target_compile_definitions(specscan_ui PRIVATE
+  SPECSCAN_BUILD_TRANSLATIONS_DIR="${PROJECT_BINARY_DIR}/translations"
+  SPECSCAN_INSTALL_TRANSLATIONS_SUBDIR="${CMAKE_INSTALL_DATADIR}/specscan/translations")
+# Anything that links the UI (the app, the UI test) gets compiled translations next to it.
+add_dependencies(specscan_ui specscan_translations)
+
+install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/specscan.svg
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/specscan_48.png
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/48x48/apps RENAME specscan.png)

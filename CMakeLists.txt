@@ -26,6 +26,8 @@ find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(assimp REQUIRED)
 find_package(embree 3 REQUIRED)
+find_package(PCL 1.13 REQUIRED COMPONENTS common search kdtree features segmentation)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(OpenCASCADE REQUIRED COMPONENTS FoundationClasses ModelingData ModelingAlgorithms
              Visualization ApplicationFramework DataExchange)
 find_package(Qt5 5.15 REQUIRED COMPONENTS Core Concurrent Test)

@@ -3,6 +3,10 @@ add_executable(specscan-cli
   cli/specscan_cli_main.cpp
   cli/cli_info.h cli/cli_info.cpp
   cli/cli_common.h cli/cli_common.cpp
+  cli/cli_plan.h cli/cli_plan.cpp
+  cli/cli_bench.h cli/cli_bench.cpp
+  cli/cli_detect.h cli/cli_detect.cpp
+  cli/cli_bench_detection.h cli/cli_bench_detection.cpp
 )
 specscan_target_defaults(specscan-cli)
 target_link_libraries(specscan-cli PRIVATE specscan_core specscan_devices Qt5::Core)

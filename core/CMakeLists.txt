@@ -12,15 +12,32 @@ add_library(specscan_core STATIC
   mesh/stl_probe.h mesh/stl_probe.cpp
   mesh/cad_reader.h mesh/cad_reader.cpp
   mesh/demo_parts.h mesh/demo_parts.cpp
+  geometry/ray_caster.h geometry/ray_caster.cpp
+  planning/surface_sampler.h planning/surface_sampler.cpp
+  planning/exterior_filter.h planning/exterior_filter.cpp
+  planning/region_segmenter.h planning/region_segmenter.cpp
+  planning/optics.h planning/optics.cpp
+  planning/patch_planner.h planning/patch_planner.cpp
+  planning/tour_planner.h planning/tour_planner.cpp
+  planning/plan_export.h planning/plan_export.cpp
+  planning/normal_estimator.h planning/normal_estimator.cpp
+  planning/coverage.h planning/coverage.cpp
+  planning/scan_plan.h planning/scan_plan.cpp
+  inspection/image.h inspection/image.cpp
+  inspection/defect_detector.h inspection/defect_detector.cpp
+  inspection/streaming_detector.h inspection/streaming_detector.cpp
+  inspection/ground_truth.h inspection/ground_truth.cpp
+  inspection/evaluation.h inspection/evaluation.cpp
+  kinematics/ur_kinematics.h kinematics/ur_kinematics.cpp
   version.h ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
 )
 configure_file(version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 specscan_target_defaults(specscan_core)
 target_include_directories(specscan_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_include_directories(specscan_core SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_include_directories(specscan_core SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR} ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(specscan_core
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE assimp::assimp embree TKernel TKMath TKBRep TKG3d TKMesh TKTopAlgo TKXSBase TKSTEP TKIGES TKShHealing)
+  PRIVATE assimp::assimp embree ${PCL_LIBRARIES} ${OpenCV_LIBS} TKernel TKMath TKBRep TKG3d TKMesh TKTopAlgo TKXSBase TKSTEP TKIGES TKShHealing)
 target_compile_definitions(specscan_core PRIVATE
   SPECSCAN_SOURCE_DATA_DIR="${SPECSCAN_SOURCE_DATA_DIR}"
   SPECSCAN_INSTALL_DATA_DIR="${SPECSCAN_INSTALL_DATA_DIR}")

@@ -9,6 +9,21 @@ specscan_add_test(NAME core.DemoParts SOURCES core/tst_demo_parts.cpp LIBS specs
 specscan_add_test(NAME core.CadReader SOURCES core/tst_cad_reader.cpp
                   LIBS specscan_core TKernel TKMath TKBRep TKPrim TKTopAlgo TKXSBase TKSTEP TKIGES LABELS core)
 target_include_directories(tst_core_CadReader SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+specscan_add_test(NAME core.SurfaceSampler SOURCES core/tst_surface_sampler.cpp LIBS specscan_core LABELS core)
+specscan_add_test(NAME core.RayCaster SOURCES core/tst_ray_caster.cpp LIBS specscan_core LABELS core)
+specscan_add_test(NAME core.ExteriorFilter SOURCES core/tst_exterior_filter.cpp LIBS specscan_core LABELS core)
+specscan_add_test(NAME core.Optics SOURCES core/tst_optics.cpp LIBS specscan_core LABELS core)
+specscan_add_test(NAME core.PatchPlanner SOURCES core/tst_patch_planner.cpp LIBS specscan_core LABELS core)
+specscan_add_test(NAME core.TourPlanner SOURCES core/tst_tour_planner.cpp LIBS specscan_core LABELS core)
+specscan_add_test(NAME core.PlanExport SOURCES core/tst_plan_export.cpp LIBS specscan_core LABELS core)
+specscan_add_test(NAME core.ScanPlan SOURCES core/tst_scan_plan.cpp LIBS specscan_core LABELS core TIMEOUT 300)
+specscan_add_test(NAME core.RegionSegmenter SOURCES core/tst_region_segmenter.cpp LIBS specscan_core LABELS core
+                  TIMEOUT 300)
+specscan_add_test(NAME core.DefectDetector SOURCES core/tst_defect_detector.cpp LIBS specscan_core LABELS core)
+specscan_add_test(NAME core.StreamingDetector SOURCES core/tst_streaming_detector.cpp LIBS specscan_core LABELS core)
+specscan_add_test(NAME core.GroundTruth SOURCES core/tst_ground_truth.cpp LIBS specscan_core LABELS core)
+specscan_add_test(NAME core.Evaluation SOURCES core/tst_evaluation.cpp LIBS specscan_core LABELS core)
+specscan_add_test(NAME core.UrKinematics SOURCES core/tst_ur_kinematics.cpp LIBS specscan_core LABELS core)
 
 # The command-line tool as a user runs it: exit codes and output.
 specscan_add_test(NAME app.CliInfo SOURCES app/tst_cli_info.cpp
@@ -16,6 +31,10 @@ specscan_add_test(NAME app.CliInfo SOURCES app/tst_cli_info.cpp
 target_include_directories(tst_app_CliInfo SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_definitions(tst_app_CliInfo PRIVATE SPECSCAN_CLI_PATH="$<TARGET_FILE:specscan-cli>")
 add_dependencies(tst_app_CliInfo specscan-cli)
+
+specscan_add_test(NAME app.CliPlan SOURCES app/tst_cli_plan.cpp LIBS specscan_core LABELS app TIMEOUT 900)
+target_compile_definitions(tst_app_CliPlan PRIVATE SPECSCAN_CLI_PATH="$<TARGET_FILE:specscan-cli>")
+add_dependencies(tst_app_CliPlan specscan-cli)
 
 if(SPECSCAN_BUILD_UI)
   specscan_add_test(NAME ui.MainWindow SOURCES ui/tst_main_window.cpp LIBS specscan_ui specscan_core LABELS ui

@@ -5,7 +5,10 @@
 #include <cstring>
 
 #include "app/cli/cli_common.h"
+#include "app/cli/cli_detect.h"
+#include "app/cli/cli_bench.h"
 #include "app/cli/cli_info.h"
+#include "app/cli/cli_plan.h"
 #include "core/common/log.h"
 #include "core/version.h"
 
@@ -16,6 +19,9 @@ constexpr const char* kUsage =
     "\n"
     "Commands:\n"
     "  info MESH     size, topology and import report of a mesh or CAD file (or demo:NAME)\n"
+    "  plan MESH     plan the scan: regions, passes, poses, tour; JSON / CSV / URScript export\n"
+    "  detect IMG... defect detection on images or folders, scored against ground truth\n"
+    "  bench SUITE   benchmarks printing JSON lines (planning, detection)\n"
     "\n"
     "Options:\n"
     "  -h, --help     this text; `specscan-cli <command> --help` for a command's options\n"
@@ -53,5 +59,8 @@ int main(int argc, char** argv) {
     return specscan::app::kExitOk;
   }
   if (command == "info") return specscan::app::runInfo(args);
+  if (command == "plan") return specscan::app::runPlan(args);
+  if (command == "detect") return specscan::app::runDetect(args);
+  if (command == "bench") return specscan::app::runBench(args);
   return specscan::app::reportUsageError(QString("unknown command '%1' (see specscan-cli --help)").arg(command));
 }

@@ -1,0 +1,277 @@
+#include "app/cli/cli_plan.h"
+
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLocale>
+#include <cmath>
+#include <cstdio>
+
+#include "app/cli/cli_common.h"
+#include "core/mesh/mesh_loader.h"
+#include "core/planning/plan_export.h"
+#include "core/planning/scan_plan.h"
+
+namespace specscan::app {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// Parses a number option; an Error naming the option when it is not a finite number.
+core::Result<double> number(const QCommandLineParser& p, const QString& name) {
+  bool ok = false;
+  const double v = p.value(name).toDouble(&ok);
+  if (!ok || !std::isfinite(v))
+    return core::Error(core::ErrorCode::kInvalidArgument,
+                       "--" + name.toStdString() + " must be a number, not '" + p.value(name).toStdString() + "'");
+  return v;
+}
+
+core::Result<core::PlanParams> planParams(const QCommandLineParser& p) {
+  core::PlanParams params;
+  auto take = [&](const char* name, auto apply) -> core::Result<void> {
+    if (!p.isSet(name)) return {};
+    auto v = number(p, name);
+    if (!v) return v.error();
+    apply(*v);
+    return {};
+  };
+  std::vector<core::Result<void>> results;
+  results.push_back(take("gamma", [&](double v) { params.segmentation.gammaRad = v * kDeg; }));
+  results.push_back(take("beta", [&](double v) { params.patches.betaRad = v * kDeg; }));
+  results.push_back(take("density", [&](double v) {
+    params.sampling.densityPerMm2 = v;
+    params.sampling.count = 0;
+  }));
+  results.push_back(take("working-distance", [&](double v) { params.patches.optics.workingDistanceM = v * 1e-3; }));
+  results.push_back(take("f-number", [&](double v) { params.patches.optics.fNumber = v; }));
+  results.push_back(take("focal-length", [&](double v) { params.patches.optics.focalLengthM = v * 1e-3; }));
+  results.push_back(take("speed", [&](double v) { params.patches.speedMps = v; }));
+  results.push_back(take("acceleration", [&](double v) { params.patches.accelerationMps2 = v; }));
+  results.push_back(take("max-pass-length", [&](double v) { params.patches.maxScanLengthM = v * 1e-3; }));
+  for (auto& r : results)
+    if (!r) return r.error();
+  if (p.isSet("samples") && p.isSet("density"))
+    return core::Error(core::ErrorCode::kInvalidArgument, "give --samples or --density, not both");
+  if (p.isSet("samples")) {
+    bool ok = false;
+    const qlonglong n = p.value("samples").toLongLong(&ok);
+    if (!ok || n < 100) return core::Error(core::ErrorCode::kInvalidArgument, "--samples must be a whole number >= 100");
+    params.sampling.count = static_cast<size_t>(n);
+  }
+  if (p.isSet("seed")) {
+    bool ok = false;
+    const qulonglong s = p.value("seed").toULongLong(&ok);
+    if (!ok) return core::Error(core::ErrorCode::kInvalidArgument, "--seed must be a non-negative whole number");
+    params.sampling.seed = s;
+    params.segmentation.seed = s;
+    params.exterior.seed = s;
+  }
+  if (p.isSet("strategy")) {
+    const QString s = p.value("strategy");
+    if (s == "paper") params.segmentation.strategy = core::SegmentationStrategy::kPaper;
+    else if (s == "fast") params.segmentation.strategy = core::SegmentationStrategy::kFast;
+    else return core::Error(core::ErrorCode::kInvalidArgument, "--strategy must be paper or fast");
+  }
+  if (p.isSet("exterior")) {
+    const QString s = p.value("exterior");
+    if (s == "paper") params.exterior.mode = core::ExteriorMode::kLineEjection;
+    else if (s == "raycast") params.exterior.mode = core::ExteriorMode::kRayCast;
+    else return core::Error(core::ErrorCode::kInvalidArgument, "--exterior must be paper or raycast");
+  }
+  if (p.isSet("normals")) {
+    const QString s = p.value("normals");
+    if (s == "mesh") params.normals = core::NormalSource::kMeshInterpolated;
+    else if (s == "face") params.normals = core::NormalSource::kMeshFace;
+    else if (s == "pcl") params.normals = core::NormalSource::kPcl;
+    else return core::Error(core::ErrorCode::kInvalidArgument, "--normals must be mesh, face or pcl");
+  }
+  if (p.isSet("direction")) {
+    const QString s = p.value("direction");
+    if (s == "long") params.patches.direction = core::ScanDirection::kLongAxis;
+    else if (s == "paper") params.patches.direction = core::ScanDirection::kPaperShortestEdge;
+    else return core::Error(core::ErrorCode::kInvalidArgument, "--direction must be long or paper");
+  }
+  if (p.isSet("paper-split")) params.patches.paperUniformSplit = true;
+  if (p.isSet("no-connectivity-split")) params.splitDisconnected = false;
+  if (p.isSet("no-2opt")) params.tour.twoOpt = false;
+  if (auto ok = params.validate(); !ok) return ok.error();
+  return params;
+}
+
+// "x,y,z,yaw" in mm and degrees -> a transform (the part resting on the table, turned about +z).
+core::Result<Eigen::Isometry3d> planarPose(const QString& text, const char* option) {
+  const QStringList parts = text.split(',');
+  if (parts.size() != 4)
+    return core::Error(core::ErrorCode::kInvalidArgument, std::string("--") + option + " takes x,y,z,yaw (mm, deg)");
+  double v[4];
+  for (int i = 0; i < 4; ++i) {
+    bool ok = false;
+    v[i] = parts[i].toDouble(&ok);
+    if (!ok || !std::isfinite(v[i]))
+      return core::Error(core::ErrorCode::kInvalidArgument, std::string("--") + option + ": '" +
+                                                                parts[i].toStdString() + "' is not a number");
+  }
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(v[0], v[1], v[2]) * 1e-3;
+  T.linear() = Eigen::AngleAxisd(v[3] * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return T;
+}
+
+QJsonObject summaryJson(const core::ScanPlan& plan) {
+  const auto& s = plan.stats;
+  const auto& o = plan.params.patches.optics;
+  QJsonObject j;
+  j["part"] = QString::fromStdString(plan.partName);
+  j["N_M"] = static_cast<double>(s.sampled);
+  j["N_E"] = static_cast<double>(s.exterior);
+  j["gamma"] = plan.params.segmentation.gammaRad / kDeg;
+  j["beta"] = plan.params.patches.betaRad / kDeg;
+  j["N_R"] = static_cast<double>(s.regions);
+  j["N_R_before_split"] = static_cast<double>(s.regionsBeforeSplit);
+  j["strategy"] = plan.params.segmentation.strategy == core::SegmentationStrategy::kPaper ? "paper" : "fast";
+  j["patches"] = static_cast<double>(s.patches);
+  j["coverage"] = s.coverage;
+  j["coverage_samples"] = static_cast<double>(plan.coverage.samples);
+  j["uncovered_outside"] = static_cast<double>(plan.coverage.outsideEveryPass);
+  j["uncovered_out_of_focus"] = static_cast<double>(plan.coverage.outOfFocus);
+  j["uncovered_too_oblique"] = static_cast<double>(plan.coverage.tooOblique);
+  j["on_table"] = static_cast<double>(s.onTable);
+  j["sampling_s"] = s.samplingS;
+  j["exterior_s"] = s.exteriorS;
+  j["normals_s"] = s.normalsS;
+  j["segmentation_s"] = s.segmentationS;
+  j["patches_s"] = s.patchesS;
+  j["tour_s"] = s.tourS;
+  j["coverage_s"] = s.coverageS;
+  j["plan_s"] = s.totalS;
+  j["path_length_m"] = s.pathLengthM;
+  j["nn_path_length_m"] = s.nearestNeighbourPathLengthM;
+  j["scan_time_s"] = s.scanTimeS;
+  j["field_of_view_mm"] = o.fieldOfViewM() * 1e3;
+  j["depth_of_view_mm"] = o.depthOfViewM() * 1e3;
+  j["line_rate_hz"] = o.lineRateHz(plan.params.patches.speedMps);
+  j["max_line_rate_hz"] = o.maxLineRateHz;
+  return j;
+}
+
+void printSummary(const core::ScanPlan& plan) {
+  const auto& s = plan.stats;
+  const auto& o = plan.params.patches.optics;
+  const QLocale c = QLocale::c();
+  QString out;
+  out += QString("plan of %1\n").arg(QString::fromStdString(plan.partName));
+  out += QString("  %1 %2 %3 %4\n").arg("N_E", 8).arg("gamma", 8).arg("N_R", 8).arg("T(s)", 10);
+  out += QString("  %1 %2 %3 %4\n")
+             .arg(s.exterior, 8)
+             .arg(c.toString(plan.params.segmentation.gammaRad / kDeg, 'f', 1), 8)
+             .arg(s.regions, 8)
+             .arg(c.toString(s.segmentationS, 'f', 4), 10);
+  out += QString("  sampled          %1 points (%2 exterior)\n").arg(s.sampled).arg(s.exterior);
+  out += QString("  regions          %1 (%2 before splitting disconnected pieces)\n").arg(s.regions).arg(s.regionsBeforeSplit);
+  out += QString("  passes           %1 (beta %2 deg)\n").arg(s.patches).arg(c.toString(plan.params.patches.betaRad / kDeg, 'f', 1));
+  out += QString("  optics           V_F %1 mm, V_D %2 mm, line rate %3 lines/s (max %4)\n")
+             .arg(c.toString(o.fieldOfViewM() * 1e3, 'f', 3), c.toString(o.depthOfViewM() * 1e3, 'f', 4),
+                  c.toString(o.lineRateHz(plan.params.patches.speedMps), 'f', 0), c.toString(o.maxLineRateHz, 'f', 0));
+  out += QString("  coverage         %1 % of the exterior surface (%2 check points)\n")
+             .arg(c.toString(s.coverage * 100.0, 'f', 2))
+             .arg(plan.coverage.samples);
+  if (s.coverage < 1.0)
+    out += QString("    not covered    %1 outside every pass, %2 out of focus, %3 too oblique (check points)\n")
+               .arg(plan.coverage.outsideEveryPass)
+               .arg(plan.coverage.outOfFocus)
+               .arg(plan.coverage.tooOblique);
+  out += QString("  path length      %1 m (nearest neighbour: %2 m)\n")
+             .arg(c.toString(s.pathLengthM, 'f', 3), c.toString(s.nearestNeighbourPathLengthM, 'f', 3));
+  out += QString("  scan time        %1 s at %2 m/s\n").arg(c.toString(s.scanTimeS, 'f', 1), c.toString(plan.params.patches.speedMps, 'f', 3));
+  out += QString("  planning time    %1 s (sampling %2, exterior %3, normals %4, segmentation %5, patches %6, tour %7, "
+                 "coverage %8)\n")
+             .arg(c.toString(s.totalS, 'f', 3), c.toString(s.samplingS, 'f', 3), c.toString(s.exteriorS, 'f', 3),
+                  c.toString(s.normalsS, 'f', 3), c.toString(s.segmentationS, 'f', 3), c.toString(s.patchesS, 'f', 3),
+                  c.toString(s.tourS, 'f', 3), c.toString(s.coverageS, 'f', 3));
+  std::fputs(out.toLocal8Bit().constData(), stdout);
+}
+
+}  // namespace
+
+void addPlanOptions(QCommandLineParser& parser) {
+  parser.addOption({"gamma", "Region angle threshold gamma in degrees, (0, 90); default 20.", "deg"});
+  parser.addOption({"beta", "Pass normal similarity beta in degrees, (0, 90); default 10.", "deg"});
+  parser.addOption({"samples", "Number of surface samples (>= 100); default 20000.", "N"});
+  parser.addOption({"density", "Surface samples per mm^2 instead of --samples.", "D"});
+  parser.addOption({"seed", "Random seed (the same seed gives the same plan); default 1.", "S"});
+  parser.addOption({"strategy", "Segmentation: paper (Algorithm 1 as written) or fast (default).", "paper|fast"});
+  parser.addOption({"exterior", "Exterior filter: paper (line ejection) or raycast (default, exact).", "mode"});
+  parser.addOption({"normals", "Normals: mesh (interpolated, default), face or pcl (estimated).", "source"});
+  parser.addOption({"direction", "Travel direction: long (long axis, default) or paper (shortest hull edge).", "mode"});
+  parser.addOption({"paper-split", "Split regions uniformly along x as the paper does (adaptive split otherwise)."});
+  parser.addOption({"no-connectivity-split", "Keep regions that are not connected as one region."});
+  parser.addOption({"no-2opt", "Keep the paper's nearest-neighbour order."});
+  parser.addOption({"working-distance", "Working distance w in mm; default 15.7.", "mm"});
+  parser.addOption({"f-number", "Lens f-number (1.8 to 16); default 16.", "N"});
+  parser.addOption({"focal-length", "Lens focal length in mm; default 16.", "mm"});
+  parser.addOption({"speed", "Scan speed v in m/s; default 0.05.", "m/s"});
+  parser.addOption({"acceleration", "Scan acceleration a in m/s^2; default 0.05.", "m/s^2"});
+  parser.addOption({"max-pass-length", "Longest linear pass V_L in mm; default 250.", "mm"});
+}
+
+int runPlan(const QStringList& arguments) {
+  QCommandLineParser parser;
+  parser.setApplicationDescription("Plan the scan of a part: regions, passes, poses and their order.");
+  parser.addHelpOption();
+  parser.addPositionalArgument("mesh", "Mesh or CAD file, or demo:mirror|mouse|bottle|ycb-bottle.");
+  addMeshLoadOptions(parser);
+  addPlanOptions(parser);
+  parser.addOption({"out", "Write the plan as JSON (format specscan-plan, version 1).", "plan.json"});
+  parser.addOption({"csv", "Write the passes' poses as CSV.", "FILE"});
+  parser.addOption({"urscript", "Write a URScript program of the passes.", "FILE"});
+  parser.addOption({"part-pose", "Part on the table in the robot base frame for --urscript: x,y,z,yaw (mm, deg); "
+                                 "default 300,0,0,0.", "x,y,z,yaw"});
+  parser.addOption({"camera-mount", "Camera frame on the robot flange for --urscript: offset along the flange z in mm; "
+                                    "default 100.", "mm"});
+  parser.addOption({"json", "Print one JSON object instead of the summary."});
+  if (!parser.parse(QStringList{"specscan-cli plan"} + arguments)) return reportUsageError(parser.errorText());
+  if (parser.isSet("help")) {
+    std::fputs(parser.helpText().toLocal8Bit().constData(), stdout);
+    return kExitOk;
+  }
+  if (parser.positionalArguments().size() != 1) return reportUsageError("plan takes exactly one MESH argument (see --help)");
+  auto loadOptions = meshLoadOptions(parser);
+  if (!loadOptions) return reportError(loadOptions.error());
+  auto params = planParams(parser);
+  if (!params) return reportError(params.error());
+  auto partPose = planarPose(parser.isSet("part-pose") ? parser.value("part-pose") : "300,0,0,0", "part-pose");
+  if (!partPose) return reportError(partPose.error());
+  Eigen::Isometry3d T_flange_camera = Eigen::Isometry3d::Identity();
+  if (parser.isSet("camera-mount")) {
+    auto mount = number(parser, "camera-mount");
+    if (!mount) return reportError(mount.error());
+    T_flange_camera.translation().z() = *mount * 1e-3;
+  } else {
+    T_flange_camera.translation().z() = 0.1;
+  }
+
+  auto loaded = core::loadMesh(parser.positionalArguments().front().toStdString(), *loadOptions);
+  if (!loaded) return reportError(loaded.error());
+  core::JobContext job;
+  auto plan = core::planScan(loaded->mesh, *params, job);
+  if (!plan) return reportError(plan.error());
+
+  if (parser.isSet("out")) {
+    if (auto ok = core::writePlanJson(*plan, parser.value("out").toStdString()); !ok) return reportError(ok.error());
+  }
+  if (parser.isSet("csv")) {
+    if (auto ok = core::writePlanCsv(*plan, parser.value("csv").toStdString()); !ok) return reportError(ok.error());
+  }
+  if (parser.isSet("urscript")) {
+    if (auto ok = core::writePlanUrScript(*plan, *partPose, T_flange_camera, parser.value("urscript").toStdString()); !ok)
+      return reportError(ok.error());
+  }
+  if (parser.isSet("json")) {
+    std::printf("%s\n", QJsonDocument(summaryJson(*plan)).toJson(QJsonDocument::Compact).constData());
+  } else {
+    printSummary(*plan);
+  }
+  return kExitOk;
+}
+
+}  // namespace specscan::app

@@ -1,0 +1,607 @@
+#include "core/inspection/defect_detector.h"
+
+#include <algorithm>
+#include <cassert>
+#include <climits>
+#include <cmath>
+#include <cstring>
+#include <numeric>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace specscan::core {
+
+const char* strategyName(DetectorStrategy s) { return s == DetectorStrategy::kPaper ? "paper" : "default"; }
+
+const char* polarityName(DefectPolarity p) {
+  switch (p) {
+    case DefectPolarity::kBright: return "bright";
+    case DefectPolarity::kDark: return "dark";
+    case DefectPolarity::kBoth: return "both";
+  }
+  return "bright";
+}
+
+const char* defectClassName(DefectClass c) {
+  switch (c) {
+    case DefectClass::kScratch: return "scratch";
+    case DefectClass::kPit: return "pit";
+    case DefectClass::kDust: return "dust";
+    case DefectClass::kOther: return "other";
+  }
+  return "other";
+}
+
+Result<DetectorStrategy> parseStrategy(const std::string& name) {
+  if (name == "paper") return DetectorStrategy::kPaper;
+  if (name == "default") return DetectorStrategy::kDefault;
+  return Error(ErrorCode::kInvalidArgument, "unknown detection strategy '" + name + "' (expected paper or default)");
+}
+
+Result<DefectPolarity> parsePolarity(const std::string& name) {
+  if (name == "bright") return DefectPolarity::kBright;
+  if (name == "dark") return DefectPolarity::kDark;
+  if (name == "both") return DefectPolarity::kBoth;
+  return Error(ErrorCode::kInvalidArgument, "unknown defect polarity '" + name + "' (expected bright, dark or both)");
+}
+
+DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy) {
+  DetectorParams p;
+  p.strategy = strategy;
+  if (preset == DetectorPreset::kBrightFieldPitting) {
+    // Chosen by a sweep on BSData's 70 labelled images (no held-out split; see `bench detection`): pits are dark,
+    // 5-200 px across, on a bright surface whose grooves and reflections vary over ~100 px. Long dark marks along
+    // the grooves and large shading regions are not pitting, so this recipe reports pits and "other" only.
+    // The paper's Canny pipeline was swept the same way (s in 30..1000, Canny 50/150 and 100/300): s = 30 with
+    // 50/150 scored best.
+    p.polarity = DefectPolarity::kDark;
+    p.gaussianKernel = 5;
+    p.cellSize = 16;
+    p.backgroundCells = 9;
+    p.noiseK = 6.0;
+    p.minContrast = 50.0;
+    p.closingRadius = 2;
+    p.mergeDistancePx = 10.0;
+    p.scratchElongation = 3.5;
+    p.maxAreaPx = 3000.0;
+    p.reportScratches = false;
+    p.minAreaPx = 40.0;
+    if (strategy == DetectorStrategy::kPaper) {
+      // The paper's pipeline as published: only s; no class or size filter.
+      p.minAreaPx = 30.0;
+      p.maxAreaPx = 0.0;
+      p.reportScratches = true;
+    }
+  }
+  return p;
+}
+
+Result<void> validateParams(const DetectorParams& p) {
+  auto bad = [](const std::string& what) { return Error(ErrorCode::kInvalidArgument, "detector parameter " + what); };
+  if (p.gaussianKernel < 1 || p.gaussianKernel > 31 || p.gaussianKernel % 2 == 0)
+    return bad("gaussianKernel must be odd and in [1, 31]");
+  if (!(p.gaussianSigma >= 0.0)) return bad("gaussianSigma must be >= 0");
+  if (!(p.minAreaPx >= 0.0)) return bad("minAreaPx (s) must be >= 0");
+  if (p.mono16Shift < 0 || p.mono16Shift > 8) return bad("mono16Shift must be in [0, 8]");
+  if (!(p.cannyLow >= 0.0) || !(p.cannyHigh >= p.cannyLow)) return bad("cannyLow/cannyHigh need 0 <= low <= high");
+  if (p.cellSize < 4 || p.cellSize > 256) return bad("cellSize must be in [4, 256]");
+  if (p.backgroundCells < 3 || p.backgroundCells > 255 || p.backgroundCells % 2 == 0)
+    return bad("backgroundCells must be odd and in [3, 255]");
+  if (!(p.noiseK >= 0.0)) return bad("noiseK must be >= 0");
+  if (!(p.minContrast >= 0.0 && p.minContrast <= 255.0)) return bad("minContrast must be in [0, 255]");
+  if (p.closingRadius < 0 || p.closingRadius > 15) return bad("closingRadius must be in [0, 15]");
+  if (std::isnan(p.mergeDistancePx)) return bad("mergeDistancePx must be a number");
+  if (!(p.scratchElongation >= 1.0)) return bad("scratchElongation must be >= 1");
+  if (!(p.pitSolidity >= 0.0 && p.pitSolidity <= 1.0)) return bad("pitSolidity must be in [0, 1]");
+  if (!(p.dustMinAreaPx >= 0.0)) return bad("dustMinAreaPx must be >= 0");
+  if (!(p.maxAreaPx >= 0.0)) return bad("maxAreaPx must be >= 0 (0 = no limit)");
+  if (!(p.minScore >= 0.0 && p.minScore <= 1.0)) return bad("minScore must be in [0, 1]");
+  return {};
+}
+
+namespace {
+
+// The standard deviation is stored in 8 bits with this many steps per grey level (range 0..63.75).
+constexpr double kStdScale = 4.0;
+
+// Per-thread scratch buffers, grown to the largest window seen and reused: fresh multi-megabyte allocations
+// cost more in page faults than the filters themselves (measured: ~3x slower per frame). Bounded by the largest
+// window a thread processes; freed at thread exit.
+struct Workspace {
+  cv::Mat src8, smooth, mask, hiRows, loRows, edges;
+};
+Workspace& workspace() {
+  thread_local Workspace ws;
+  return ws;
+}
+
+// A rows x cols header on `buf`, reallocating only when it is too small.
+cv::Mat scratch(cv::Mat& buf, int rows, int cols, int type) {
+  if (buf.empty() || buf.rows < rows || buf.cols != cols || buf.type() != type)
+    buf.create(std::max(rows, buf.cols == cols && buf.type() == type ? buf.rows : 0), cols, type);
+  return buf.rowRange(0, rows);
+}
+
+// findContours copies its whole input; on a sparse mask, run it only on bands of rows that hold pixels.
+// Bands are separated by empty rows, so every outer contour lies inside one band and is traced identically.
+void bandedContours(const cv::Mat& binary, std::vector<std::vector<cv::Point>>& contours, int mode) {
+  contours.clear();
+  const int h = binary.rows, w = binary.cols;
+  std::vector<std::vector<cv::Point>> part;
+  int y = 0;
+  auto rowEmpty = [&](int r) {
+    const std::uint8_t* p = binary.ptr<std::uint8_t>(r);
+    std::uint8_t any = 0;
+    for (int x = 0; x < w; ++x) any |= p[x];
+    return any == 0;
+  };
+  while (y < h) {
+    while (y < h && rowEmpty(y)) ++y;
+    if (y >= h) break;
+    int y1 = y;
+    while (y1 < h && !rowEmpty(y1)) ++y1;
+    cv::findContours(binary.rowRange(y, y1), part, mode, cv::CHAIN_APPROX_SIMPLE, cv::Point(0, y));
+    for (auto& c : part) contours.push_back(std::move(c));
+    y = y1;
+  }
+}
+
+cv::Mat wrap(const ImageView& v) {
+  const int type = v.format == PixelFormat::kMono8 ? CV_8UC1 : CV_16UC1;
+  return cv::Mat(v.height, v.width, type, const_cast<std::uint8_t*>(v.data), v.strideBytes);
+}
+
+// 8-bit working copy (a header only for Mono8).
+cv::Mat to8bit(const cv::Mat& src, int shift) {
+  if (src.depth() == CV_8U) return src;
+  cv::Mat out = scratch(workspace().src8, src.rows, src.cols, CV_8U);
+  src.convertTo(out, CV_8U, 1.0 / static_cast<double>(1 << shift));
+  return out;
+}
+
+cv::Mat smoothed(const cv::Mat& src8, const DetectorParams& p) {
+  if (p.gaussianKernel <= 1) return src8;
+  cv::Mat out = scratch(workspace().smooth, src8.rows, src8.cols, CV_8U);
+  cv::GaussianBlur(src8, out, cv::Size(p.gaussianKernel, p.gaussianKernel), p.gaussianSigma, p.gaussianSigma,
+                   cv::BORDER_REFLECT_101);
+  return out;
+}
+
+PixelBox toBox(const cv::Rect& r, int dy) { return PixelBox{r.x, r.y + dy, r.width, r.height}; }
+
+// Fills region statistics of contour `i` (window coordinates) into `d`; returns the pixel count of the region
+// (filled contour AND `mask` when given).
+double regionStats(const std::vector<std::vector<cv::Point>>& contours, int i, const cv::Rect& rect,
+                   const cv::Mat& src, const cv::Mat& mask, Detection& d, const cv::Mat& smooth8,
+                   double* smoothMean) {
+  cv::Mat region = cv::Mat::zeros(rect.size(), CV_8U);
+  cv::drawContours(region, contours, i, cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(), INT_MAX,
+                   cv::Point(-rect.x, -rect.y));
+  if (!mask.empty()) cv::bitwise_and(region, mask(rect), region);
+  const int count = cv::countNonZero(region);
+  if (count == 0) {
+    // A degenerate contour (a line of pixels) fills nothing: use the contour's own pixels.
+    region.setTo(0);
+    cv::drawContours(region, contours, i, cv::Scalar(255), 1, cv::LINE_8, cv::noArray(), INT_MAX,
+                     cv::Point(-rect.x, -rect.y));
+  }
+  double minV = 0.0, maxV = 0.0;
+  cv::minMaxLoc(src(rect), &minV, &maxV, nullptr, nullptr, region);
+  d.meanIntensity = cv::mean(src(rect), region)[0];
+  d.maxIntensity = maxV;
+  if (smoothMean) *smoothMean = cv::mean(smooth8(rect), region)[0];
+  return count > 0 ? count : cv::countNonZero(region);
+}
+
+std::vector<PixelPoint> toPoints(const std::vector<cv::Point>& c, int dy) {
+  std::vector<PixelPoint> out;
+  out.reserve(c.size());
+  for (const auto& p : c) out.push_back(PixelPoint{p.x, p.y + dy});
+  return out;
+}
+
+// ---- the paper --------------------------------------------------------------------------------------------
+
+std::vector<Detection> paperRegions(const cv::Mat& src, int windowY0, int imageHeight, int ownY0, int ownY1,
+                                    const DetectorParams& p) {
+  const cv::Mat src8 = to8bit(src, p.mono16Shift);
+  const cv::Mat smooth = smoothed(src8, p);
+  cv::Mat edges = scratch(workspace().edges, smooth.rows, smooth.cols, CV_8U);
+  cv::Canny(smooth, edges, p.cannyLow, p.cannyHigh, 3, p.cannyL2Gradient);
+  std::vector<std::vector<cv::Point>> contours;
+  bandedContours(edges, contours, p.externalContoursOnly ? cv::RETR_EXTERNAL : cv::RETR_LIST);
+  const int ctx = detail::contextRows(p);
+  const bool windowEndsEarly = windowY0 + src.rows < imageHeight;
+  std::vector<Detection> out;
+  for (int i = 0; i < static_cast<int>(contours.size()); ++i) {
+    const cv::Rect rect = cv::boundingRect(contours[i]);
+    const int top = rect.y + windowY0;
+    if (top < ownY0 || top >= ownY1) continue;
+    const double area = cv::contourArea(contours[i]);
+    if (area < p.minAreaPx) continue;
+    Detection d;
+    d.box = toBox(rect, windowY0);
+    d.areaPx = area;
+    regionStats(contours, i, rect, src, cv::Mat(), d, smooth, nullptr);
+    d.contour = toPoints(contours[i], windowY0);
+    d.clipped = windowEndsEarly && rect.y + rect.height > src.rows - ctx;
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
+// ---- the default ------------------------------------------------------------------------------------------
+
+// Cell means and standard deviations of `img` over a grid of f x f cells anchored at the window's first row.
+void cellStats(const cv::Mat& img, int f, cv::Mat& mean8, cv::Mat& std8) {
+  const int w = img.cols, h = img.rows;
+  const int ncx = (w + f - 1) / f, ncy = (h + f - 1) / f;
+  mean8.create(ncy, ncx, CV_8U);
+  std8.create(ncy, ncx, CV_8U);
+  std::vector<std::uint32_t> colSum(static_cast<size_t>(w)), colSq(static_cast<size_t>(w));
+  for (int cy = 0; cy < ncy; ++cy) {
+    const int y0 = cy * f, y1 = std::min(h, y0 + f);
+    std::fill(colSum.begin(), colSum.end(), 0u);
+    std::fill(colSq.begin(), colSq.end(), 0u);
+    for (int y = y0; y < y1; ++y) {
+      const std::uint8_t* r = img.ptr<std::uint8_t>(y);
+      std::uint32_t* s = colSum.data();
+      std::uint32_t* q = colSq.data();
+      for (int x = 0; x < w; ++x) {
+        const std::uint32_t v = r[x];
+        s[x] += v;
+        q[x] += v * v;
+      }
+    }
+    std::uint8_t* m = mean8.ptr<std::uint8_t>(cy);
+    std::uint8_t* sd = std8.ptr<std::uint8_t>(cy);
+    for (int cx = 0; cx < ncx; ++cx) {
+      const int x0 = cx * f, x1 = std::min(w, x0 + f);
+      std::uint64_t S = 0, Q = 0;
+      for (int x = x0; x < x1; ++x) {
+        S += colSum[x];
+        Q += colSq[x];
+      }
+      const double n = static_cast<double>(x1 - x0) * (y1 - y0);
+      const double mu = static_cast<double>(S) / n;
+      const double var = std::max(0.0, static_cast<double>(Q) / n - mu * mu);
+      m[cx] = cv::saturate_cast<std::uint8_t>(mu);
+      sd[cx] = cv::saturate_cast<std::uint8_t>(std::sqrt(var) * kStdScale);
+    }
+  }
+}
+
+// Interpolation between cell centres along one axis, in global coordinates so that every window computes the
+// same weights as the whole image does.
+struct Lerp {
+  int i0 = 0;
+  float w = 0.0f;
+};
+
+Lerp cellLerp(int globalPos, int f, int cellsGlobal) {
+  const double c = (globalPos + 0.5) / f - 0.5;
+  Lerp l;
+  l.i0 = static_cast<int>(std::floor(c));
+  l.w = static_cast<float>(c - l.i0);
+  if (l.i0 < 0) {
+    l.i0 = 0;
+    l.w = 0.0f;
+  } else if (l.i0 >= cellsGlobal - 1) {
+    l.i0 = cellsGlobal - 1;
+    l.w = 0.0f;
+  }
+  return l;
+}
+
+std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imageHeight, int ownY0, int ownY1,
+                                      const DetectorParams& p) {
+  const cv::Mat src8 = to8bit(src, p.mono16Shift);
+  const cv::Mat smooth = smoothed(src8, p);
+  const int w = smooth.cols, h = smooth.rows, f = p.cellSize;
+
+  // Robust local background and noise: the median, over neighbouring cells, of each cell's mean and sigma.
+  // A defect occupies a minority of the cells around it, so it raises neither its own background nor its noise.
+  cv::Mat mean8, std8, bg8, noise8;
+  cellStats(smooth, f, mean8, std8);
+  cv::medianBlur(mean8, bg8, p.backgroundCells);
+  cv::medianBlur(std8, noise8, p.backgroundCells);
+  const int ncx = mean8.cols, ncy = mean8.rows;
+  const bool wantBright = p.polarity != DefectPolarity::kDark;
+  const bool wantDark = p.polarity != DefectPolarity::kBright;
+
+  // Thresholds per cell, then upsampled along x once per cell row (vertical interpolation happens per row).
+  Workspace& ws = workspace();
+  cv::Mat hiRows = scratch(ws.hiRows, ncy, w, CV_32F), loRows = scratch(ws.loRows, ncy, w, CV_32F);
+  std::vector<Lerp> lx(static_cast<size_t>(w));
+  for (int x = 0; x < w; ++x) lx[x] = cellLerp(x, f, ncx);
+  std::vector<float> hiCell(static_cast<size_t>(ncx)), loCell(static_cast<size_t>(ncx));
+  for (int cy = 0; cy < ncy; ++cy) {
+    for (int cx = 0; cx < ncx; ++cx) {
+      const double bg = bg8.at<std::uint8_t>(cy, cx);
+      const double delta = std::max(p.minContrast, p.noiseK * noise8.at<std::uint8_t>(cy, cx) / kStdScale);
+      hiCell[cx] = static_cast<float>(bg + delta);
+      loCell[cx] = static_cast<float>(bg - delta);
+    }
+    float* hr = hiRows.ptr<float>(cy);
+    float* lr = loRows.ptr<float>(cy);
+    for (int x = 0; x < w; ++x) {
+      const Lerp& l = lx[x];
+      const int i1 = std::min(l.i0 + 1, ncx - 1);
+      hr[x] = hiCell[l.i0] + l.w * (hiCell[i1] - hiCell[l.i0]);
+      lr[x] = loCell[l.i0] + l.w * (loCell[i1] - loCell[l.i0]);
+    }
+  }
+
+  const int cellsGlobalY = (imageHeight + f - 1) / f;
+  const int cellY0 = windowY0 / f;
+  cv::Mat mask = scratch(ws.mask, h, w, CV_8U);
+  std::vector<float> thr(static_cast<size_t>(w));
+  for (int y = 0; y < h; ++y) {
+    const Lerp ly = cellLerp(windowY0 + y, f, cellsGlobalY);
+    // Outside the window's cells only inside the inexact margin (see contextRows()).
+    const int c0 = std::clamp(ly.i0 - cellY0, 0, ncy - 1);
+    const int c1 = std::clamp(ly.i0 + 1 - cellY0, 0, ncy - 1);
+    const std::uint8_t* s = smooth.ptr<std::uint8_t>(y);
+    std::uint8_t* m = mask.ptr<std::uint8_t>(y);
+    const float wy = ly.w;
+    if (wantBright) {
+      const float* a = hiRows.ptr<float>(c0);
+      const float* b = hiRows.ptr<float>(c1);
+      for (int x = 0; x < w; ++x) m[x] = static_cast<float>(s[x]) > a[x] + wy * (b[x] - a[x]) ? 255 : 0;
+    } else {
+      std::memset(m, 0, static_cast<size_t>(w));
+    }
+    if (wantDark) {
+      const float* a = loRows.ptr<float>(c0);
+      const float* b = loRows.ptr<float>(c1);
+      for (int x = 0; x < w; ++x)
+        m[x] = static_cast<std::uint8_t>(m[x] | (static_cast<float>(s[x]) < a[x] + wy * (b[x] - a[x]) ? 255 : 0));
+    }
+  }
+  if (p.closingRadius > 0) {
+    const int k = 2 * p.closingRadius + 1;
+    cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k)));
+  }
+
+  std::vector<std::vector<cv::Point>> contours;
+  bandedContours(mask, contours, cv::RETR_EXTERNAL);
+  const double keepArea = p.reportDust ? std::min(p.minAreaPx, p.dustMinAreaPx) : p.minAreaPx;
+  const int ctx = detail::contextRows(p);
+  const bool windowEndsEarly = windowY0 + h < imageHeight;
+  std::vector<Detection> out;
+  for (int i = 0; i < static_cast<int>(contours.size()); ++i) {
+    const cv::Rect rect = cv::boundingRect(contours[i]);
+    const int top = rect.y + windowY0;
+    if (top < ownY0 || top >= ownY1) continue;
+    if (static_cast<double>(rect.area()) < keepArea) continue;  // cannot hold enough pixels: dust or noise
+    Detection d;
+    double smoothMean = 0.0;
+    d.areaPx = regionStats(contours, i, rect, src, mask, d, smooth, &smoothMean);
+    if (d.areaPx < keepArea) continue;
+    d.box = toBox(rect, windowY0);
+    const int ccx = std::min((rect.x + rect.width / 2) / f, ncx - 1);
+    const int ccy = std::min((rect.y + rect.height / 2) / f, ncy - 1);
+    d.contrast = std::abs(smoothMean - bg8.at<std::uint8_t>(ccy, ccx));
+    d.contour = toPoints(contours[i], windowY0);
+    d.clipped = windowEndsEarly && rect.y + rect.height > h - ctx;
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
+// ---- stage 2 ----------------------------------------------------------------------------------------------
+
+std::vector<cv::Point> cvPoints(const std::vector<PixelPoint>& c) {
+  std::vector<cv::Point> out;
+  out.reserve(c.size());
+  for (const auto& p : c) out.emplace_back(p.x, p.y);
+  return out;
+}
+
+void shapeFeatures(Detection& d, bool pixelArea) {
+  const std::vector<cv::Point> pts = cvPoints(d.contour);
+  if (pts.empty()) return;
+  const cv::RotatedRect rr = cv::minAreaRect(pts);
+  // Contour points are pixel centres: a one-pixel-wide line has a zero-width rectangle, hence the +1.
+  const double a = rr.size.width + 1.0, b = rr.size.height + 1.0;
+  d.elongation = std::max(a, b) / std::min(a, b);
+  std::vector<cv::Point> hull;
+  cv::convexHull(pts, hull);
+  const double hullArea = cv::contourArea(hull);
+  const double hullLen = cv::arcLength(hull, true);
+  const double hullPixels = pixelArea ? hullArea + hullLen / 2.0 + 1.0 : hullArea;
+  d.solidity = hullPixels > 0.0 ? std::min(1.0, d.areaPx / hullPixels) : 1.0;
+}
+
+struct UnionFind {
+  std::vector<int> parent;
+  explicit UnionFind(int n) : parent(static_cast<size_t>(n)) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  }
+  void unite(int a, int b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+bool boxOrder(const Detection& a, const Detection& b) {
+  if (a.box.y != b.box.y) return a.box.y < b.box.y;
+  if (a.box.x != b.box.x) return a.box.x < b.box.x;
+  if (a.box.width != b.box.width) return a.box.width < b.box.width;
+  if (a.box.height != b.box.height) return a.box.height < b.box.height;
+  return a.areaPx < b.areaPx;
+}
+
+std::vector<Detection> mergeFragments(std::vector<Detection> dets, const DetectorParams& p) {
+  const int n = static_cast<int>(dets.size());
+  if (n < 2) return dets;
+  const double gap = p.mergeDistancePx;
+  UnionFind uf(n);
+  // Sorted by top row (finalizeDetections), so a sweep suffices.
+  for (int i = 0; i < n; ++i) {
+    if (dets[i].defectClass == DefectClass::kDust) continue;
+    const PixelBox& a = dets[i].box;
+    for (int j = i + 1; j < n; ++j) {
+      const PixelBox& b = dets[j].box;
+      if (b.y - a.bottom() > gap) break;  // sorted by top row: no later box can come closer
+      if (dets[j].defectClass == DefectClass::kDust) continue;
+      const double dx = std::max({0, b.x - a.right(), a.x - b.right()});
+      const double dy = std::max({0, b.y - a.bottom(), a.y - b.bottom()});
+      if (dx <= gap && dy <= gap) uf.unite(i, j);
+    }
+  }
+  std::vector<std::vector<int>> groups(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) groups[uf.find(i)].push_back(i);
+  std::vector<Detection> out;
+  for (int r = 0; r < n; ++r) {
+    const auto& g = groups[r];
+    if (g.empty()) continue;
+    if (g.size() == 1) {
+      out.push_back(std::move(dets[g[0]]));
+      continue;
+    }
+    Detection m;
+    int x0 = INT_MAX, y0 = INT_MAX, x1 = INT_MIN, y1 = INT_MIN;
+    double area = 0.0, sumMean = 0.0, sumContrast = 0.0, maxI = 0.0;
+    std::vector<cv::Point> pts;
+    for (int i : g) {
+      const Detection& d = dets[i];
+      x0 = std::min(x0, d.box.x);
+      y0 = std::min(y0, d.box.y);
+      x1 = std::max(x1, d.box.right());
+      y1 = std::max(y1, d.box.bottom());
+      area += d.areaPx;
+      sumMean += d.meanIntensity * d.areaPx;
+      sumContrast += d.contrast * d.areaPx;
+      maxI = std::max(maxI, d.maxIntensity);
+      m.clipped = m.clipped || d.clipped;
+      for (const auto& q : d.contour) pts.emplace_back(q.x, q.y);
+    }
+    std::vector<cv::Point> hull;
+    cv::convexHull(pts, hull);
+    m.box = PixelBox{x0, y0, x1 - x0, y1 - y0};
+    m.areaPx = area;
+    m.meanIntensity = area > 0 ? sumMean / area : 0.0;
+    m.contrast = area > 0 ? sumContrast / area : 0.0;
+    m.maxIntensity = maxI;
+    m.contour.reserve(hull.size());
+    for (const auto& q : hull) m.contour.push_back(PixelPoint{q.x, q.y});
+    out.push_back(std::move(m));
+  }
+  std::sort(out.begin(), out.end(), boxOrder);
+  return out;
+}
+
+double clamp01(double v) { return std::min(1.0, std::max(0.0, v)); }
+
+}  // namespace
+
+namespace detail {
+
+int contextRows(const DetectorParams& p) {
+  const int f = p.cellSize;
+  const int gr = p.gaussianKernel / 2;
+  int rows = 0;
+  if (p.strategy == DetectorStrategy::kPaper) {
+    rows = gr + 4;  // Sobel 1 + non-maximum suppression 1 + slack
+  } else {
+    // First/last cell row of a window is inexact (smoothing), the median spreads that by backgroundCells / 2
+    // cells, interpolation by one more; closing by 2 * radius.
+    rows = (p.backgroundCells / 2 + 2) * f + gr + 2 * p.closingRadius + 2;
+  }
+  return (rows + f - 1) / f * f;
+}
+
+Result<std::vector<Detection>> detectRegionsInWindow(const ImageView& window, int windowY0, int imageHeight,
+                                                     int ownY0, int ownY1, const DetectorParams& params) {
+  assert(windowY0 % params.cellSize == 0);
+  if (window.empty()) return std::vector<Detection>{};
+  try {
+    const cv::Mat src = wrap(window);
+    return params.strategy == DetectorStrategy::kPaper
+               ? paperRegions(src, windowY0, imageHeight, ownY0, ownY1, params)
+               : defaultRegions(src, windowY0, imageHeight, ownY0, ownY1, params);
+  } catch (const cv::Exception& e) {
+    return Error(ErrorCode::kInternal, std::string("OpenCV failed: ") + e.what()).withContext("detecting defects");
+  } catch (const std::bad_alloc&) {
+    return Error(ErrorCode::kLimitExceeded, "out of memory").withContext("detecting defects");
+  }
+}
+
+std::vector<Detection> finalizeDetections(std::vector<Detection> raw, const DetectorParams& p) {
+  // A fixed order first: streaming delivers tiles in any order, and merging sums floating-point values.
+  std::sort(raw.begin(), raw.end(), boxOrder);
+  const bool isDefault = p.strategy == DetectorStrategy::kDefault;
+  for (auto& d : raw)
+    if (isDefault && d.areaPx < p.minAreaPx) d.defectClass = DefectClass::kDust;
+  std::vector<Detection> dets = isDefault && p.mergeDistancePx >= 0.0 ? mergeFragments(std::move(raw), p)
+                                                                       : std::move(raw);
+  std::vector<Detection> kept;
+  kept.reserve(dets.size());
+  for (auto& d : dets) {
+    shapeFeatures(d, isDefault);
+    const double areaScore = p.minAreaPx > 0 ? clamp01(d.areaPx / (4.0 * p.minAreaPx)) : 1.0;
+    if (d.defectClass == DefectClass::kDust) {
+      d.score = 0.5 * (0.6 * clamp01(d.contrast / (3.0 * std::max(1.0, p.minContrast))) + 0.4 * areaScore);
+      continue;
+    }
+    if (d.elongation >= p.scratchElongation)
+      d.defectClass = DefectClass::kScratch;
+    else if (d.solidity >= p.pitSolidity)
+      d.defectClass = DefectClass::kPit;
+    else
+      d.defectClass = DefectClass::kOther;
+    d.score = isDefault ? 0.6 * clamp01(d.contrast / (3.0 * std::max(1.0, p.minContrast))) + 0.4 * areaScore
+                        : areaScore;
+  }
+  for (auto& d : dets) {
+    if (p.maxAreaPx > 0.0 && d.areaPx > p.maxAreaPx) continue;
+    if (d.score < p.minScore) continue;
+    if ((d.defectClass == DefectClass::kScratch && !p.reportScratches) ||
+        (d.defectClass == DefectClass::kPit && !p.reportPits) ||
+        (d.defectClass == DefectClass::kOther && !p.reportOther))
+      continue;
+    kept.push_back(std::move(d));
+  }
+  std::sort(kept.begin(), kept.end(), boxOrder);
+  return kept;
+}
+
+}  // namespace detail
+
+Result<std::vector<Detection>> detectDefects(const ImageView& image, const DetectorParams& params, JobContext* job) {
+  if (auto v = validateParams(params); !v) return v.error();
+  if (image.empty()) return Error(ErrorCode::kInvalidArgument, "cannot detect defects on an empty image");
+  if (job && job->cancelled()) return JobContext::cancelledError("detecting defects");
+  auto raw = detail::detectRegionsInWindow(image, 0, image.height, 0, image.height, params);
+  if (!raw) return raw.error();
+  if (job && job->cancelled()) return JobContext::cancelledError("detecting defects");
+  auto dets = detail::finalizeDetections(std::move(*raw), params);
+  if (job) job->progress(1.0, "detecting");
+  return dets;
+}
+
+Result<int> runPaperBaseline(const ImageView& image, const DetectorParams& p) {
+  if (auto v = validateParams(p); !v) return v.error();
+  if (image.empty()) return Error(ErrorCode::kInvalidArgument, "cannot run the baseline on an empty image");
+  try {
+    // Buffers reused across calls like any production loop would; the contour step is OpenCV's, untouched.
+    const cv::Mat src8 = to8bit(wrap(image), p.mono16Shift);
+    thread_local cv::Mat blurred, edges;
+    cv::GaussianBlur(src8, blurred, cv::Size(p.gaussianKernel, p.gaussianKernel), p.gaussianSigma);
+    cv::Canny(blurred, edges, p.cannyLow, p.cannyHigh, 3, p.cannyL2Gradient);
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(edges, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+    int kept = 0;
+    for (const auto& c : contours)
+      if (cv::contourArea(c) >= p.minAreaPx) ++kept;
+    return kept;
+  } catch (const cv::Exception& e) {
+    return Error(ErrorCode::kInternal, std::string("OpenCV failed: ") + e.what()).withContext("paper baseline");
+  }
+}
+
+}  // namespace specscan::core

@@ -1,0 +1,31 @@
+// Stage 3 of planning: an outward unit normal for every exterior point.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/common/job_context.h"
+#include "core/common/result.h"
+#include "core/mesh/mesh.h"
+#include "core/planning/surface_sampler.h"
+
+namespace specscan::core {
+
+enum class NormalSource;  // scan_plan.h
+
+/// Normals for samples.points[indices[i]]. Mesh-based sources are exact for the CAD surface; kPcl estimates them
+/// from the cloud alone (PCL NormalEstimationOMP, k neighbours, 2 threads) as the paper does, then flips each to
+/// agree with its source triangle so it points out of the part.
+/// kInvalidArgument (k < 3, bad indices), kInternal (PCL failure), kCancelled. Thread-safe.
+Result<std::vector<Eigen::Vector3d>> estimateNormals(const Mesh& mesh, const SurfaceSamples& samples,
+                                                     const std::vector<int>& indices, NormalSource source,
+                                                     int neighbours, JobContext* job = nullptr);
+
+/// PCL's pair as a yardstick for the benchmark: NormalEstimationOMP (k) + RegionGrowing (angle threshold) on
+/// the given points. Returns the number of clusters; times in seconds through the out-parameters.
+Result<size_t> pclNormalsAndRegionGrowing(const std::vector<Eigen::Vector3d>& points, int neighbours,
+                                          double angleThresholdRad, double* normalsSeconds,
+                                          double* regionGrowingSeconds);
+
+}  // namespace specscan::core

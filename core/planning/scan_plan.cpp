@@ -1,0 +1,334 @@
+#include "core/planning/scan_plan.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <unordered_map>
+
+#include "core/common/log.h"
+#include "core/mesh/mesh_stats.h"
+#include "core/planning/coverage.h"
+#include "core/planning/normal_estimator.h"
+#include "core/planning/optics.h"
+
+namespace specscan::core {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+// Forwards a stage's progress into its share [from, to] of the whole job.
+class StageJob {
+ public:
+  StageJob(JobContext& parent, double from, double to)
+      : parent_(parent), from_(from), to_(to),
+        ctx_([this](double f, const std::string& stage) { parent_.progress(from_ + f * (to_ - from_), stage); },
+             parent.token()) {}
+  JobContext* get() { return &ctx_; }
+
+ private:
+  JobContext& parent_;
+  double from_, to_;
+  JobContext ctx_;
+};
+
+constexpr double kDeg = M_PI / 180.0;
+
+// Drops the exterior points that lie on the face the part rests on: the camera cannot get under the table.
+size_t dropTableContact(const Mesh& mesh, const SurfaceSamples& samples, double tolerance, std::vector<int>& indices) {
+  if (!(tolerance > 0.0)) return 0;
+  const double zTable = mesh.bounds().min().z();
+  const size_t before = indices.size();
+  indices.erase(std::remove_if(indices.begin(), indices.end(),
+                               [&](int i) {
+                                 return samples.points[i].z() < zTable + tolerance &&
+                                        mesh.faceNormals[samples.triangles[i]].z() < -0.5;
+                               }),
+                indices.end());
+  return before - indices.size();
+}
+
+// Adds the uncovered check points to the planning cloud, each to the region of its nearest planning point when
+// the region's recomputed mean normal keeps every member within gamma (otherwise the point is left out).
+size_t addUncovered(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& normals,
+                    const Coverage& coverage, double gamma, double spacing, ScanPlan& plan) {
+  if (coverage.uncoveredIndices.empty() || !(spacing > 0.0)) return 0;
+  // Nearest planning point through a hash grid of cell = spacing (search the 27 neighbouring cells, then wider).
+  struct Key {
+    int64_t x, y, z;
+    bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
+  };
+  struct Hash {
+    size_t operator()(const Key& k) const { return static_cast<size_t>(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL); }
+  };
+  auto key = [&](const Eigen::Vector3d& q) {
+    return Key{static_cast<int64_t>(std::floor(q.x() / spacing)), static_cast<int64_t>(std::floor(q.y() / spacing)),
+               static_cast<int64_t>(std::floor(q.z() / spacing))};
+  };
+  std::unordered_map<Key, std::vector<int>, Hash> grid;
+  for (size_t i = 0; i < plan.points.size(); ++i) grid[key(plan.points[i])].push_back(static_cast<int>(i));
+  const double cosGamma = std::cos(gamma);
+  Segmentation& seg = plan.regions;
+  std::vector<Eigen::Vector3d> sums(seg.regionCount(), Eigen::Vector3d::Zero());
+  for (size_t i = 0; i < plan.points.size(); ++i) sums[seg.labels[i]] += plan.normals[i];
+  size_t added = 0;
+  for (int u : coverage.uncoveredIndices) {
+    const Eigen::Vector3d& q = points[u];
+    const Key k = key(q);
+    int best = -1;
+    double bestD = 1e300;
+    for (int r = 1; r <= 3 && best < 0; ++r)
+      for (int64_t dx = -r; dx <= r; ++dx)
+        for (int64_t dy = -r; dy <= r; ++dy)
+          for (int64_t dz = -r; dz <= r; ++dz) {
+            const auto it = grid.find({k.x + dx, k.y + dy, k.z + dz});
+            if (it == grid.end()) continue;
+            for (int i : it->second) {
+              const double d = (plan.points[i] - q).squaredNorm();
+              if (d < bestD && plan.normals[i].dot(normals[u]) > cosGamma) {
+                bestD = d;
+                best = i;
+              }
+            }
+          }
+    if (best < 0) continue;
+    const int region = seg.labels[best];
+    const Eigen::Vector3d mean = (sums[region] + normals[u]).normalized();
+    // The new member must not push any member beyond gamma: check the new mean against the region's extremes
+    // cheaply through its recorded max angle (angles move by at most the mean's own shift).
+    const double shift = std::acos(std::clamp(mean.dot(seg.meanNormals[region]), -1.0, 1.0));
+    if (seg.maxAngleRad[region] + shift >= gamma || normals[u].dot(mean) <= cosGamma) continue;
+    sums[region] += normals[u];
+    seg.meanNormals[region] = mean;
+    seg.maxAngleRad[region] = std::max(seg.maxAngleRad[region] + shift,
+                                       std::acos(std::clamp(normals[u].dot(mean), -1.0, 1.0)));
+    seg.labels.push_back(region);
+    ++seg.sizes[region];
+    plan.points.push_back(q);
+    plan.normals.push_back(normals[u]);
+    ++added;
+  }
+  return added;
+}
+
+}  // namespace
+
+size_t automaticSampleCount(const Mesh& mesh, const CameraOptics& optics) {
+  // Typical curvature: how fast vertex normals turn along the mesh edges (90th percentile, so sharp CAD edges,
+  // where a line-scan pass cannot follow anyway, do not drive the density).
+  std::vector<double> curvature;
+  curvature.reserve(mesh.triangles.size() * 3);
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      const double len = (mesh.vertices[a] - mesh.vertices[b]).norm();
+      if (len <= 0.0) continue;
+      const double angle = std::acos(std::clamp(mesh.vertexNormals[a].dot(mesh.vertexNormals[b]), -1.0, 1.0));
+      curvature.push_back(angle / len);
+    }
+  double kappa = 0.0;
+  if (!curvature.empty()) {
+    const size_t at = curvature.size() * 9 / 10;
+    std::nth_element(curvature.begin(), curvature.begin() + static_cast<std::ptrdiff_t>(at), curvature.end());
+    kappa = curvature[at];
+  }
+  // A pass over a surface of curvature kappa can be about c = sqrt(8 V_D / kappa) wide before the surface
+  // leaves the depth of view; the planner needs several samples across such a cell to see that (and keeps
+  // passes overlapping by a spacing), so the spacing is a sixth of it, and at most V_F / 8.
+  double spacing = optics.fieldOfViewM() / 8.0;
+  if (kappa > 0.0) spacing = std::min(spacing, std::sqrt(8.0 * optics.depthOfViewM() / kappa) / 6.0);
+  const double n = mesh.area() / (spacing * spacing);
+  return static_cast<size_t>(std::clamp(n, 20000.0, 2000000.0));
+}
+
+Result<void> PlanParams::validate() const {
+  auto angleOk = [](double rad) { return rad > 0.0 && rad < M_PI / 2 && std::isfinite(rad); };
+  if (!angleOk(segmentation.gammaRad))
+    return Error(ErrorCode::kInvalidArgument, "gamma must be between 0 and 90 degrees (exclusive), not " +
+                                                  std::to_string(segmentation.gammaRad / kDeg));
+  if (!angleOk(patches.betaRad))
+    return Error(ErrorCode::kInvalidArgument, "beta must be between 0 and 90 degrees (exclusive), not " +
+                                                  std::to_string(patches.betaRad / kDeg));
+  if (sampling.count > 0 && sampling.count < 100)
+    return Error(ErrorCode::kInvalidArgument, "at least 100 samples are needed, not " + std::to_string(sampling.count));
+  if (sampling.count == 0 && sampling.densityPerMm2 < 0.0)
+    return Error(ErrorCode::kInvalidArgument, "the sample density must be positive");
+  if (auto ok = patches.optics.validate(); !ok) return Error(ok.error());
+  if (!(patches.speedMps > 0.0) || !(patches.accelerationMps2 > 0.0))
+    return Error(ErrorCode::kInvalidArgument, "scan speed and acceleration must be positive");
+  if (!(patches.maxScanLengthM > 0.0)) return Error(ErrorCode::kInvalidArgument, "the maximum pass length must be positive");
+  if (!(transferSpeedMps > 0.0) || !(transferAccelerationMps2 > 0.0))
+    return Error(ErrorCode::kInvalidArgument, "transfer speed and acceleration must be positive");
+  if (coverageSamplesPerPoint < 1) return Error(ErrorCode::kInvalidArgument, "coverage needs at least 1 sample per point");
+  if (coverageRounds < 1 || coverageRounds > 20)
+    return Error(ErrorCode::kInvalidArgument, "coverage rounds must be between 1 and 20");
+  if (normals == NormalSource::kPcl && normalNeighbours < 3)
+    return Error(ErrorCode::kInvalidArgument, "normal estimation needs at least 3 neighbours");
+  const double rate = patches.optics.lineRateHz(patches.speedMps);
+  if (rate > patches.optics.maxLineRateHz)
+    return Error(ErrorCode::kInvalidArgument,
+                 "the line rate for unit magnification, " + std::to_string(static_cast<int>(rate)) +
+                     " lines/s, exceeds the camera's maximum of " +
+                     std::to_string(static_cast<int>(patches.optics.maxLineRateHz)) +
+                     " lines/s: lower the speed or increase the working distance");
+  return {};
+}
+
+Result<ScanPlan> planScan(const Mesh& meshIn, const PlanParams& params, JobContext& job) {
+  const auto tStart = Clock::now();
+  if (auto ok = params.validate(); !ok) return Error(ok.error()).withContext("checking plan parameters");
+  if (meshIn.empty()) return Error(ErrorCode::kEmpty, "the mesh has no triangles");
+  Mesh mesh = meshIn;
+  if (mesh.faceNormals.size() != mesh.triangles.size() || mesh.vertexNormals.size() != mesh.vertices.size())
+    mesh.computeNormals();
+  const MeshStats topo = computeMeshStats(mesh);
+  if (!(topo.areaM2 > 0.0)) return Error(ErrorCode::kEmpty, "the mesh has zero surface area");
+  if (topo.boundaryEdges > 0)
+    return Error(ErrorCode::kInvalidArgument,
+                 "the mesh is open (" + std::to_string(topo.boundaryEdges) +
+                     " boundary edges): the planner needs a closed part to tell its outside from its inside; "
+                     "close the holes in CAD or export the part as a solid");
+
+  ScanPlan plan;
+  plan.partName = mesh.name;
+  plan.params = params;
+  PlanStats& st = plan.stats;
+
+  // 1. Sampling
+  auto t0 = Clock::now();
+  StageJob sampleJob(job, 0.0, 0.10);
+  SamplingParams sampling = params.sampling;
+  if (sampling.count == 0 && !(sampling.densityPerMm2 > 0.0))
+    sampling.count = automaticSampleCount(mesh, params.patches.optics);
+  plan.params.sampling = sampling;
+  auto samples = sampleSurface(mesh, sampling, sampleJob.get());
+  if (!samples) return Error(samples.error()).withContext("sampling the surface");
+  st.sampled = samples->size();
+  auto t1 = Clock::now();
+  st.samplingS = seconds(t0, t1);
+
+  // 2. Exterior filter
+  StageJob extJob(job, 0.10, 0.25);
+  auto exterior = filterExterior(mesh, *samples, params.exterior, extJob.get());
+  if (!exterior) return Error(exterior.error()).withContext("filtering exterior points");
+  auto t2 = Clock::now();
+  st.exteriorS = seconds(t1, t2);
+  st.exterior = exterior->size();
+  st.onTable = dropTableContact(mesh, *samples, params.tableContactToleranceM, *exterior);
+  if (exterior->empty()) return Error(ErrorCode::kEmpty, "no exterior surface is left above the table");
+  plan.points.reserve(exterior->size());
+  for (int i : *exterior) plan.points.push_back(samples->points[i]);
+
+  // 3. Normals
+  StageJob normalJob(job, 0.25, 0.35);
+  auto normals = estimateNormals(mesh, *samples, *exterior, params.normals, params.normalNeighbours, normalJob.get());
+  if (!normals) return Error(normals.error()).withContext("estimating normals");
+  plan.normals = std::move(*normals);
+  auto t3 = Clock::now();
+  st.normalsS = seconds(t2, t3);
+
+  // 4. Segmentation (+ connectivity split)
+  StageJob segJob(job, 0.35, 0.55);
+  auto seg = segmentByNormals(plan.normals, params.segmentation, segJob.get());
+  if (!seg) return Error(seg.error()).withContext("segmenting regions");
+  st.regionsBeforeSplit = seg->regionCount();
+  if (params.splitDisconnected) {
+    // Points closer than three mean sample spacings belong to one piece of surface.
+    const double spacing = std::sqrt(topo.areaM2 / static_cast<double>(st.sampled));
+    auto split = splitDisconnectedRegions(plan.points, plan.normals, *seg, 3.0 * spacing, segJob.get());
+    if (!split) return Error(split.error()).withContext("splitting disconnected regions");
+    seg = std::move(split);
+  }
+  plan.regions = std::move(*seg);
+  st.regions = plan.regions.regionCount();
+  auto t4 = Clock::now();
+  st.segmentationS = seconds(t3, t4);
+
+  // 5-8. Patches, tour and coverage. Coverage is measured on an independent, denser sample of the exterior
+  // surface. Where that sample finds surface no pass sees (the planning samples were too sparse to show how the
+  // surface bends between them), those points join the planning cloud and the passes are planned again; the
+  // next round measures on a fresh sample (another seed), so the figure reported never comes from points the
+  // planner has seen.
+  PatchPlanParams patchParams = params.patches;
+  if (!(patchParams.sampleSpacingM > 0.0)) patchParams.sampleSpacingM = std::sqrt(topo.areaM2 / static_cast<double>(st.sampled));
+  const int rounds = std::max(1, params.coverageRounds);
+  double patchesS = 0.0, tourS = 0.0, coverageS = 0.0;
+  for (int round = 0; round < rounds; ++round) {
+    const double share = 0.45 / rounds;
+    const double base = 0.55 + round * share;
+    auto tp = Clock::now();
+    StageJob patchJob(job, base, base + 0.5 * share);
+    auto patches = planPatches(plan.points, plan.normals, plan.regions, patchParams, patchJob.get());
+    if (!patches) return Error(patches.error()).withContext("planning patches");
+    plan.patches = std::move(*patches);
+    if (plan.patches.empty()) return Error(ErrorCode::kEmpty, "no patch could be planned");
+    auto tt = Clock::now();
+    patchesS += seconds(tp, tt);
+
+    StageJob tourJob(job, base + 0.5 * share, base + 0.6 * share);
+    auto tour = planTour(plan.patches, params.tour, tourJob.get());
+    if (!tour) return Error(tour.error()).withContext("ordering the passes");
+    plan.tour = std::move(*tour);
+    auto tc = Clock::now();
+    tourS += seconds(tt, tc);
+
+    StageJob covJob(job, base + 0.6 * share, base + share);
+    SamplingParams cs;
+    cs.count = st.sampled * static_cast<size_t>(params.coverageSamplesPerPoint);
+    cs.seed = sampling.seed ^ (0xC0FFEEULL + static_cast<uint64_t>(round));
+    auto coverSamples = sampleSurface(mesh, cs, covJob.get());
+    if (!coverSamples) return Error(coverSamples.error()).withContext("sampling for coverage");
+    ExteriorParams ce = params.exterior;
+    ce.seed ^= 0xC0FFEEULL + static_cast<uint64_t>(round);
+    auto coverExterior = filterExterior(mesh, *coverSamples, ce, covJob.get());
+    if (!coverExterior) return Error(coverExterior.error()).withContext("coverage exterior");
+    dropTableContact(mesh, *coverSamples, params.tableContactToleranceM, *coverExterior);
+    auto coverNormals = estimateNormals(mesh, *coverSamples, *coverExterior, NormalSource::kMeshInterpolated, 0,
+                                        covJob.get());
+    if (!coverNormals) return Error(coverNormals.error()).withContext("coverage normals");
+    std::vector<Eigen::Vector3d> coverPoints;
+    coverPoints.reserve(coverExterior->size());
+    for (int i : *coverExterior) coverPoints.push_back(coverSamples->points[i]);
+    auto coverage = measureCoverage(coverPoints, *coverNormals, plan.patches, params.patches, covJob.get());
+    if (!coverage) return Error(coverage.error()).withContext("measuring coverage");
+    plan.coverage = std::move(*coverage);
+    coverageS += seconds(tc, Clock::now());
+    st.coverageRounds = round + 1;
+    if (plan.coverage.fraction >= 0.9999 || round + 1 == rounds) break;
+    const size_t added = addUncovered(coverPoints, *coverNormals, plan.coverage, params.segmentation.gammaRad,
+                                      patchParams.sampleSpacingM, plan);
+    st.addedPoints += added;
+    if (added == 0) break;
+  }
+  st.patches = plan.patches.size();
+  st.patchesS = patchesS;
+  st.tourS = tourS;
+  st.coverageS = coverageS;
+  st.coverage = plan.coverage.fraction;
+  st.pathLengthM = plan.tour.transferM + plan.tour.scanM;
+  st.nearestNeighbourPathLengthM = plan.tour.nearestNeighbourTransferM + plan.tour.scanM;
+  {
+    const double v = params.patches.speedMps, a = params.patches.accelerationMps2;
+    const double runUp = v * v / (2.0 * a);  // the camera reaches v before the first line
+    double time = 0.0;
+    for (size_t k = 0; k < plan.tour.order.size(); ++k) {
+      time += trapezoidTime(plan.patches[plan.tour.order[k]].lengthM + 2.0 * runUp, v, a);
+      if (k + 1 < plan.tour.order.size()) {
+        const double d = (tourStartPose(plan.patches, plan.tour, k + 1).translation() -
+                          tourEndPose(plan.patches, plan.tour, k).translation())
+                             .norm();
+        time += trapezoidTime(d + 2.0 * runUp, params.transferSpeedMps, params.transferAccelerationMps2);
+      }
+    }
+    st.scanTimeS = time;
+  }
+  auto t7 = Clock::now();
+  st.totalS = seconds(tStart, t7);
+  job.progress(1.0, "plan ready");
+  logInfo("plan of " + plan.partName + ": N_E " + std::to_string(st.exterior) + ", N_R " + std::to_string(st.regions) +
+          ", " + std::to_string(st.patches) + " passes, coverage " + std::to_string(st.coverage));
+  return plan;
+}
+
+}  // namespace specscan::core

@@ -1,0 +1,101 @@
+// The whole planning pipeline: mesh -> samples -> exterior -> normals -> regions -> patches -> tour (§III).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "core/common/job_context.h"
+#include "core/common/result.h"
+#include "core/mesh/mesh.h"
+#include "core/planning/exterior_filter.h"
+#include "core/planning/patch_planner.h"
+#include "core/planning/region_segmenter.h"
+#include "core/planning/surface_sampler.h"
+#include "core/planning/tour_planner.h"
+
+namespace specscan::core {
+
+enum class NormalSource {
+  kMeshInterpolated,  ///< barycentric interpolation of the mesh's area-weighted vertex normals (default)
+  kMeshFace,          ///< the normal of the triangle each point was sampled from
+  kPcl,               ///< PCL NormalEstimationOMP over k neighbours, flipped to point out of the part
+};
+
+struct PlanParams {
+  /// count 0 and density 0 (the default): about six points across the widest pass the depth of view allows at
+  /// the part's typical (90th percentile) curvature, and at least 8 per V_F; between 20,000 and 2,000,000.
+  SamplingParams sampling{0, 0.0, 1};
+  ExteriorParams exterior;
+  NormalSource normals = NormalSource::kMeshInterpolated;
+  int normalNeighbours = 20;            ///< k for kPcl
+  SegmentationParams segmentation;      ///< gamma, strategy, seed
+  bool splitDisconnected = true;        ///< a region is one connected piece of surface
+  PatchPlanParams patches;              ///< beta, optics, v, a, V_L
+  TourParams tour;
+  double transferSpeedMps = 0.25;       ///< moves between passes
+  double transferAccelerationMps2 = 0.5;
+  int coverageSamplesPerPoint = 4;      ///< coverage is measured on an independent sample this much denser
+  /// Rounds of plan -> measure coverage -> add the uncovered check points to the planning cloud (1 = no
+  /// refinement). Each round measures on a fresh sample, so the reported coverage is never measured on
+  /// points the planner used.
+  int coverageRounds = 4;
+  /// The part rests on the table at its lowest z (part frame +z up): surface within this distance of that
+  /// plane, facing down (normal within 60 deg of -z), cannot be seen and is neither planned nor counted in the
+  /// coverage. <= 0 keeps it.
+  double tableContactToleranceM = 0.0005;
+
+  /// kInvalidArgument naming the parameter (gamma/beta outside (0, 90) deg, samples < 100, bad optics, ...).
+  Result<void> validate() const;
+};
+
+/// The sample count the default (automatic) sampling picks for a mesh and optics, with the reason.
+size_t automaticSampleCount(const Mesh& mesh, const CameraOptics& optics);
+
+struct Coverage {
+  double fraction = 0.0;  ///< exterior area inside a patch's scan volume and within beta of its camera axis
+  size_t samples = 0;     ///< points it was measured on
+  std::vector<Eigen::Vector3d> uncovered;  ///< where it is not covered (part frame), at most 10,000 points
+  std::vector<int> uncoveredIndices;       ///< all uncovered check points, as indices into the measured points
+  // Why the uncovered points are not covered (each counted once, by the first reason that applies):
+  size_t outsideEveryPass = 0;  ///< not under any pass's line and travel
+  size_t outOfFocus = 0;        ///< under a pass, but farther than V_D / 2 from its focal plane
+  size_t tooOblique = 0;        ///< in focus under a pass, but its normal is beta or more off the camera axis
+};
+
+struct PlanStats {
+  size_t sampled = 0;            ///< N_M
+  size_t exterior = 0;           ///< N_E
+  size_t onTable = 0;            ///< exterior points on the face the part rests on (not planned)
+  size_t regions = 0;            ///< N_R (after the optional connectivity split)
+  size_t regionsBeforeSplit = 0; ///< N_R of the segmentation alone
+  size_t patches = 0;
+  double pathLengthM = 0.0;      ///< transfers + passes of the final tour
+  double nearestNeighbourPathLengthM = 0.0;  ///< the same with the paper's nearest-neighbour order
+  double scanTimeS = 0.0;        ///< passes at v with run-up + transfers, trapezoidal profiles
+  double coverage = 0.0;
+  int coverageRounds = 0;        ///< plan / measure rounds done
+  size_t addedPoints = 0;        ///< check points that joined the planning cloud between rounds
+  double samplingS = 0.0, exteriorS = 0.0, normalsS = 0.0, segmentationS = 0.0, patchesS = 0.0, tourS = 0.0,
+         coverageS = 0.0, totalS = 0.0;
+};
+
+struct ScanPlan {
+  std::string partName;
+  PlanParams params;
+  std::vector<Eigen::Vector3d> points;   ///< the exterior points E (part frame, m)
+  std::vector<Eigen::Vector3d> normals;  ///< their outward unit normals
+  Segmentation regions;
+  std::vector<Patch> patches;
+  Tour tour;
+  Coverage coverage;
+  PlanStats stats;
+};
+
+/// Runs every stage with progress and cancellation (returns kCancelled within ~100 ms of a cancel).
+/// Errors carry the stage in their context. Thread-safe (no shared state).
+Result<ScanPlan> planScan(const Mesh& mesh, const PlanParams& params, JobContext& job);
+
+}  // namespace specscan::core

@@ -1,0 +1,214 @@
+// Both detection strategies on generated dark-field images (scratches, pits, dust, vignetting, noise) and on a
+// few BSData photographs.
+#include <QtTest>
+
+#include <fstream>
+
+#include "core/inspection/defect_detector.h"
+#include "core/inspection/evaluation.h"
+#include "core/inspection/ground_truth.h"
+
+using namespace specscan::core;
+
+namespace {
+
+DetectorParams params(DetectorStrategy s) { return detectorPreset(DetectorPreset::kDarkField, s); }
+
+std::vector<Detection> detect(const Image& img, const DetectorParams& p) {
+  auto r = detectDefects(img.view(), p);
+  if (!r) qFatal("detection failed: %s", r.error().toString().c_str());
+  return std::move(*r);
+}
+
+// Micro-averaged counts over a set of seeded scenes.
+DetectionCounts syntheticCounts(DetectorStrategy s, int scenes) {
+  DetectionCounts total;
+  for (int i = 0; i < scenes; ++i) {
+    SyntheticSceneOptions o;
+    o.width = 1024;
+    o.height = 1024;
+    o.seed = 100 + i;
+    const SyntheticScene scene = makeSyntheticScene(o);
+    total += evaluateImage(detect(scene.image, params(s)), scene.truth).counts;
+  }
+  return total;
+}
+
+}  // namespace
+
+class TestDefectDetector : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void blankImageHasNoDetections() {
+    Image flat(640, 480);
+    for (int y = 0; y < 480; ++y) std::fill(flat.row(y), flat.row(y) + 640, std::uint8_t(40));
+    SyntheticSceneOptions o;
+    o.width = 640;
+    o.height = 480;
+    o.scratches = o.pits = o.dust = 0;
+    const SyntheticScene noisy = makeSyntheticScene(o);  // vignetting + noise, no defects
+    for (auto s : {DetectorStrategy::kPaper, DetectorStrategy::kDefault}) {
+      QVERIFY(detect(flat, params(s)).empty());
+      QCOMPARE(static_cast<int>(detect(noisy.image, params(s)).size()), 0);
+    }
+  }
+
+  void findsScratchesAndPits() {
+    SyntheticSceneOptions o;
+    o.width = 1024;
+    o.height = 1024;
+    o.dust = 0;
+    const SyntheticScene scene = makeSyntheticScene(o);
+    const auto dets = detect(scene.image, params(DetectorStrategy::kDefault));
+    const ImageEvaluation ev = evaluateImage(dets, scene.truth);
+    QCOMPARE(ev.counts.fn, 0);
+    QCOMPARE(ev.counts.fp, 0);
+    for (size_t i = 0; i < dets.size(); ++i) {
+      const Detection& d = dets[i];
+      QVERIFY(d.score >= 0.0 && d.score <= 1.0);
+      QVERIFY(d.areaPx >= params(DetectorStrategy::kDefault).minAreaPx);
+      QVERIFY(d.maxIntensity >= d.meanIntensity);
+      QVERIFY(d.contrast > 0.0);
+      QVERIFY(d.contour.size() >= 2);
+      const std::string& truthLabel = scene.truth.regions[ev.truthOfDetection[i]].label;
+      // The class follows the shape: lines are scratches, discs are pits.
+      QCOMPARE(std::string(defectClassName(d.defectClass)), truthLabel);
+    }
+  }
+
+  void dustBelowAreaThresholdIsRejected() {
+    SyntheticSceneOptions o;
+    o.width = 800;
+    o.height = 600;
+    o.scratches = o.pits = 0;
+    o.dust = 60;
+    const SyntheticScene scene = makeSyntheticScene(o);
+    QVERIFY(scene.dust.size() > 40);
+    for (auto s : {DetectorStrategy::kPaper, DetectorStrategy::kDefault}) {
+      const auto dets = detect(scene.image, params(s));
+      QVERIFY2(dets.empty(), strategyName(s));
+    }
+    // With reportDust the default strategy labels them instead of dropping them silently.
+    DetectorParams p = params(DetectorStrategy::kDefault);
+    p.reportDust = true;
+    const auto dust = detect(scene.image, p);
+    QVERIFY(dust.size() > scene.dust.size() / 2);
+    for (const auto& d : dust) {
+      QCOMPARE(d.defectClass, DefectClass::kDust);
+      QVERIFY(d.score <= 0.5);
+    }
+  }
+
+  void defaultIsAtLeastAsGoodAsThePaper() {
+    const DetectionCounts paper = syntheticCounts(DetectorStrategy::kPaper, 6);
+    const DetectionCounts mine = syntheticCounts(DetectorStrategy::kDefault, 6);
+    qInfo("synthetic set: paper TP %d FP %d FN %d F %.3f; default TP %d FP %d FN %d F %.3f", paper.tp, paper.fp,
+          paper.fn, paper.f1(), mine.tp, mine.fp, mine.fn, mine.f1());
+    QVERIFY(mine.f1() >= paper.f1());
+    QVERIFY(mine.f1() >= 0.95);
+  }
+
+  void darkPolarityAndMono16() {
+    // Dark pits on a bright surface: found only with dark (or both) polarity.
+    Image img(400, 300, PixelFormat::kMono16);
+    for (int y = 0; y < 300; ++y)
+      for (int x = 0; x < 400; ++x) {
+        const bool pit = (x - 200) * (x - 200) + (y - 150) * (y - 150) < 64;
+        img.at16(x, y) = static_cast<std::uint16_t>((pit ? 800 : 3000) + ((x * 7 + y * 13) % 5) * 16);
+      }
+    DetectorParams p = params(DetectorStrategy::kDefault);
+    QVERIFY(detect(img, p).empty());
+    p.polarity = DefectPolarity::kDark;
+    auto dets = detect(img, p);
+    QCOMPARE(static_cast<int>(dets.size()), 1);
+    QCOMPARE(dets[0].defectClass, DefectClass::kPit);
+    QVERIFY(dets[0].meanIntensity < 1500);  // reported in input units
+    QVERIFY(qAbs(dets[0].box.x + dets[0].box.width / 2.0 - 200) < 2);
+    p.polarity = DefectPolarity::kBoth;
+    QCOMPARE(static_cast<int>(detect(img, p).size()), 1);
+    QCOMPARE(static_cast<int>(detect(img, params(DetectorStrategy::kPaper)).size()), 1);  // Canny is polarity-blind
+  }
+
+  void invalidInputsAreErrors() {
+    Image img(64, 64);
+    DetectorParams p;
+    p.gaussianKernel = 4;
+    QCOMPARE(detectDefects(img.view(), p).error().code, ErrorCode::kInvalidArgument);
+    p = DetectorParams{};
+    p.cannyHigh = 10;
+    p.cannyLow = 20;
+    QCOMPARE(detectDefects(img.view(), p).error().code, ErrorCode::kInvalidArgument);
+    QCOMPARE(detectDefects(ImageView{}, DetectorParams{}).error().code, ErrorCode::kInvalidArgument);
+    QCOMPARE(parseStrategy("canny").error().code, ErrorCode::kInvalidArgument);
+    QCOMPARE(parseStrategy("paper").value(), DetectorStrategy::kPaper);
+    JobContext job;
+    job.cancel();
+    QCOMPARE(detectDefects(img.view(), DetectorParams{}, &job).error().code, ErrorCode::kCancelled);
+  }
+
+  void imageFiles() {
+    QTemporaryDir dir;
+    SyntheticSceneOptions o;
+    o.width = 300;
+    o.height = 200;
+    const SyntheticScene scene = makeSyntheticScene(o);
+    const std::string png = dir.filePath("scene.png").toStdString();
+    QVERIFY(saveImage(scene.image.view(), png).ok());
+    auto back = loadImage(png);
+    QVERIFY(back.ok());
+    QCOMPARE(back->width(), 300);
+    QCOMPARE(back->format(), PixelFormat::kMono8);
+    QVERIFY(std::equal(back->row(0), back->row(0) + 300 * 200, scene.image.row(0)));
+
+    const std::string empty = dir.filePath("empty.png").toStdString();
+    std::ofstream(empty, std::ios::binary).flush();
+    auto e = loadImage(empty);
+    QCOMPARE(e.error().code, ErrorCode::kEmpty);
+    QVERIFY(e.error().message.find("empty.png") != std::string::npos);
+
+    // A PNG cut in half, and text with an image extension.
+    std::ifstream in(png, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string cut = dir.filePath("cut.png").toStdString();
+    std::ofstream(cut, std::ios::binary) << bytes.substr(0, 40);
+    QCOMPARE(loadImage(cut).error().code, ErrorCode::kCorruptData);
+    const std::string text = dir.filePath("text.jpg").toStdString();
+    std::ofstream(text, std::ios::binary) << "definitely not a jpeg";
+    QCOMPARE(loadImage(text).error().code, ErrorCode::kCorruptData);
+
+    QCOMPARE(loadImage(dir.filePath("missing.png").toStdString()).error().code, ErrorCode::kNotFound);
+    QCOMPARE(loadImage(dir.path().toStdString()).error().code, ErrorCode::kUnreadable);  // a directory
+    QCOMPARE(saveImage(ImageView{}, png).error().code, ErrorCode::kInvalidArgument);
+  }
+
+  void bsdataBothStrategies() {
+    const QString root = QStringLiteral(SPECSCAN_SHARED_DATA_DIR "/defects/bsdata_pitting");
+    const QStringList labels = QDir(root + "/label").entryList({"*.json"}, QDir::Files, QDir::Name);
+    if (labels.isEmpty()) QSKIP("BSData not available");
+    DetectionCounts counts[2];
+    int images = 0;
+    for (int i = 0; i < labels.size() && images < 8; i += 9, ++images) {
+      const QString base = QFileInfo(labels[i]).completeBaseName();
+      auto img = loadImage((root + "/data/" + base + ".jpg").toStdString());
+      QVERIFY2(img.ok(), img.ok() ? "" : img.error().toString().c_str());
+      QCOMPARE(img->format(), PixelFormat::kMono8);  // RGB JPEG -> grey
+      auto gt = loadLabelmeTruth((root + "/label/" + labels[i]).toStdString());
+      QVERIFY(gt.ok());
+      QCOMPARE(img->width(), gt->width);
+      int k = 0;
+      for (auto s : {DetectorStrategy::kPaper, DetectorStrategy::kDefault}) {
+        auto dets = detectDefects(img->view(), detectorPreset(DetectorPreset::kBrightFieldPitting, s));
+        QVERIFY(dets.ok());
+        counts[k++] += evaluateImage(*dets, *gt).counts;
+      }
+    }
+    qInfo("BSData (%d images): paper P %.3f R %.3f F %.3f; default P %.3f R %.3f F %.3f", images,
+          counts[0].precision(), counts[0].recall(), counts[0].f1(), counts[1].precision(), counts[1].recall(),
+          counts[1].f1());
+    QVERIFY(counts[1].tp + counts[1].fn > 0);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestDefectDetector)
+#include "tst_defect_detector.moc"

@@ -1,0 +1,189 @@
+// The whole planning pipeline on the demo parts and real meshes: invariants, coverage, determinism, errors.
+#include <QElapsedTimer>
+#include <QtTest>
+#include <atomic>
+#include <cmath>
+#include <thread>
+
+#include "core/mesh/demo_parts.h"
+#include "core/mesh/mesh_loader.h"
+#include "core/planning/scan_plan.h"
+
+using namespace specscan::core;
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+PlanParams practical() {
+  PlanParams p;  // automatic sampling, f/16
+  return p;
+}
+
+void checkInvariants(const ScanPlan& plan) {
+  const auto& p = plan.params;
+  QCOMPARE(plan.points.size(), plan.stats.exterior - plan.stats.onTable + plan.stats.addedPoints);
+  QCOMPARE(plan.regions.labels.size(), plan.points.size());
+  // Every region's points lie within gamma of its mean normal.
+  for (size_t i = 0; i < plan.points.size(); ++i) {
+    const int r = plan.regions.labels[i];
+    const double a = std::acos(std::clamp(plan.normals[i].dot(plan.regions.meanNormals[r]), -1.0, 1.0));
+    QVERIFY2(a < p.segmentation.gammaRad, qPrintable(QString("point %1: %2 deg").arg(i).arg(a / kDeg)));
+  }
+  const double w = p.patches.optics.workingDistanceM;
+  for (const auto& patch : plan.patches) {
+    QVERIFY(patchFitRatio(patch, plan.points, plan.normals, p.patches) <= 1.0 + 1e-9);
+    const Eigen::Matrix3d R = patch.T_part_cameraStart.linear();
+    QVERIFY((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() < 1e-9);
+    QVERIFY(std::abs(R.determinant() - 1) < 1e-9);
+    QVERIFY((R.col(2) + patch.normal).norm() < 1e-9);  // looking at the patch
+    const double dist = (patch.T_part_patch.translation() - patch.T_part_cameraStart.translation()).dot(R.col(2));
+    QVERIFY(std::abs(dist - w) < 1e-9);  // at the working distance from the focal plane
+  }
+  std::vector<int> seen(plan.patches.size(), 0);
+  for (int k : plan.tour.order) ++seen[k];
+  for (int s : seen) QCOMPARE(s, 1);
+  QVERIFY(plan.tour.transferM <= plan.tour.nearestNeighbourTransferM + 1e-9);
+  QVERIFY(plan.stats.scanTimeS > 0);
+}
+
+}  // namespace
+
+class TestScanPlan : public QObject {
+  Q_OBJECT
+ private slots:
+  void demoParts_data() {
+    QTest::addColumn<QString>("part");
+    QTest::newRow("mirror") << "demo:mirror";
+    QTest::newRow("mouse") << "demo:mouse";
+    QTest::newRow("bottle") << "demo:bottle";
+    QTest::newRow("ycb-bottle") << "demo:ycb-bottle";
+  }
+  void demoParts() {
+    QFETCH(QString, part);
+    auto mesh = loadMesh(part.toStdString());
+    QVERIFY(mesh.ok());
+    JobContext job;
+    auto plan = planScan(mesh->mesh, practical(), job);
+    QVERIFY2(plan.ok(), plan.ok() ? "" : plan.error().toString().c_str());
+    checkInvariants(*plan);
+    qInfo("%s: N_E %zu N_R %zu passes %zu coverage %.4f plan %.3f s scan %.0f s", qPrintable(part),
+          plan->stats.exterior, plan->stats.regions, plan->stats.patches, plan->stats.coverage, plan->stats.totalS,
+          plan->stats.scanTimeS);
+    QVERIFY2(plan->stats.coverage >= 0.95, qPrintable(QString::number(plan->stats.coverage)));
+  }
+  void papersOptics() {
+    // The paper's cell at full aperture (V_D = 0.033 mm): the plan is valid, with many short passes.
+    auto mesh = loadMesh("demo:mouse");
+    QVERIFY(mesh.ok());
+    PlanParams p;
+    p.sampling.count = 3000;
+    p.patches.optics.fNumber = 1.8;
+    p.coverageRounds = 1;
+    JobContext job;
+    auto plan = planScan(mesh->mesh, p, job);
+    QVERIFY(plan.ok());
+    checkInvariants(*plan);
+    qInfo("mouse, paper optics: %zu passes, coverage %.4f", plan->stats.patches, plan->stats.coverage);
+  }
+  void sharedMeshes() {
+    const QString root = SPECSCAN_SHARED_DATA_DIR "/meshes/";
+    if (!QFileInfo::exists(root)) QSKIP("shared data not present");
+    struct M {
+      const char* file;
+      LengthUnit unit;
+    };
+    for (const M& m : {M{"trimesh/unit_sphere.STL", LengthUnit::kInch}, M{"trimesh/capsule.obj", LengthUnit::kInch},
+                       M{"trimesh/round.stl", LengthUnit::kMillimetre}, M{"trimesh/fuze.obj", LengthUnit::kMetre},
+                       M{"tri_bell_pepper/yellow_bell_pepper_no_stem_low.gltf", LengthUnit::kMetre}}) {
+      MeshLoadOptions o;
+      o.units = m.unit;
+      auto mesh = loadMesh((root + m.file).toStdString(), o);
+      QVERIFY(mesh.ok());
+      JobContext job;
+      auto plan = planScan(mesh->mesh, practical(), job);
+      QVERIFY2(plan.ok(), qPrintable(QString(m.file) + ": " + (plan.ok() ? "" : QString::fromStdString(plan.error().toString()))));
+      checkInvariants(*plan);
+    }
+    // An open mesh cannot be planned: the error says why.
+    auto open = loadMesh((root + "trimesh/featuretype.STL").toStdString());
+    QVERIFY(open.ok());
+    JobContext job;
+    auto plan = planScan(open->mesh, practical(), job);
+    QVERIFY(!plan.ok());
+    QCOMPARE(plan.error().code, ErrorCode::kInvalidArgument);
+    QVERIFY(plan.error().message.find("open") != std::string::npos);
+  }
+  void sameSeedSamePlan() {
+    const Mesh m = makeMouseShell(48);
+    JobContext j1, j2;
+    auto a = planScan(m, practical(), j1);
+    auto b = planScan(m, practical(), j2);
+    QVERIFY(a.ok() && b.ok());
+    QCOMPARE(a->patches.size(), b->patches.size());
+    QVERIFY(a->points == b->points);
+    QVERIFY(a->regions.labels == b->regions.labels);
+    QVERIFY(a->tour.order == b->tour.order);
+    for (size_t k = 0; k < a->patches.size(); ++k)
+      QVERIFY(a->patches[k].T_part_cameraStart.matrix() == b->patches[k].T_part_cameraStart.matrix());
+  }
+  void cancelWithin200ms() {
+    const Mesh m = makeBottle(96);
+    PlanParams p = practical();
+    p.sampling.count = 400000;
+    p.segmentation.strategy = SegmentationStrategy::kPaper;
+    p.segmentation.gammaRad = 5 * kDeg;  // many K for the paper strategy: the cancel lands mid-segmentation
+    JobContext job;
+    std::atomic<qint64> cancelledAt{0};
+    QElapsedTimer clock;
+    clock.start();
+    std::thread canceller([&] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(300));
+      cancelledAt = clock.elapsed();
+      job.cancel();
+    });
+    auto plan = planScan(m, p, job);
+    const qint64 returned = clock.elapsed();
+    canceller.join();
+    QVERIFY(!plan.ok());
+    QCOMPARE(plan.error().code, ErrorCode::kCancelled);
+    QVERIFY2(returned - cancelledAt < 200, qPrintable(QString("returned %1 ms after the cancel").arg(returned - cancelledAt)));
+  }
+  void badParameters() {
+    const Mesh m = makeMouseShell(32);
+    JobContext job;
+    auto expectBad = [&](PlanParams p, const char* what) {
+      auto r = planScan(m, p, job);
+      QVERIFY2(!r.ok(), what);
+      QCOMPARE(r.error().code, ErrorCode::kInvalidArgument);
+      QVERIFY(!r.error().message.empty());
+    };
+    PlanParams p = practical();
+    p.segmentation.gammaRad = 0;
+    expectBad(p, "gamma 0");
+    p.segmentation.gammaRad = 90 * kDeg;
+    expectBad(p, "gamma 90");
+    p = practical();
+    p.patches.betaRad = -1 * kDeg;
+    expectBad(p, "beta < 0");
+    p.patches.betaRad = 95 * kDeg;
+    expectBad(p, "beta 95");
+    p = practical();
+    p.sampling.count = 99;
+    expectBad(p, "99 samples");
+    p = practical();
+    p.patches.optics.workingDistanceM = 0;
+    expectBad(p, "w = 0");
+    p = practical();
+    p.patches.optics.focalLengthM = -0.016;
+    expectBad(p, "f < 0");
+    p = practical();
+    p.patches.speedMps = 2.0;  // 291 kHz line rate: above the camera's maximum
+    expectBad(p, "line rate");
+    Mesh empty;
+    QCOMPARE(planScan(empty, practical(), job).error().code, ErrorCode::kEmpty);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestScanPlan)
+#include "tst_scan_plan.moc"

@@ -1,0 +1,216 @@
+// Block-wise detection on worker threads equals whole-image detection; border-straddling defects found once.
+#include <QtTest>
+
+#include <cmath>
+
+#include "core/inspection/defect_detector.h"
+#include "core/inspection/evaluation.h"
+#include "core/inspection/ground_truth.h"
+#include "core/inspection/streaming_detector.h"
+
+using namespace specscan::core;
+
+namespace {
+
+DetectorParams params(DetectorStrategy s) { return detectorPreset(DetectorPreset::kDarkField, s); }
+
+std::vector<Detection> streamed(const Image& img, const DetectorParams& p, int blockRows, StreamingOptions o,
+                                StreamingStats* stats = nullptr) {
+  auto sd = StreamingDetector::create(img.width(), img.format(), p, o);
+  if (!sd) qFatal("create failed: %s", sd.error().toString().c_str());
+  for (int y = 0; y < img.height(); y += blockRows) {
+    auto r = (*sd)->pushBlock(img.view().rows(y, std::min(blockRows, img.height() - y)));
+    if (!r) qFatal("push failed: %s", r.error().toString().c_str());
+  }
+  auto dets = (*sd)->finish();
+  if (!dets) qFatal("finish failed: %s", dets.error().toString().c_str());
+  if (stats) *stats = (*sd)->stats();
+  return std::move(*dets);
+}
+
+std::vector<Detection> whole(const Image& img, const DetectorParams& p) {
+  auto r = detectDefects(img.view(), p);
+  if (!r) qFatal("detect failed: %s", r.error().toString().c_str());
+  return std::move(*r);
+}
+
+bool sameDetections(const std::vector<Detection>& a, const std::vector<Detection>& b, QString& why) {
+  if (a.size() != b.size()) {
+    why = QString("count %1 vs %2").arg(a.size()).arg(b.size());
+    return false;
+  }
+  for (size_t i = 0; i < a.size(); ++i) {
+    const Detection& x = a[i];
+    const Detection& y = b[i];
+    if (!(x.box == y.box) || x.areaPx != y.areaPx || x.defectClass != y.defectClass ||
+        std::abs(x.score - y.score) > 1e-12 || x.meanIntensity != y.meanIntensity ||
+        x.maxIntensity != y.maxIntensity || !(x.contour == y.contour)) {
+      why = QString("detection %1 differs: box (%2,%3 %4x%5) vs (%6,%7 %8x%9)")
+                .arg(i).arg(x.box.x).arg(x.box.y).arg(x.box.width).arg(x.box.height)
+                .arg(y.box.x).arg(y.box.y).arg(y.box.width).arg(y.box.height);
+      return false;
+    }
+  }
+  return true;
+}
+
+// Paints a bright disc (a pit) or a line (a scratch) into a dark image.
+void disc(Image& img, double cx, double cy, double r, int value) {
+  for (int y = std::max(0, int(cy - r - 2)); y < std::min(img.height(), int(cy + r + 2)); ++y)
+    for (int x = std::max(0, int(cx - r - 2)); x < std::min(img.width(), int(cx + r + 2)); ++x)
+      if (std::hypot(x + 0.5 - cx, y + 0.5 - cy) <= r) img.at8(x, y) = static_cast<std::uint8_t>(value);
+}
+
+}  // namespace
+
+class TestStreamingDetector : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void equalsWholeImageDetection_data() {
+    QTest::addColumn<int>("strategy");
+    QTest::addColumn<int>("blockRows");
+    QTest::addColumn<int>("tileRows");
+    QTest::addColumn<int>("threads");
+    QTest::newRow("default 512/1024 x2") << int(DetectorStrategy::kDefault) << 512 << 1024 << 2;
+    QTest::newRow("default 100/512 x3") << int(DetectorStrategy::kDefault) << 100 << 512 << 3;
+    QTest::newRow("default 3000/4096 x2") << int(DetectorStrategy::kDefault) << 3000 << 4096 << 2;
+    QTest::newRow("paper 512/1024 x2") << int(DetectorStrategy::kPaper) << 512 << 1024 << 2;
+    QTest::newRow("paper 77/256 x1") << int(DetectorStrategy::kPaper) << 77 << 256 << 1;
+  }
+  void equalsWholeImageDetection() {
+    QFETCH(int, strategy);
+    QFETCH(int, blockRows);
+    QFETCH(int, tileRows);
+    QFETCH(int, threads);
+    SyntheticSceneOptions so;
+    so.width = 2048;
+    so.height = 3000;  // not a multiple of the tile or the cell size
+    so.scratches = 14;
+    so.pits = 14;
+    so.seed = 7;
+    const SyntheticScene scene = makeSyntheticScene(so);
+    const DetectorParams p = params(static_cast<DetectorStrategy>(strategy));
+    StreamingOptions o;
+    o.tileRows = tileRows;
+    o.threads = threads;
+    o.maxDefectRows = 400;  // the scene's scratches are at most 360 px long
+    StreamingStats stats;
+    const auto a = streamed(scene.image, p, blockRows, o, &stats);
+    const auto b = whole(scene.image, p);
+    QString why;
+    QVERIFY2(sameDetections(a, b, why), qPrintable(why));
+    QVERIFY(!a.empty());
+    QCOMPARE(stats.rows, 3000);
+    QCOMPARE(stats.clipped, 0);
+    QVERIFY(stats.tiles >= 3000 / ((tileRows + 15) / 16 * 16));
+    // Bounded memory: the ring and the windows are a fraction of a long frame, independent of its length.
+    QVERIFY(stats.ringBytes <= static_cast<size_t>(2048) * (std::max(tileRows, 256) + 2 * stats.marginRows));
+  }
+
+  void borderStraddlingDefectFoundOnce() {
+    Image img(1024, 2048);
+    for (int y = 0; y < img.height(); ++y) std::fill(img.row(y), img.row(y) + img.width(), std::uint8_t(20));
+    // Tiles of 512 rows: a pit centred on the border at row 512, another at 1024, a scratch across 1536.
+    disc(img, 300, 512, 10, 200);
+    disc(img, 700, 1024.5, 8, 180);
+    for (int y = 1500; y < 1580; ++y) {
+      img.at8(500 + (y - 1500) / 4, y) = 220;
+      img.at8(501 + (y - 1500) / 4, y) = 220;
+    }
+    GroundTruth gt;
+    gt.regions.push_back(TruthRegion::fromBox(BoxF{290, 502, 310, 522}));
+    gt.regions.push_back(TruthRegion::fromBox(BoxF{692, 1016, 708, 1033}));
+    gt.regions.push_back(TruthRegion::fromBox(BoxF{500, 1500, 522, 1580}));
+    for (auto s : {DetectorStrategy::kDefault, DetectorStrategy::kPaper}) {
+      StreamingOptions o;
+      o.tileRows = 512;
+      for (int block : {512, 64, 1000}) {
+        const auto dets = streamed(img, params(s), block, o);
+        QCOMPARE(static_cast<int>(dets.size()), 3);
+        const ImageEvaluation ev = evaluateImage(dets, gt);
+        QCOMPARE(ev.counts.tp, 3);
+        QCOMPARE(ev.counts.fp, 0);
+        QString why;
+        QVERIFY2(sameDetections(dets, whole(img, params(s)), why), qPrintable(why));
+      }
+    }
+  }
+
+  void tallDefectReportedOnceAndClipped() {
+    Image img(512, 1600);
+    for (int y = 0; y < img.height(); ++y) std::fill(img.row(y), img.row(y) + img.width(), std::uint8_t(20));
+    for (int y = 100; y < 1500; ++y) img.at8(256, y) = img.at8(257, y) = 200;  // 1400 rows along the scan
+    StreamingOptions o;
+    o.tileRows = 256;
+    o.maxDefectRows = 64;
+    StreamingStats stats;
+    const auto dets = streamed(img, params(DetectorStrategy::kDefault), 128, o, &stats);
+    QCOMPARE(static_cast<int>(dets.size()), 1);
+    QVERIFY(dets[0].clipped);
+    QVERIFY(qAbs(dets[0].box.y - 100) <= 2);  // top kept (smoothing spreads it by a pixel) ...
+    QVERIFY(dets[0].box.bottom() < 1400);     // ... the rest is cut at the owning tile's lower margin
+    QCOMPARE(stats.clipped, 1);
+  }
+
+  void reusableAcrossFrames() {
+    SyntheticSceneOptions so;
+    so.width = 1024;
+    so.height = 1500;
+    const SyntheticScene a = makeSyntheticScene(so);
+    so.seed = 2;
+    const SyntheticScene b = makeSyntheticScene(so);
+    const DetectorParams p = params(DetectorStrategy::kDefault);
+    StreamingOptions o;
+    o.tileRows = 512;
+    auto sd = StreamingDetector::create(1024, PixelFormat::kMono8, p, o);
+    QVERIFY(sd.ok());
+    for (const SyntheticScene* s : {&a, &b, &a}) {
+      for (int y = 0; y < s->image.height(); y += 256)
+        QVERIFY((*sd)->pushBlock(s->image.view().rows(y, std::min(256, s->image.height() - y))).ok());
+      auto dets = (*sd)->finish();
+      QVERIFY(dets.ok());
+      QString why;
+      QVERIFY2(sameDetections(*dets, whole(s->image, p), why), qPrintable(why));
+    }
+  }
+
+  void errors() {
+    QCOMPARE(StreamingDetector::create(0, PixelFormat::kMono8, DetectorParams{}).error().code,
+             ErrorCode::kInvalidArgument);
+    DetectorParams bad;
+    bad.backgroundCells = 4;
+    QCOMPARE(StreamingDetector::create(64, PixelFormat::kMono8, bad).error().code, ErrorCode::kInvalidArgument);
+    StreamingOptions o;
+    o.threads = 0;
+    QCOMPARE(StreamingDetector::create(64, PixelFormat::kMono8, DetectorParams{}, o).error().code,
+             ErrorCode::kInvalidArgument);
+
+    auto sd = StreamingDetector::create(64, PixelFormat::kMono8, DetectorParams{});
+    QVERIFY(sd.ok());
+    Image wrong(32, 10);
+    QCOMPARE((*sd)->pushBlock(wrong.view()).error().code, ErrorCode::kInvalidArgument);
+    QCOMPARE((*sd)->finish().error().code, ErrorCode::kEmpty);
+
+    // Destroying a detector with work pending must not hang or crash.
+    auto busy = StreamingDetector::create(1024, PixelFormat::kMono8, DetectorParams{});
+    Image rows(1024, 512);
+    for (int i = 0; i < 20; ++i) QVERIFY((*busy)->pushBlock(rows.view()).ok());
+    busy->reset();
+  }
+
+  void cancelledFinish() {
+    auto sd = StreamingDetector::create(256, PixelFormat::kMono8, DetectorParams{});
+    Image rows(256, 256);
+    QVERIFY((*sd)->pushBlock(rows.view()).ok());
+    JobContext job;
+    job.cancel();
+    auto r = (*sd)->finish(&job);
+    // A tiny frame may finish before the first cancellation check; either outcome is valid, none may crash.
+    QVERIFY(r.ok() || r.error().code == ErrorCode::kCancelled);
+    if (!r.ok()) QCOMPARE((*sd)->pushBlock(rows.view()).error().code, ErrorCode::kCancelled);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestStreamingDetector)
+#include "tst_streaming_detector.moc"

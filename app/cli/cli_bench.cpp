@@ -1,11 +1,11 @@
 #include "app/cli/cli_bench.h"
 
+#include <sys/resource.h>
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
-#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -27,7 +27,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr double kDeg = M_PI / 180.0;
 
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 void printJsonLine(const QJsonObject& o) {
   std::printf("%s\n", QJsonDocument(o).toJson(QJsonDocument::Compact).constData());
@@ -40,9 +42,10 @@ double peakRssMb() {
   return static_cast<double>(u.ru_maxrss) / 1024.0;  // Linux reports kilobytes
 }
 
-// Sample count that gives close to `targetExterior` exterior points (the ray-cast filter keeps every point of a
-// closed convex part, so one correction step is enough for the demo parts).
-core::Result<std::vector<int>> exteriorNear(const core::Mesh& mesh, size_t target, core::SurfaceSamples& samples) {
+// Sample count that gives close to `targetExterior` exterior points (the ray-cast filter keeps every point of
+// a closed convex part, so one correction step is enough for the demo parts).
+core::Result<std::vector<int>> exteriorNear(const core::Mesh& mesh, size_t target,
+                                            core::SurfaceSamples& samples) {
   size_t count = target;
   for (int attempt = 0; attempt < 3; ++attempt) {
     core::SamplingParams sp;
@@ -73,7 +76,8 @@ int table1(bool quick) {
     core::SurfaceSamples samples;
     auto ext = exteriorNear(loaded->mesh, c.exterior, samples);
     if (!ext) return reportError(ext.error());
-    auto normals = core::estimateNormals(loaded->mesh, samples, *ext, core::NormalSource::kMeshInterpolated, 0);
+    auto normals =
+        core::estimateNormals(loaded->mesh, samples, *ext, core::NormalSource::kMeshInterpolated, 0);
     if (!normals) return reportError(normals.error());
     for (double gamma : {20.0, 18.0, 15.0}) {
       for (auto strategy : {core::SegmentationStrategy::kPaper, core::SegmentationStrategy::kFast}) {
@@ -81,7 +85,8 @@ int table1(bool quick) {
         core::SegmentationParams sp;
         sp.gammaRad = gamma * kDeg;
         sp.strategy = strategy;
-        // The fast strategy takes microseconds: repeat it and report the median, so timer noise does not dominate.
+        // The fast strategy takes microseconds: repeat it and report the median, so timer noise does not
+        // dominate.
         const int repeats = strategy == core::SegmentationStrategy::kFast ? 21 : 1;
         std::vector<double> times;
         core::Result<core::Segmentation> seg = core::Error(core::ErrorCode::kInternal, "not run");
@@ -148,7 +153,8 @@ int scalingCase(const QString& part, size_t points) {
   o["pcl_regiongrowing_s"] = pclRegionS;
   o["pcl_normals_regiongrowing_s"] = pclNormalsS + pclRegionS;
   o["pcl_clusters"] = static_cast<double>(*clusters);
-  o["speedup_vs_pcl"] = (pclNormalsS + pclRegionS) / std::max(1e-9, plan->stats.normalsS + plan->stats.segmentationS);
+  o["speedup_vs_pcl"] =
+      (pclNormalsS + pclRegionS) / std::max(1e-9, plan->stats.normalsS + plan->stats.segmentationS);
   printJsonLine(o);
   return kExitOk;
 }
@@ -165,7 +171,8 @@ int runBench(const QStringList& arguments) {
   parser.addOption({"quick", "Fewer and smaller cases (for smoke tests)."});
   parser.addOption({"case-part", "Internal: run one scaling case on this part.", "part"});
   parser.addOption({"case-points", "Internal: points of the scaling case.", "N"});
-  if (!parser.parse(QStringList{"specscan-cli bench"} + arguments)) return reportUsageError(parser.errorText());
+  if (!parser.parse(QStringList{"specscan-cli bench"} + arguments))
+    return reportUsageError(parser.errorText());
   if (parser.isSet("help")) {
     std::fputs(parser.helpText().toLocal8Bit().constData(), stdout);
     return kExitOk;
@@ -174,11 +181,13 @@ int runBench(const QStringList& arguments) {
   if (pos.size() != 1) return reportUsageError("bench takes one suite name: planning or detection");
   if (pos.front() != "planning")
     return reportUsageError("unknown benchmark suite '" + pos.front() + "' (planning, detection)");
-  if (parser.isSet("case-part")) return scalingCase(parser.value("case-part"), parser.value("case-points").toULongLong());
+  if (parser.isSet("case-part"))
+    return scalingCase(parser.value("case-part"), parser.value("case-points").toULongLong());
 
   const bool quick = parser.isSet("quick");
   if (int rc = table1(quick); rc != kExitOk) return rc;
-  const std::vector<size_t> sizes = quick ? std::vector<size_t>{10000} : std::vector<size_t>{10000, 100000, 1000000};
+  const std::vector<size_t> sizes =
+      quick ? std::vector<size_t>{10000} : std::vector<size_t>{10000, 100000, 1000000};
   for (size_t n : sizes) {
     QProcess child;
     child.setProcessChannelMode(QProcess::ForwardedErrorChannel);

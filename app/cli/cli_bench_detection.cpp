@@ -24,15 +24,17 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 void emitLine(const QJsonObject& o) {
   std::printf("%s\n", QJsonDocument(o).toJson(QJsonDocument::Compact).constData());
   std::fflush(stdout);
 }
 
-constexpr int kWidth = 2048;       // the raL2048-48gm's line
-constexpr int kBlockRows = 512;    // lines per block from the camera driver
+constexpr int kWidth = 2048;     // the raL2048-48gm's line
+constexpr int kBlockRows = 512;  // lines per block from the camera driver
 constexpr int kThreads = 2;
 
 struct StreamRun {
@@ -41,7 +43,8 @@ struct StreamRun {
   int detections = 0;
 };
 
-core::Result<StreamRun> streamFrames(const core::Image& frame, int frames, const core::DetectorParams& params) {
+core::Result<StreamRun> streamFrames(const core::Image& frame, int frames,
+                                     const core::DetectorParams& params) {
   StreamRun run;
   // One detector per camera, as in the cell; a first frame warms its threads and buffers.
   core::StreamingOptions o;
@@ -82,7 +85,8 @@ int throughput(int frames, int height) {
 
   // The bare OpenCV pipeline of the paper, on whole frames, OpenCV's own parallel loops on 2 threads.
   core::setImageProcessingThreads(kThreads);
-  const core::DetectorParams paper = core::detectorPreset(core::DetectorPreset::kDarkField, core::DetectorStrategy::kPaper);
+  const core::DetectorParams paper =
+      core::detectorPreset(core::DetectorPreset::kDarkField, core::DetectorStrategy::kPaper);
   auto warm = core::runPaperBaseline(scene.image.view(), paper);
   if (!warm) return reportError(warm.error());
   auto t0 = Clock::now();
@@ -110,27 +114,28 @@ int throughput(int frames, int height) {
   const double mpxS = mpx / streamedDefault->seconds;
   const double baseS = mpx / baseline;
   emitLine(QJsonObject{{"case", "throughput"},
-                   {"strategy", "default"},
-                   {"mpx_s", mpxS},
-                   {"paper_streaming_mpx_s", mpx / streamedPaper->seconds},
-                   {"baseline_mpx_s", baseS},
-                   {"ratio_to_baseline", mpxS / baseS},
-                   {"threads", kThreads},
-                   {"frame_width", kWidth},
-                   {"frame_height", height},
-                   {"block_rows", kBlockRows},
-                   {"frames", frames},
-                   {"megapixels", mpx},
-                   {"finish_latency_ms", streamedDefault->worstLatency * 1e3},
-                   {"detections_per_frame", streamedDefault->detections},
-                   {"synthetic_f1", c.f1()}});
+                       {"strategy", "default"},
+                       {"mpx_s", mpxS},
+                       {"paper_streaming_mpx_s", mpx / streamedPaper->seconds},
+                       {"baseline_mpx_s", baseS},
+                       {"ratio_to_baseline", mpxS / baseS},
+                       {"threads", kThreads},
+                       {"frame_width", kWidth},
+                       {"frame_height", height},
+                       {"block_rows", kBlockRows},
+                       {"frames", frames},
+                       {"megapixels", mpx},
+                       {"finish_latency_ms", streamedDefault->worstLatency * 1e3},
+                       {"detections_per_frame", streamedDefault->detections},
+                       {"synthetic_f1", c.f1()}});
   return kExitOk;
 }
 
 QString bsdataDir(const QCommandLineParser& p) {
   QStringList candidates;
   if (p.isSet("bsdata")) return p.value("bsdata");
-  if (const char* env = std::getenv("SPECSCAN_SHARED_DATA_DIR")) candidates << QString(env) + "/defects/bsdata_pitting";
+  if (const char* env = std::getenv("SPECSCAN_SHARED_DATA_DIR"))
+    candidates << QString(env) + "/defects/bsdata_pitting";
   candidates << "../shared/data/defects/bsdata_pitting";
   // From the source tree's resources/data: <repo>/resources/data -> <repo>/../shared/data.
   for (const auto& d : core::dataDirectoryCandidates())
@@ -171,16 +176,16 @@ int bsdata(const QCommandLineParser& p) {
       c += core::evaluateImage(*dets, it.truth).counts;
     }
     emitLine(QJsonObject{{"case", "bsdata"},
-                     {"strategy", core::strategyName(s)},
-                     {"preset", "pitting"},
-                     {"images", static_cast<int>(items.size())},
-                     {"tp", c.tp},
-                     {"fp", c.fp},
-                     {"fn", c.fn},
-                     {"precision", c.precision()},
-                     {"recall", c.recall()},
-                     {"f1", c.f1()},
-                     {"mpx_s", mpx / since(t0)}});
+                         {"strategy", core::strategyName(s)},
+                         {"preset", "pitting"},
+                         {"images", static_cast<int>(items.size())},
+                         {"tp", c.tp},
+                         {"fp", c.fp},
+                         {"fn", c.fn},
+                         {"precision", c.precision()},
+                         {"recall", c.recall()},
+                         {"f1", c.f1()},
+                         {"mpx_s", mpx / since(t0)}});
   }
   return kExitOk;
 }
@@ -190,8 +195,10 @@ int bsdata(const QCommandLineParser& p) {
 int runDetectionBench(const QStringList& arguments) {
   QCommandLineParser parser;
   parser.setApplicationDescription(
-      "Detection benchmarks, one JSON object per line: throughput (streaming detector vs the paper's bare OpenCV "
-      "pipeline on 2048-px Mono8 frames) and bsdata (precision/recall/F of both strategies on BSData pitting).");
+      "Detection benchmarks, one JSON object per line: throughput (streaming detector vs the paper's bare "
+      "OpenCV "
+      "pipeline on 2048-px Mono8 frames) and bsdata (precision/recall/F of both strategies on BSData "
+      "pitting).");
   parser.addHelpOption();
   parser.addOption({"json", "JSON lines (the only output format; accepted for symmetry)."});
   parser.addOption({"case", "Run only this case: throughput or bsdata.", "NAME"});
@@ -199,7 +206,8 @@ int runDetectionBench(const QStringList& arguments) {
   parser.addOption({"frame-height", "Throughput: lines per frame (default 16384).", "N"});
   parser.addOption({"quick", "Throughput: 2 frames of 8192 lines."});
   parser.addOption({"bsdata", "Folder of BSData pitting (label/ and data/).", "DIR"});
-  if (!parser.parse(QStringList{"specscan-cli bench detection"} + arguments)) return reportUsageError(parser.errorText());
+  if (!parser.parse(QStringList{"specscan-cli bench detection"} + arguments))
+    return reportUsageError(parser.errorText());
   if (parser.isSet("help")) {
     std::fputs(parser.helpText().toLocal8Bit().constData(), stdout);
     return kExitOk;
@@ -214,7 +222,8 @@ int runDetectionBench(const QStringList& arguments) {
   if (parser.isSet("frame-height")) {
     bool ok = false;
     height = parser.value("frame-height").toInt(&ok);
-    if (!ok || height < 512 || height > 1 << 20) return reportUsageError("--frame-height must be in [512, 1048576]");
+    if (!ok || height < 512 || height > 1 << 20)
+      return reportUsageError("--frame-height must be in [512, 1048576]");
   }
   const QString only = parser.value("case");
   if (!only.isEmpty() && only != "throughput" && only != "bsdata")

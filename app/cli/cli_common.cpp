@@ -15,13 +15,15 @@ int reportUsageError(const QString& message) {
 }
 
 void addMeshLoadOptions(QCommandLineParser& parser) {
-  parser.addOption({"units", "Unit of the file's numbers: mm, m or in (default: the format's convention; mm for "
-                             "STL/OBJ/PLY/OFF).",
+  parser.addOption({"units",
+                    "Unit of the file's numbers: mm, m or in (default: the format's convention; mm for "
+                    "STL/OBJ/PLY/OFF).",
                     "unit"});
   parser.addOption({"max-triangles", "Refuse meshes with more triangles (default 5000000).", "count"});
-  parser.addOption({"chordal-tolerance", "STEP/IGES tessellation: max surface deviation in mm (default 0.05).", "mm"});
-  parser.addOption({"angular-tolerance", "STEP/IGES tessellation: max angle between triangles in degrees (default 15).",
-                    "deg"});
+  parser.addOption(
+      {"chordal-tolerance", "STEP/IGES tessellation: max surface deviation in mm (default 0.05).", "mm"});
+  parser.addOption({"angular-tolerance",
+                    "STEP/IGES tessellation: max angle between triangles in degrees (default 15).", "deg"});
 }
 
 core::Result<core::MeshLoadOptions> meshLoadOptions(const QCommandLineParser& parser) {
@@ -37,21 +39,24 @@ core::Result<core::MeshLoadOptions> meshLoadOptions(const QCommandLineParser& pa
     bool ok = false;
     const qulonglong n = parser.value("max-triangles").toULongLong(&ok);
     if (!ok || n == 0)
-      return core::Error(core::ErrorCode::kInvalidArgument, "--max-triangles must be a positive whole number");
+      return core::Error(core::ErrorCode::kInvalidArgument,
+                         "--max-triangles must be a positive whole number");
     options.maxTriangles = static_cast<size_t>(n);
   }
   if (parser.isSet("chordal-tolerance")) {
     bool ok = false;
     const double v = parser.value("chordal-tolerance").toDouble(&ok);
     if (!ok || !(v > 0.0))
-      return core::Error(core::ErrorCode::kInvalidArgument, "--chordal-tolerance must be a positive number of mm");
+      return core::Error(core::ErrorCode::kInvalidArgument,
+                         "--chordal-tolerance must be a positive number of mm");
     options.chordalToleranceMm = v;
   }
   if (parser.isSet("angular-tolerance")) {
     bool ok = false;
     const double v = parser.value("angular-tolerance").toDouble(&ok);
     if (!ok || !(v > 0.0) || v >= 90.0)
-      return core::Error(core::ErrorCode::kInvalidArgument, "--angular-tolerance must be between 0 and 90 degrees");
+      return core::Error(core::ErrorCode::kInvalidArgument,
+                         "--angular-tolerance must be between 0 and 90 degrees");
     options.angularToleranceDeg = v;
   }
   return options;

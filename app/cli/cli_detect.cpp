@@ -27,7 +27,8 @@ core::Result<QStringList> collectImages(const QStringList& args) {
   QStringList out;
   for (const QString& a : args) {
     const QFileInfo fi(a);
-    if (!fi.exists()) return core::Error(core::ErrorCode::kNotFound, "no such image or folder: " + a.toStdString());
+    if (!fi.exists())
+      return core::Error(core::ErrorCode::kNotFound, "no such image or folder: " + a.toStdString());
     if (fi.isDir()) {
       QStringList filters;
       for (const QString& s : kImageSuffixes) filters << "*." + s << "*." + s.toUpper();
@@ -44,12 +45,15 @@ core::Result<double> number(const QCommandLineParser& p, const QString& name, do
   bool ok = false;
   const double v = p.value(name).toDouble(&ok);
   if (!ok || !(v >= lo && v <= hi))
-    return core::Error(core::ErrorCode::kInvalidArgument, "--" + name.toStdString() + " must be a number in [" +
-                                                              std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return core::Error(core::ErrorCode::kInvalidArgument, "--" + name.toStdString() +
+                                                              " must be a number in [" + std::to_string(lo) +
+                                                              ", " + std::to_string(hi) + "]");
   return v;
 }
 
-QJsonValue metric(double v, bool have) { return have ? QJsonValue(v) : QJsonValue(); }
+QJsonValue metric(double v, bool have) {
+  return have ? QJsonValue(v) : QJsonValue();
+}
 
 }  // namespace
 
@@ -57,32 +61,43 @@ int runDetect(const QStringList& arguments) {
   QCommandLineParser parser;
   parser.setApplicationDescription("Detects defects on images and scores them against ground truth.");
   parser.addHelpOption();
-  parser.addPositionalArgument("IMAGE|DIR", "Images, or folders of images (png, jpg, bmp, tif, pgm).", "IMAGE|DIR...");
-  parser.addOption({"truth", "Ground truth: a folder holding NAME.png / NAME.xml / NAME.json / NAME.txt for image "
-                             "NAME.ext, or one file when a single image is given.",
+  parser.addPositionalArgument("IMAGE|DIR", "Images, or folders of images (png, jpg, bmp, tif, pgm).",
+                               "IMAGE|DIR...");
+  parser.addOption({"truth",
+                    "Ground truth: a folder holding NAME.png / NAME.xml / NAME.json / NAME.txt for image "
+                    "NAME.ext, or one file when a single image is given.",
                     "PATH"});
-  parser.addOption({"truth-format", "Truth format: mask, voc, labelme or yolo (default: by the file found, in the "
-                                    "order json, xml, txt, png).",
+  parser.addOption({"truth-format",
+                    "Truth format: mask, voc, labelme or yolo (default: by the file found, in the "
+                    "order json, xml, txt, png).",
                     "FORMAT"});
-  parser.addOption({"mask-threshold", "Masks: defect where value >= this fraction of full scale; default 0.5.", "T"});
+  parser.addOption(
+      {"mask-threshold", "Masks: defect where value >= this fraction of full scale; default 0.5.", "T"});
   parser.addOption({"label", "Score only truth regions with this label (repeatable).", "NAME"});
-  parser.addOption({"skip-unlabelled", "Skip images without a truth file instead of failing (YOLO: a missing file "
-                                       "always means defect-free)."});
-  parser.addOption({"strategy", "Detection: paper (Gaussian, Canny, contours, area >= s) or default.", "paper|default"});
-  parser.addOption({"preset", "Parameters: darkfield (SpecScan's line-scan cell, default) or pitting (bright-field "
-                              "photographs with dark pits, e.g. BSData).",
+  parser.addOption({"skip-unlabelled",
+                    "Skip images without a truth file instead of failing (YOLO: a missing file "
+                    "always means defect-free)."});
+  parser.addOption(
+      {"strategy", "Detection: paper (Gaussian, Canny, contours, area >= s) or default.", "paper|default"});
+  parser.addOption({"preset",
+                    "Parameters: darkfield (SpecScan's line-scan cell, default) or pitting (bright-field "
+                    "photographs with dark pits, e.g. BSData).",
                     "NAME"});
-  parser.addOption({"polarity", "Default strategy: bright, dark or both defects (overrides the preset).", "P"});
+  parser.addOption(
+      {"polarity", "Default strategy: bright, dark or both defects (overrides the preset).", "P"});
   parser.addOption({"min-area", "Area threshold s in px (overrides the preset).", "PX"});
   parser.addOption({"min-iou", "Matching: box IoU that counts as a hit; default 0.1.", "IOU"});
-  parser.addOption({"no-centre-match", "Matching: do not count a detection whose centre lies in a region as a hit."});
+  parser.addOption(
+      {"no-centre-match", "Matching: do not count a detection whose centre lies in a region as a hit."});
   parser.addOption({"json", "Print one JSON object instead of the table."});
-  if (!parser.parse(QStringList{"specscan-cli detect"} + arguments)) return reportUsageError(parser.errorText());
+  if (!parser.parse(QStringList{"specscan-cli detect"} + arguments))
+    return reportUsageError(parser.errorText());
   if (parser.isSet("help")) {
     std::fputs(parser.helpText().toLocal8Bit().constData(), stdout);
     return kExitOk;
   }
-  if (parser.positionalArguments().isEmpty()) return reportUsageError("detect needs at least one IMAGE or DIR (see --help)");
+  if (parser.positionalArguments().isEmpty())
+    return reportUsageError("detect needs at least one IMAGE or DIR (see --help)");
 
   // --- parameters ---
   core::DetectorStrategy strategy = core::DetectorStrategy::kDefault;
@@ -94,8 +109,10 @@ int runDetect(const QStringList& arguments) {
   core::DetectorPreset preset = core::DetectorPreset::kDarkField;
   if (parser.isSet("preset")) {
     const QString v = parser.value("preset");
-    if (v == "pitting") preset = core::DetectorPreset::kBrightFieldPitting;
-    else if (v != "darkfield") return reportUsageError("--preset must be darkfield or pitting, not '" + v + "'");
+    if (v == "pitting")
+      preset = core::DetectorPreset::kBrightFieldPitting;
+    else if (v != "darkfield")
+      return reportUsageError("--preset must be darkfield or pitting, not '" + v + "'");
   }
   core::DetectorParams params = core::detectorPreset(preset, strategy);
   if (parser.isSet("polarity")) {
@@ -133,7 +150,8 @@ int runDetect(const QStringList& arguments) {
   const bool haveTruth = parser.isSet("truth");
   const QString truthPath = parser.value("truth");
   if (haveTruth && !QFileInfo::exists(truthPath))
-    return reportError(core::Error(core::ErrorCode::kNotFound, "no such truth file or folder: " + truthPath.toStdString()));
+    return reportError(
+        core::Error(core::ErrorCode::kNotFound, "no such truth file or folder: " + truthPath.toStdString()));
   if (auto v = core::validateParams(params); !v) return reportError(v.error());
 
   auto images = collectImages(parser.positionalArguments());
@@ -166,13 +184,21 @@ int runDetect(const QStringList& arguments) {
     seconds += dt;
     megapixels += static_cast<double>(img->width()) * img->height() / 1e6;
     totalDetections += static_cast<int>(dets->size());
-    QJsonObject row{{"image", fi.fileName()}, {"width", img->width()}, {"height", img->height()},
-                    {"detections", static_cast<int>(dets->size())}, {"seconds", dt}};
+    QJsonObject row{{"image", fi.fileName()},
+                    {"width", img->width()},
+                    {"height", img->height()},
+                    {"detections", static_cast<int>(dets->size())},
+                    {"seconds", dt}};
     QJsonArray detArray;
     for (const auto& d : *dets)
-      detArray.append(QJsonObject{{"x", d.box.x}, {"y", d.box.y}, {"width", d.box.width}, {"height", d.box.height},
-                                  {"area_px", d.areaPx}, {"class", core::defectClassName(d.defectClass)},
-                                  {"score", d.score}, {"mean_intensity", d.meanIntensity},
+      detArray.append(QJsonObject{{"x", d.box.x},
+                                  {"y", d.box.y},
+                                  {"width", d.box.width},
+                                  {"height", d.box.height},
+                                  {"area_px", d.areaPx},
+                                  {"class", core::defectClassName(d.defectClass)},
+                                  {"score", d.score},
+                                  {"mean_intensity", d.meanIntensity},
                                   {"max_intensity", d.maxIntensity}});
     row["defects"] = detArray;
     const QString size = QString("%1x%2").arg(img->width()).arg(img->height());
@@ -180,9 +206,9 @@ int runDetect(const QStringList& arguments) {
       if (!json) {
         int counts[4] = {0, 0, 0, 0};
         for (const auto& d : *dets) counts[static_cast<int>(d.defectClass)]++;
-        std::printf("%-40s %10s %5d %8.1f  scratch %d, pit %d, dust %d, other %d\n", qPrintable(fi.fileName()),
-                    qPrintable(size), static_cast<int>(dets->size()), dt * 1e3, counts[0], counts[1], counts[2],
-                    counts[3]);
+        std::printf("%-40s %10s %5d %8.1f  scratch %d, pit %d, dust %d, other %d\n",
+                    qPrintable(fi.fileName()), qPrintable(size), static_cast<int>(dets->size()), dt * 1e3,
+                    counts[0], counts[1], counts[2], counts[3]);
       }
       perImage.append(row);
       continue;
@@ -217,9 +243,10 @@ int runDetect(const QStringList& arguments) {
     const bool missing = truthFile.isEmpty() || !QFileInfo::exists(truthFile);
     if (missing && fmt != core::TruthFormat::kYolo) {
       if (parser.isSet("skip-unlabelled")) continue;
-      return reportError(core::Error(core::ErrorCode::kNotFound,
-                                     "no truth file for " + fi.fileName().toStdString() + " in " +
-                                         truthPath.toStdString() + " (use --skip-unlabelled to skip such images)"));
+      return reportError(
+          core::Error(core::ErrorCode::kNotFound, "no truth file for " + fi.fileName().toStdString() +
+                                                      " in " + truthPath.toStdString() +
+                                                      " (use --skip-unlabelled to skip such images)"));
     }
     core::TruthReadOptions o = truthOptions;
     o.imageWidth = img->width();
@@ -237,9 +264,9 @@ int runDetect(const QStringList& arguments) {
     row["f1"] = ev.counts.f1();
     perImage.append(row);
     if (!json)
-      std::printf("%-40s %10s %5d %5d %5d %5d %9.3f %9.3f %9.3f %8.1f\n", qPrintable(fi.fileName()), qPrintable(size),
-                  static_cast<int>(dets->size()), ev.counts.tp, ev.counts.fp, ev.counts.fn, ev.counts.precision(),
-                  ev.counts.recall(), ev.counts.f1(), dt * 1e3);
+      std::printf("%-40s %10s %5d %5d %5d %5d %9.3f %9.3f %9.3f %8.1f\n", qPrintable(fi.fileName()),
+                  qPrintable(size), static_cast<int>(dets->size()), ev.counts.tp, ev.counts.fp, ev.counts.fn,
+                  ev.counts.precision(), ev.counts.recall(), ev.counts.f1(), dt * 1e3);
   }
   const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
   const core::DetectionCounts total = table.total();
@@ -262,11 +289,11 @@ int runDetect(const QStringList& arguments) {
     std::printf("%s\n", QJsonDocument(o).toJson(QJsonDocument::Compact).constData());
   } else {
     if (haveTruth)
-      std::printf("%-40s %10s %5d %5d %5d %5d %9.3f %9.3f %9.3f %8.1f\n", "total", "", totalDetections, total.tp,
-                  total.fp, total.fn, total.precision(), total.recall(), total.f1(), seconds * 1e3);
+      std::printf("%-40s %10s %5d %5d %5d %5d %9.3f %9.3f %9.3f %8.1f\n", "total", "", totalDetections,
+                  total.tp, total.fp, total.fn, total.precision(), total.recall(), total.f1(), seconds * 1e3);
     std::printf("%d images, %.2f Mpx, %.3f s detecting (%.1f Mpx/s), strategy %s\n",
-                static_cast<int>(perImage.size()), megapixels, seconds, seconds > 0 ? megapixels / seconds : 0.0,
-                core::strategyName(strategy));
+                static_cast<int>(perImage.size()), megapixels, seconds,
+                seconds > 0 ? megapixels / seconds : 0.0, core::strategyName(strategy));
   }
   return kExitOk;
 }

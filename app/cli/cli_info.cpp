@@ -13,7 +13,9 @@
 namespace specscan::app {
 namespace {
 
-QJsonArray toJson(const Eigen::Vector3d& v) { return QJsonArray{v.x(), v.y(), v.z()}; }
+QJsonArray toJson(const Eigen::Vector3d& v) {
+  return QJsonArray{v.x(), v.y(), v.z()};
+}
 
 QJsonObject infoJson(const core::LoadedMesh& loaded, const core::MeshStats& s) {
   QJsonObject o;
@@ -84,7 +86,8 @@ int runInfo(const QStringList& arguments) {
   parser.addPositionalArgument("mesh", "Mesh or CAD file, or demo:mirror|mouse|bottle|ycb-bottle.");
   addMeshLoadOptions(parser);
   parser.addOption({"json", "Print one JSON object instead of text."});
-  if (!parser.parse(QStringList{"specscan-cli info"} + arguments)) return reportUsageError(parser.errorText());
+  if (!parser.parse(QStringList{"specscan-cli info"} + arguments))
+    return reportUsageError(parser.errorText());
   if (parser.isSet("help")) {
     std::fputs(parser.helpText().toLocal8Bit().constData(), stdout);
     return kExitOk;

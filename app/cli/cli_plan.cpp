@@ -21,8 +21,9 @@ core::Result<double> number(const QCommandLineParser& p, const QString& name) {
   bool ok = false;
   const double v = p.value(name).toDouble(&ok);
   if (!ok || !std::isfinite(v))
-    return core::Error(core::ErrorCode::kInvalidArgument,
-                       "--" + name.toStdString() + " must be a number, not '" + p.value(name).toStdString() + "'");
+    return core::Error(
+        core::ErrorCode::kInvalidArgument,
+        "--" + name.toStdString() + " must be a number, not '" + p.value(name).toStdString() + "'");
   return v;
 }
 
@@ -42,7 +43,8 @@ core::Result<core::PlanParams> planParams(const QCommandLineParser& p) {
     params.sampling.densityPerMm2 = v;
     params.sampling.count = 0;
   }));
-  results.push_back(take("working-distance", [&](double v) { params.patches.optics.workingDistanceM = v * 1e-3; }));
+  results.push_back(
+      take("working-distance", [&](double v) { params.patches.optics.workingDistanceM = v * 1e-3; }));
   results.push_back(take("f-number", [&](double v) { params.patches.optics.fNumber = v; }));
   results.push_back(take("focal-length", [&](double v) { params.patches.optics.focalLengthM = v * 1e-3; }));
   results.push_back(take("speed", [&](double v) { params.patches.speedMps = v; }));
@@ -55,41 +57,56 @@ core::Result<core::PlanParams> planParams(const QCommandLineParser& p) {
   if (p.isSet("samples")) {
     bool ok = false;
     const qlonglong n = p.value("samples").toLongLong(&ok);
-    if (!ok || n < 100) return core::Error(core::ErrorCode::kInvalidArgument, "--samples must be a whole number >= 100");
+    if (!ok || n < 100)
+      return core::Error(core::ErrorCode::kInvalidArgument, "--samples must be a whole number >= 100");
     params.sampling.count = static_cast<size_t>(n);
   }
   if (p.isSet("seed")) {
     bool ok = false;
     const qulonglong s = p.value("seed").toULongLong(&ok);
-    if (!ok) return core::Error(core::ErrorCode::kInvalidArgument, "--seed must be a non-negative whole number");
+    if (!ok)
+      return core::Error(core::ErrorCode::kInvalidArgument, "--seed must be a non-negative whole number");
     params.sampling.seed = s;
     params.segmentation.seed = s;
     params.exterior.seed = s;
   }
   if (p.isSet("strategy")) {
     const QString s = p.value("strategy");
-    if (s == "paper") params.segmentation.strategy = core::SegmentationStrategy::kPaper;
-    else if (s == "fast") params.segmentation.strategy = core::SegmentationStrategy::kFast;
-    else return core::Error(core::ErrorCode::kInvalidArgument, "--strategy must be paper or fast");
+    if (s == "paper")
+      params.segmentation.strategy = core::SegmentationStrategy::kPaper;
+    else if (s == "fast")
+      params.segmentation.strategy = core::SegmentationStrategy::kFast;
+    else
+      return core::Error(core::ErrorCode::kInvalidArgument, "--strategy must be paper or fast");
   }
   if (p.isSet("exterior")) {
     const QString s = p.value("exterior");
-    if (s == "paper") params.exterior.mode = core::ExteriorMode::kLineEjection;
-    else if (s == "raycast") params.exterior.mode = core::ExteriorMode::kRayCast;
-    else return core::Error(core::ErrorCode::kInvalidArgument, "--exterior must be paper or raycast");
+    if (s == "paper")
+      params.exterior.mode = core::ExteriorMode::kLineEjection;
+    else if (s == "raycast")
+      params.exterior.mode = core::ExteriorMode::kRayCast;
+    else
+      return core::Error(core::ErrorCode::kInvalidArgument, "--exterior must be paper or raycast");
   }
   if (p.isSet("normals")) {
     const QString s = p.value("normals");
-    if (s == "mesh") params.normals = core::NormalSource::kMeshInterpolated;
-    else if (s == "face") params.normals = core::NormalSource::kMeshFace;
-    else if (s == "pcl") params.normals = core::NormalSource::kPcl;
-    else return core::Error(core::ErrorCode::kInvalidArgument, "--normals must be mesh, face or pcl");
+    if (s == "mesh")
+      params.normals = core::NormalSource::kMeshInterpolated;
+    else if (s == "face")
+      params.normals = core::NormalSource::kMeshFace;
+    else if (s == "pcl")
+      params.normals = core::NormalSource::kPcl;
+    else
+      return core::Error(core::ErrorCode::kInvalidArgument, "--normals must be mesh, face or pcl");
   }
   if (p.isSet("direction")) {
     const QString s = p.value("direction");
-    if (s == "long") params.patches.direction = core::ScanDirection::kLongAxis;
-    else if (s == "paper") params.patches.direction = core::ScanDirection::kPaperShortestEdge;
-    else return core::Error(core::ErrorCode::kInvalidArgument, "--direction must be long or paper");
+    if (s == "long")
+      params.patches.direction = core::ScanDirection::kLongAxis;
+    else if (s == "paper")
+      params.patches.direction = core::ScanDirection::kPaperShortestEdge;
+    else
+      return core::Error(core::ErrorCode::kInvalidArgument, "--direction must be long or paper");
   }
   if (p.isSet("paper-split")) params.patches.paperUniformSplit = true;
   if (p.isSet("no-connectivity-split")) params.splitDisconnected = false;
@@ -102,14 +119,15 @@ core::Result<core::PlanParams> planParams(const QCommandLineParser& p) {
 core::Result<Eigen::Isometry3d> planarPose(const QString& text, const char* option) {
   const QStringList parts = text.split(',');
   if (parts.size() != 4)
-    return core::Error(core::ErrorCode::kInvalidArgument, std::string("--") + option + " takes x,y,z,yaw (mm, deg)");
+    return core::Error(core::ErrorCode::kInvalidArgument,
+                       std::string("--") + option + " takes x,y,z,yaw (mm, deg)");
   double v[4];
   for (int i = 0; i < 4; ++i) {
     bool ok = false;
     v[i] = parts[i].toDouble(&ok);
     if (!ok || !std::isfinite(v[i]))
-      return core::Error(core::ErrorCode::kInvalidArgument, std::string("--") + option + ": '" +
-                                                                parts[i].toStdString() + "' is not a number");
+      return core::Error(core::ErrorCode::kInvalidArgument,
+                         std::string("--") + option + ": '" + parts[i].toStdString() + "' is not a number");
   }
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation() = Eigen::Vector3d(v[0], v[1], v[2]) * 1e-3;
@@ -167,27 +185,37 @@ void printSummary(const core::ScanPlan& plan) {
              .arg(s.regions, 8)
              .arg(c.toString(s.segmentationS, 'f', 4), 10);
   out += QString("  sampled          %1 points (%2 exterior)\n").arg(s.sampled).arg(s.exterior);
-  out += QString("  regions          %1 (%2 before splitting disconnected pieces)\n").arg(s.regions).arg(s.regionsBeforeSplit);
-  out += QString("  passes           %1 (beta %2 deg)\n").arg(s.patches).arg(c.toString(plan.params.patches.betaRad / kDeg, 'f', 1));
+  out += QString("  regions          %1 (%2 before splitting disconnected pieces)\n")
+             .arg(s.regions)
+             .arg(s.regionsBeforeSplit);
+  out += QString("  passes           %1 (beta %2 deg)\n")
+             .arg(s.patches)
+             .arg(c.toString(plan.params.patches.betaRad / kDeg, 'f', 1));
   out += QString("  optics           V_F %1 mm, V_D %2 mm, line rate %3 lines/s (max %4)\n")
              .arg(c.toString(o.fieldOfViewM() * 1e3, 'f', 3), c.toString(o.depthOfViewM() * 1e3, 'f', 4),
-                  c.toString(o.lineRateHz(plan.params.patches.speedMps), 'f', 0), c.toString(o.maxLineRateHz, 'f', 0));
+                  c.toString(o.lineRateHz(plan.params.patches.speedMps), 'f', 0),
+                  c.toString(o.maxLineRateHz, 'f', 0));
   out += QString("  coverage         %1 % of the exterior surface (%2 check points)\n")
              .arg(c.toString(s.coverage * 100.0, 'f', 2))
              .arg(plan.coverage.samples);
   if (s.coverage < 1.0)
-    out += QString("    not covered    %1 outside every pass, %2 out of focus, %3 too oblique (check points)\n")
-               .arg(plan.coverage.outsideEveryPass)
-               .arg(plan.coverage.outOfFocus)
-               .arg(plan.coverage.tooOblique);
+    out +=
+        QString("    not covered    %1 outside every pass, %2 out of focus, %3 too oblique (check points)\n")
+            .arg(plan.coverage.outsideEveryPass)
+            .arg(plan.coverage.outOfFocus)
+            .arg(plan.coverage.tooOblique);
   out += QString("  path length      %1 m (nearest neighbour: %2 m)\n")
              .arg(c.toString(s.pathLengthM, 'f', 3), c.toString(s.nearestNeighbourPathLengthM, 'f', 3));
-  out += QString("  scan time        %1 s at %2 m/s\n").arg(c.toString(s.scanTimeS, 'f', 1), c.toString(plan.params.patches.speedMps, 'f', 3));
-  out += QString("  planning time    %1 s (sampling %2, exterior %3, normals %4, segmentation %5, patches %6, tour %7, "
-                 "coverage %8)\n")
-             .arg(c.toString(s.totalS, 'f', 3), c.toString(s.samplingS, 'f', 3), c.toString(s.exteriorS, 'f', 3),
-                  c.toString(s.normalsS, 'f', 3), c.toString(s.segmentationS, 'f', 3), c.toString(s.patchesS, 'f', 3),
-                  c.toString(s.tourS, 'f', 3), c.toString(s.coverageS, 'f', 3));
+  out += QString("  scan time        %1 s at %2 m/s\n")
+             .arg(c.toString(s.scanTimeS, 'f', 1), c.toString(plan.params.patches.speedMps, 'f', 3));
+  out +=
+      QString(
+          "  planning time    %1 s (sampling %2, exterior %3, normals %4, segmentation %5, patches %6, tour "
+          "%7, "
+          "coverage %8)\n")
+          .arg(c.toString(s.totalS, 'f', 3), c.toString(s.samplingS, 'f', 3), c.toString(s.exteriorS, 'f', 3),
+               c.toString(s.normalsS, 'f', 3), c.toString(s.segmentationS, 'f', 3),
+               c.toString(s.patchesS, 'f', 3), c.toString(s.tourS, 'f', 3), c.toString(s.coverageS, 'f', 3));
   std::fputs(out.toLocal8Bit().constData(), stdout);
 }
 
@@ -199,11 +227,15 @@ void addPlanOptions(QCommandLineParser& parser) {
   parser.addOption({"samples", "Number of surface samples (>= 100); default 20000.", "N"});
   parser.addOption({"density", "Surface samples per mm^2 instead of --samples.", "D"});
   parser.addOption({"seed", "Random seed (the same seed gives the same plan); default 1.", "S"});
-  parser.addOption({"strategy", "Segmentation: paper (Algorithm 1 as written) or fast (default).", "paper|fast"});
-  parser.addOption({"exterior", "Exterior filter: paper (line ejection) or raycast (default, exact).", "mode"});
+  parser.addOption(
+      {"strategy", "Segmentation: paper (Algorithm 1 as written) or fast (default).", "paper|fast"});
+  parser.addOption(
+      {"exterior", "Exterior filter: paper (line ejection) or raycast (default, exact).", "mode"});
   parser.addOption({"normals", "Normals: mesh (interpolated, default), face or pcl (estimated).", "source"});
-  parser.addOption({"direction", "Travel direction: long (long axis, default) or paper (shortest hull edge).", "mode"});
-  parser.addOption({"paper-split", "Split regions uniformly along x as the paper does (adaptive split otherwise)."});
+  parser.addOption(
+      {"direction", "Travel direction: long (long axis, default) or paper (shortest hull edge).", "mode"});
+  parser.addOption(
+      {"paper-split", "Split regions uniformly along x as the paper does (adaptive split otherwise)."});
   parser.addOption({"no-connectivity-split", "Keep regions that are not connected as one region."});
   parser.addOption({"no-2opt", "Keep the paper's nearest-neighbour order."});
   parser.addOption({"working-distance", "Working distance w in mm; default 15.7.", "mm"});
@@ -224,22 +256,29 @@ int runPlan(const QStringList& arguments) {
   parser.addOption({"out", "Write the plan as JSON (format specscan-plan, version 1).", "plan.json"});
   parser.addOption({"csv", "Write the passes' poses as CSV.", "FILE"});
   parser.addOption({"urscript", "Write a URScript program of the passes.", "FILE"});
-  parser.addOption({"part-pose", "Part on the table in the robot base frame for --urscript: x,y,z,yaw (mm, deg); "
-                                 "default 300,0,0,0.", "x,y,z,yaw"});
-  parser.addOption({"camera-mount", "Camera frame on the robot flange for --urscript: offset along the flange z in mm; "
-                                    "default 100.", "mm"});
+  parser.addOption({"part-pose",
+                    "Part on the table in the robot base frame for --urscript: x,y,z,yaw (mm, deg); "
+                    "default 300,0,0,0.",
+                    "x,y,z,yaw"});
+  parser.addOption({"camera-mount",
+                    "Camera frame on the robot flange for --urscript: offset along the flange z in mm; "
+                    "default 100.",
+                    "mm"});
   parser.addOption({"json", "Print one JSON object instead of the summary."});
-  if (!parser.parse(QStringList{"specscan-cli plan"} + arguments)) return reportUsageError(parser.errorText());
+  if (!parser.parse(QStringList{"specscan-cli plan"} + arguments))
+    return reportUsageError(parser.errorText());
   if (parser.isSet("help")) {
     std::fputs(parser.helpText().toLocal8Bit().constData(), stdout);
     return kExitOk;
   }
-  if (parser.positionalArguments().size() != 1) return reportUsageError("plan takes exactly one MESH argument (see --help)");
+  if (parser.positionalArguments().size() != 1)
+    return reportUsageError("plan takes exactly one MESH argument (see --help)");
   auto loadOptions = meshLoadOptions(parser);
   if (!loadOptions) return reportError(loadOptions.error());
   auto params = planParams(parser);
   if (!params) return reportError(params.error());
-  auto partPose = planarPose(parser.isSet("part-pose") ? parser.value("part-pose") : "300,0,0,0", "part-pose");
+  auto partPose =
+      planarPose(parser.isSet("part-pose") ? parser.value("part-pose") : "300,0,0,0", "part-pose");
   if (!partPose) return reportError(partPose.error());
   Eigen::Isometry3d T_flange_camera = Eigen::Isometry3d::Identity();
   if (parser.isSet("camera-mount")) {
@@ -257,13 +296,17 @@ int runPlan(const QStringList& arguments) {
   if (!plan) return reportError(plan.error());
 
   if (parser.isSet("out")) {
-    if (auto ok = core::writePlanJson(*plan, parser.value("out").toStdString()); !ok) return reportError(ok.error());
+    if (auto ok = core::writePlanJson(*plan, parser.value("out").toStdString()); !ok)
+      return reportError(ok.error());
   }
   if (parser.isSet("csv")) {
-    if (auto ok = core::writePlanCsv(*plan, parser.value("csv").toStdString()); !ok) return reportError(ok.error());
+    if (auto ok = core::writePlanCsv(*plan, parser.value("csv").toStdString()); !ok)
+      return reportError(ok.error());
   }
   if (parser.isSet("urscript")) {
-    if (auto ok = core::writePlanUrScript(*plan, *partPose, T_flange_camera, parser.value("urscript").toStdString()); !ok)
+    if (auto ok = core::writePlanUrScript(*plan, *partPose, T_flange_camera,
+                                          parser.value("urscript").toStdString());
+        !ok)
       return reportError(ok.error());
   }
   if (parser.isSet("json")) {

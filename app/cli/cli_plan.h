@@ -6,7 +6,8 @@
 
 namespace specscan::app {
 
-/// Runs the subcommand (arguments after "plan"); prints the summary or one JSON object; returns the exit code.
+/// Runs the subcommand (arguments after "plan"); prints the summary or one JSON object; returns the exit
+/// code.
 int runPlan(const QStringList& arguments);
 
 /// Adds the planning options (gamma, beta, samples, strategy, optics, ...) to a parser.

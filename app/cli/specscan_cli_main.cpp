@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <cstring>
 
+#include "app/cli/cli_bench.h"
 #include "app/cli/cli_common.h"
 #include "app/cli/cli_detect.h"
-#include "app/cli/cli_bench.h"
 #include "app/cli/cli_info.h"
 #include "app/cli/cli_plan.h"
 #include "core/common/log.h"
@@ -40,7 +40,8 @@ int main(int argc, char** argv) {
   // Warnings from the core go to stderr; stdout stays machine-readable.
   specscan::core::addLogSink([](const specscan::core::LogRecord& r) {
     if (r.level >= specscan::core::LogLevel::kWarning)
-      std::fprintf(stderr, "specscan-cli: %s: %s\n", specscan::core::logLevelName(r.level), r.message.c_str());
+      std::fprintf(stderr, "specscan-cli: %s: %s\n", specscan::core::logLevelName(r.level),
+                   r.message.c_str());
   });
 
   QStringList args = QCoreApplication::arguments();
@@ -62,5 +63,6 @@ int main(int argc, char** argv) {
   if (command == "plan") return specscan::app::runPlan(args);
   if (command == "detect") return specscan::app::runDetect(args);
   if (command == "bench") return specscan::app::runBench(args);
-  return specscan::app::reportUsageError(QString("unknown command '%1' (see specscan-cli --help)").arg(command));
+  return specscan::app::reportUsageError(
+      QString("unknown command '%1' (see specscan-cli --help)").arg(command));
 }

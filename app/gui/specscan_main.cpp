@@ -58,7 +58,8 @@ int main(int argc, char** argv) {
   // Warnings and errors also go to stderr (a registered sink replaces the core's stderr fallback).
   const int stderrSink = specscan::core::addLogSink([](const specscan::core::LogRecord& record) {
     if (record.level >= specscan::core::LogLevel::kWarning) {
-      std::fprintf(stderr, "specscan: %s: %s\n", specscan::core::logLevelName(record.level), record.message.c_str());
+      std::fprintf(stderr, "specscan: %s: %s\n", specscan::core::logLevelName(record.level),
+                   record.message.c_str());
     }
   });
 
@@ -67,21 +68,24 @@ int main(int argc, char** argv) {
   specscan::ui::installTranslations(app, locale);
 
   QCommandLineParser parser;
-  parser.setApplicationDescription(
-      QCoreApplication::translate("main", "SpecScan: robotic line-scan inspection of glossy free-form parts."));
+  parser.setApplicationDescription(QCoreApplication::translate(
+      "main", "SpecScan: robotic line-scan inspection of glossy free-form parts."));
   parser.addHelpOption();
   parser.addVersionOption();
   parser.addPositionalArgument(
       QStringLiteral("mesh"),
-      QCoreApplication::translate("main", "Mesh or CAD file to open, or a demo part (demo:mirror, demo:mouse, "
-                                          "demo:bottle, demo:ycb-bottle)."),
+      QCoreApplication::translate("main",
+                                  "Mesh or CAD file to open, or a demo part (demo:mirror, demo:mouse, "
+                                  "demo:bottle, demo:ycb-bottle)."),
       QCoreApplication::translate("main", "[mesh]"));
   const QCommandLineOption langOption(
-      QStringLiteral("lang"), QCoreApplication::translate("main", "User interface language, e.g. de or zh_CN."),
+      QStringLiteral("lang"),
+      QCoreApplication::translate("main", "User interface language, e.g. de or zh_CN."),
       QCoreApplication::translate("main", "language"));
   const QCommandLineOption cellOption(
       QStringLiteral("cell"),
-      QCoreApplication::translate("main", "Cell description file (robot, camera, light) for the cell to use."),
+      QCoreApplication::translate("main",
+                                  "Cell description file (robot, camera, light) for the cell to use."),
       QCoreApplication::translate("main", "file"));
   parser.addOption(langOption);
   parser.addOption(cellOption);
@@ -106,11 +110,11 @@ int main(int argc, char** argv) {
     cellFile = parser.value(cellOption);
     const QFileInfo info(cellFile);
     if (!info.exists() || !info.isFile() || !info.isReadable()) {
-      const QString message =
-          !info.exists() ? QCoreApplication::translate("main", "The cell file %1 does not exist.")
-                               .arg(QDir::toNativeSeparators(cellFile))
-                         : QCoreApplication::translate("main", "The cell file %1 cannot be read.")
-                               .arg(QDir::toNativeSeparators(cellFile));
+      const QString message = !info.exists()
+                                  ? QCoreApplication::translate("main", "The cell file %1 does not exist.")
+                                        .arg(QDir::toNativeSeparators(cellFile))
+                                  : QCoreApplication::translate("main", "The cell file %1 cannot be read.")
+                                        .arg(QDir::toNativeSeparators(cellFile));
       writeStderr(message);
       specscan::core::removeLogSink(stderrSink);
       if (qEnvironmentVariable("SPECSCAN_NO_MODAL_DIALOGS") != QLatin1String("1")) {

@@ -27,7 +27,8 @@ class CancelToken {
 /// ~100 ms; when cancelled it returns an Error with ErrorCode::kCancelled (see `cancelledError()`).
 ///
 /// Thread-safety: the job calls progress()/cancelled() from its own thread; the progress callback runs on
-/// that thread too (a GUI must marshal it, e.g. with a queued signal). cancel() may be called from any thread.
+/// that thread too (a GUI must marshal it, e.g. with a queued signal). cancel() may be called from any
+/// thread.
 class JobContext {
  public:
   /// fraction in [0, 1]; stage is a short, untranslated stage name ("reading", "tessellating").

@@ -24,10 +24,14 @@ SinkRegistry& registry() {
 
 const char* logLevelName(LogLevel level) {
   switch (level) {
-    case LogLevel::kDebug: return "debug";
-    case LogLevel::kInfo: return "info";
-    case LogLevel::kWarning: return "warning";
-    case LogLevel::kError: return "error";
+    case LogLevel::kDebug:
+      return "debug";
+    case LogLevel::kInfo:
+      return "info";
+    case LogLevel::kWarning:
+      return "warning";
+    case LogLevel::kError:
+      return "error";
   }
   return "info";
 }
@@ -46,7 +50,9 @@ void removeLogSink(int id) {
   r.sinks.erase(id);
 }
 
-void setLogLevel(LogLevel level) { registry().minLevel.store(static_cast<int>(level)); }
+void setLogLevel(LogLevel level) {
+  registry().minLevel.store(static_cast<int>(level));
+}
 
 void log(LogLevel level, const std::string& message) {
   auto& r = registry();

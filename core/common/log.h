@@ -29,9 +29,17 @@ void setLogLevel(LogLevel level);
 
 /// Sends a record to every sink; with no sink registered, writes warnings and errors to stderr. Thread-safe.
 void log(LogLevel level, const std::string& message);
-inline void logInfo(const std::string& m) { log(LogLevel::kInfo, m); }
-inline void logWarning(const std::string& m) { log(LogLevel::kWarning, m); }
-inline void logError(const std::string& m) { log(LogLevel::kError, m); }
-inline void logDebug(const std::string& m) { log(LogLevel::kDebug, m); }
+inline void logInfo(const std::string& m) {
+  log(LogLevel::kInfo, m);
+}
+inline void logWarning(const std::string& m) {
+  log(LogLevel::kWarning, m);
+}
+inline void logError(const std::string& m) {
+  log(LogLevel::kError, m);
+}
+inline void logDebug(const std::string& m) {
+  log(LogLevel::kDebug, m);
+}
 
 }  // namespace specscan::core

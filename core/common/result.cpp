@@ -4,18 +4,30 @@ namespace specscan::core {
 
 const char* errorCodeName(ErrorCode code) {
   switch (code) {
-    case ErrorCode::kInvalidArgument: return "invalid_argument";
-    case ErrorCode::kNotFound: return "not_found";
-    case ErrorCode::kUnreadable: return "unreadable";
-    case ErrorCode::kUnsupportedFormat: return "unsupported_format";
-    case ErrorCode::kCorruptData: return "corrupt_data";
-    case ErrorCode::kEmpty: return "empty";
-    case ErrorCode::kLimitExceeded: return "limit_exceeded";
-    case ErrorCode::kCancelled: return "cancelled";
-    case ErrorCode::kIoError: return "io_error";
-    case ErrorCode::kDeviceError: return "device_error";
-    case ErrorCode::kTimeout: return "timeout";
-    case ErrorCode::kInternal: return "internal";
+    case ErrorCode::kInvalidArgument:
+      return "invalid_argument";
+    case ErrorCode::kNotFound:
+      return "not_found";
+    case ErrorCode::kUnreadable:
+      return "unreadable";
+    case ErrorCode::kUnsupportedFormat:
+      return "unsupported_format";
+    case ErrorCode::kCorruptData:
+      return "corrupt_data";
+    case ErrorCode::kEmpty:
+      return "empty";
+    case ErrorCode::kLimitExceeded:
+      return "limit_exceeded";
+    case ErrorCode::kCancelled:
+      return "cancelled";
+    case ErrorCode::kIoError:
+      return "io_error";
+    case ErrorCode::kDeviceError:
+      return "device_error";
+    case ErrorCode::kTimeout:
+      return "timeout";
+    case ErrorCode::kInternal:
+      return "internal";
   }
   return "internal";
 }

@@ -12,18 +12,18 @@ namespace specscan::core {
 
 /// Error categories a caller can branch on. The UI maps them to translated text.
 enum class ErrorCode {
-  kInvalidArgument,  ///< a parameter is out of its documented range
-  kNotFound,         ///< a file, device or record does not exist
-  kUnreadable,       ///< it exists but cannot be read (permissions, not a regular file)
-  kUnsupportedFormat,///< the file type is not one SpecScan can read
-  kCorruptData,      ///< the content is malformed, truncated or not what its name claims
-  kEmpty,            ///< the input holds no usable data (no triangles, no points)
-  kLimitExceeded,    ///< the input is larger than a configured limit
-  kCancelled,        ///< the user cancelled the job; an ordinary outcome, not a failure
-  kIoError,          ///< writing or reading failed at the OS level (disk full, read-only)
-  kDeviceError,      ///< a device reported a fault or stopped answering
-  kTimeout,          ///< an operation did not finish in its time budget
-  kInternal,         ///< a third-party library failed in a way we could not classify
+  kInvalidArgument,    ///< a parameter is out of its documented range
+  kNotFound,           ///< a file, device or record does not exist
+  kUnreadable,         ///< it exists but cannot be read (permissions, not a regular file)
+  kUnsupportedFormat,  ///< the file type is not one SpecScan can read
+  kCorruptData,        ///< the content is malformed, truncated or not what its name claims
+  kEmpty,              ///< the input holds no usable data (no triangles, no points)
+  kLimitExceeded,      ///< the input is larger than a configured limit
+  kCancelled,          ///< the user cancelled the job; an ordinary outcome, not a failure
+  kIoError,            ///< writing or reading failed at the OS level (disk full, read-only)
+  kDeviceError,        ///< a device reported a fault or stopped answering
+  kTimeout,            ///< an operation did not finish in its time budget
+  kInternal,           ///< a third-party library failed in a way we could not classify
 };
 
 /// Stable, lower-case name of a code ("invalid_argument", ...), used in JSON output and logs.
@@ -54,8 +54,8 @@ struct Error {
 template <typename T>
 class [[nodiscard]] Result {
  public:
-  Result(T value) : data_(std::move(value)) {}        // NOLINT(google-explicit-constructor)
-  Result(Error error) : data_(std::move(error)) {}    // NOLINT(google-explicit-constructor)
+  Result(T value) : data_(std::move(value)) {}      // NOLINT(google-explicit-constructor)
+  Result(Error error) : data_(std::move(error)) {}  // NOLINT(google-explicit-constructor)
 
   bool ok() const { return std::holds_alternative<T>(data_); }
   explicit operator bool() const { return ok(); }
@@ -123,6 +123,8 @@ class [[nodiscard]] Result<void> {
 };
 
 /// Shorthand to build an Error.
-inline Error makeError(ErrorCode code, std::string message) { return Error(code, std::move(message)); }
+inline Error makeError(ErrorCode code, std::string message) {
+  return Error(code, std::move(message));
+}
 
 }  // namespace specscan::core

@@ -12,13 +12,20 @@ namespace {
 
 const char* embreeErrorName(RTCError e) {
   switch (e) {
-    case RTC_ERROR_NONE: return "no error";
-    case RTC_ERROR_UNKNOWN: return "unknown error";
-    case RTC_ERROR_INVALID_ARGUMENT: return "invalid argument";
-    case RTC_ERROR_INVALID_OPERATION: return "invalid operation";
-    case RTC_ERROR_OUT_OF_MEMORY: return "out of memory";
-    case RTC_ERROR_UNSUPPORTED_CPU: return "unsupported CPU";
-    case RTC_ERROR_CANCELLED: return "cancelled";
+    case RTC_ERROR_NONE:
+      return "no error";
+    case RTC_ERROR_UNKNOWN:
+      return "unknown error";
+    case RTC_ERROR_INVALID_ARGUMENT:
+      return "invalid argument";
+    case RTC_ERROR_INVALID_OPERATION:
+      return "invalid operation";
+    case RTC_ERROR_OUT_OF_MEMORY:
+      return "out of memory";
+    case RTC_ERROR_UNSUPPORTED_CPU:
+      return "unsupported CPU";
+    case RTC_ERROR_CANCELLED:
+      return "cancelled";
   }
   return "unrecognised error";
 }
@@ -32,7 +39,8 @@ void onDeviceError(void* userPtr, RTCError code, const char* str) {
 
 // Embree takes single-precision rays; clamp so that "no upper bound" (1e30 or +inf) stays valid in float.
 float toFloatDistance(double t) {
-  if (!(t < static_cast<double>(std::numeric_limits<float>::max()))) return std::numeric_limits<float>::infinity();
+  if (!(t < static_cast<double>(std::numeric_limits<float>::max())))
+    return std::numeric_limits<float>::infinity();
   return static_cast<float>(t);
 }
 
@@ -81,13 +89,14 @@ RayCaster::~RayCaster() = default;
 
 Result<RayCaster> RayCaster::build(const Mesh& mesh) {
   if (mesh.triangles.empty() || mesh.vertices.empty())
-    return Error(ErrorCode::kEmpty, "the mesh has no triangles to cast rays against").withContext("building the ray caster");
+    return Error(ErrorCode::kEmpty, "the mesh has no triangles to cast rays against")
+        .withContext("building the ray caster");
   const int nv = static_cast<int>(mesh.vertices.size());
   for (const auto& t : mesh.triangles)
     for (int k = 0; k < 3; ++k)
       if (t[k] < 0 || t[k] >= nv)
-        return Error(ErrorCode::kInvalidArgument, "a triangle refers to vertex " + std::to_string(t[k]) +
-                                                      " of " + std::to_string(nv))
+        return Error(ErrorCode::kInvalidArgument,
+                     "a triangle refers to vertex " + std::to_string(t[k]) + " of " + std::to_string(nv))
             .withContext("building the ray caster");
   for (const auto& v : mesh.vertices)
     if (!v.allFinite())
@@ -98,8 +107,10 @@ Result<RayCaster> RayCaster::build(const Mesh& mesh) {
   const auto fail = [&impl](const std::string& what) {
     std::string msg = what;
     const RTCError code = impl->device ? rtcGetDeviceError(impl->device) : rtcGetDeviceError(nullptr);
-    if (!impl->lastError.empty()) msg += " (" + impl->lastError + ")";
-    else if (code != RTC_ERROR_NONE) msg += std::string(" (") + embreeErrorName(code) + ")";
+    if (!impl->lastError.empty())
+      msg += " (" + impl->lastError + ")";
+    else if (code != RTC_ERROR_NONE)
+      msg += std::string(" (") + embreeErrorName(code) + ")";
     return Error(ErrorCode::kInternal, msg).withContext("building the ray caster");
   };
 
@@ -134,7 +145,8 @@ Result<RayCaster> RayCaster::build(const Mesh& mesh) {
     vb[3 * i + 2] = static_cast<float>(p.z());
   }
   for (size_t t = 0; t < mesh.triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) ib[3 * t + static_cast<size_t>(k)] = static_cast<unsigned>(mesh.triangles[t][k]);
+    for (int k = 0; k < 3; ++k)
+      ib[3 * t + static_cast<size_t>(k)] = static_cast<unsigned>(mesh.triangles[t][k]);
   rtcCommitGeometry(geom);
   rtcAttachGeometry(impl->scene, geom);  // geomID 0; the scene keeps its own reference
   rtcReleaseGeometry(geom);

@@ -11,9 +11,10 @@ namespace specscan::core {
 
 struct RayHit {
   bool hit = false;
-  double distance = 0.0;   ///< metres along the (unit) direction
+  double distance = 0.0;  ///< metres along the (unit) direction
   int triangle = -1;
-  double u = 0.0, v = 0.0; ///< barycentric coordinates of the hit in the triangle (point = (1-u-v) a + u b + v c)
+  double u = 0.0,
+         v = 0.0;  ///< barycentric coordinates of the hit in the triangle (point = (1-u-v) a + u b + v c)
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
 };
 

@@ -11,23 +11,32 @@
 
 namespace specscan::core {
 
-const char* strategyName(DetectorStrategy s) { return s == DetectorStrategy::kPaper ? "paper" : "default"; }
+const char* strategyName(DetectorStrategy s) {
+  return s == DetectorStrategy::kPaper ? "paper" : "default";
+}
 
 const char* polarityName(DefectPolarity p) {
   switch (p) {
-    case DefectPolarity::kBright: return "bright";
-    case DefectPolarity::kDark: return "dark";
-    case DefectPolarity::kBoth: return "both";
+    case DefectPolarity::kBright:
+      return "bright";
+    case DefectPolarity::kDark:
+      return "dark";
+    case DefectPolarity::kBoth:
+      return "both";
   }
   return "bright";
 }
 
 const char* defectClassName(DefectClass c) {
   switch (c) {
-    case DefectClass::kScratch: return "scratch";
-    case DefectClass::kPit: return "pit";
-    case DefectClass::kDust: return "dust";
-    case DefectClass::kOther: return "other";
+    case DefectClass::kScratch:
+      return "scratch";
+    case DefectClass::kPit:
+      return "pit";
+    case DefectClass::kDust:
+      return "dust";
+    case DefectClass::kOther:
+      return "other";
   }
   return "other";
 }
@@ -35,25 +44,27 @@ const char* defectClassName(DefectClass c) {
 Result<DetectorStrategy> parseStrategy(const std::string& name) {
   if (name == "paper") return DetectorStrategy::kPaper;
   if (name == "default") return DetectorStrategy::kDefault;
-  return Error(ErrorCode::kInvalidArgument, "unknown detection strategy '" + name + "' (expected paper or default)");
+  return Error(ErrorCode::kInvalidArgument,
+               "unknown detection strategy '" + name + "' (expected paper or default)");
 }
 
 Result<DefectPolarity> parsePolarity(const std::string& name) {
   if (name == "bright") return DefectPolarity::kBright;
   if (name == "dark") return DefectPolarity::kDark;
   if (name == "both") return DefectPolarity::kBoth;
-  return Error(ErrorCode::kInvalidArgument, "unknown defect polarity '" + name + "' (expected bright, dark or both)");
+  return Error(ErrorCode::kInvalidArgument,
+               "unknown defect polarity '" + name + "' (expected bright, dark or both)");
 }
 
 DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy) {
   DetectorParams p;
   p.strategy = strategy;
   if (preset == DetectorPreset::kBrightFieldPitting) {
-    // Chosen by a sweep on BSData's 70 labelled images (no held-out split; see `bench detection`): pits are dark,
-    // 5-200 px across, on a bright surface whose grooves and reflections vary over ~100 px. Long dark marks along
-    // the grooves and large shading regions are not pitting, so this recipe reports pits and "other" only.
-    // The paper's Canny pipeline was swept the same way (s in 30..1000, Canny 50/150 and 100/300): s = 30 with
-    // 50/150 scored best.
+    // Chosen by a sweep on BSData's 70 labelled images (no held-out split; see `bench detection`): pits are
+    // dark, 5-200 px across, on a bright surface whose grooves and reflections vary over ~100 px. Long dark
+    // marks along the grooves and large shading regions are not pitting, so this recipe reports pits and
+    // "other" only. The paper's Canny pipeline was swept the same way (s in 30..1000, Canny 50/150 and
+    // 100/300): s = 30 with 50/150 scored best.
     p.polarity = DefectPolarity::kDark;
     p.gaussianKernel = 5;
     p.cellSize = 16;
@@ -77,13 +88,16 @@ DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy) 
 }
 
 Result<void> validateParams(const DetectorParams& p) {
-  auto bad = [](const std::string& what) { return Error(ErrorCode::kInvalidArgument, "detector parameter " + what); };
+  auto bad = [](const std::string& what) {
+    return Error(ErrorCode::kInvalidArgument, "detector parameter " + what);
+  };
   if (p.gaussianKernel < 1 || p.gaussianKernel > 31 || p.gaussianKernel % 2 == 0)
     return bad("gaussianKernel must be odd and in [1, 31]");
   if (!(p.gaussianSigma >= 0.0)) return bad("gaussianSigma must be >= 0");
   if (!(p.minAreaPx >= 0.0)) return bad("minAreaPx (s) must be >= 0");
   if (p.mono16Shift < 0 || p.mono16Shift > 8) return bad("mono16Shift must be in [0, 8]");
-  if (!(p.cannyLow >= 0.0) || !(p.cannyHigh >= p.cannyLow)) return bad("cannyLow/cannyHigh need 0 <= low <= high");
+  if (!(p.cannyLow >= 0.0) || !(p.cannyHigh >= p.cannyLow))
+    return bad("cannyLow/cannyHigh need 0 <= low <= high");
   if (p.cellSize < 4 || p.cellSize > 256) return bad("cellSize must be in [4, 256]");
   if (p.backgroundCells < 3 || p.backgroundCells > 255 || p.backgroundCells % 2 == 0)
     return bad("backgroundCells must be odd and in [3, 255]");
@@ -105,8 +119,8 @@ namespace {
 constexpr double kStdScale = 4.0;
 
 // Per-thread scratch buffers, grown to the largest window seen and reused: fresh multi-megabyte allocations
-// cost more in page faults than the filters themselves (measured: ~3x slower per frame). Bounded by the largest
-// window a thread processes; freed at thread exit.
+// cost more in page faults than the filters themselves (measured: ~3x slower per frame). Bounded by the
+// largest window a thread processes; freed at thread exit.
 struct Workspace {
   cv::Mat src8, smooth, mask, hiRows, loRows, edges;
 };
@@ -167,7 +181,9 @@ cv::Mat smoothed(const cv::Mat& src8, const DetectorParams& p) {
   return out;
 }
 
-PixelBox toBox(const cv::Rect& r, int dy) { return PixelBox{r.x, r.y + dy, r.width, r.height}; }
+PixelBox toBox(const cv::Rect& r, int dy) {
+  return PixelBox{r.x, r.y + dy, r.width, r.height};
+}
 
 // Fills region statistics of contour `i` (window coordinates) into `d`; returns the pixel count of the region
 // (filled contour AND `mask` when given).
@@ -300,7 +316,8 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
   const int w = smooth.cols, h = smooth.rows, f = p.cellSize;
 
   // Robust local background and noise: the median, over neighbouring cells, of each cell's mean and sigma.
-  // A defect occupies a minority of the cells around it, so it raises neither its own background nor its noise.
+  // A defect occupies a minority of the cells around it, so it raises neither its own background nor its
+  // noise.
   cv::Mat mean8, std8, bg8, noise8;
   cellStats(smooth, f, mean8, std8);
   cv::medianBlur(mean8, bg8, p.backgroundCells);
@@ -355,12 +372,14 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
       const float* a = loRows.ptr<float>(c0);
       const float* b = loRows.ptr<float>(c1);
       for (int x = 0; x < w; ++x)
-        m[x] = static_cast<std::uint8_t>(m[x] | (static_cast<float>(s[x]) < a[x] + wy * (b[x] - a[x]) ? 255 : 0));
+        m[x] = static_cast<std::uint8_t>(m[x] |
+                                         (static_cast<float>(s[x]) < a[x] + wy * (b[x] - a[x]) ? 255 : 0));
     }
   }
   if (p.closingRadius > 0) {
     const int k = 2 * p.closingRadius + 1;
-    cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k)));
+    cv::morphologyEx(mask, mask, cv::MORPH_CLOSE,
+                     cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k)));
   }
 
   std::vector<std::vector<cv::Point>> contours;
@@ -495,7 +514,9 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
   return out;
 }
 
-double clamp01(double v) { return std::min(1.0, std::max(0.0, v)); }
+double clamp01(double v) {
+  return std::min(1.0, std::max(0.0, v));
+}
 
 }  // namespace
 
@@ -525,7 +546,8 @@ Result<std::vector<Detection>> detectRegionsInWindow(const ImageView& window, in
                ? paperRegions(src, windowY0, imageHeight, ownY0, ownY1, params)
                : defaultRegions(src, windowY0, imageHeight, ownY0, ownY1, params);
   } catch (const cv::Exception& e) {
-    return Error(ErrorCode::kInternal, std::string("OpenCV failed: ") + e.what()).withContext("detecting defects");
+    return Error(ErrorCode::kInternal, std::string("OpenCV failed: ") + e.what())
+        .withContext("detecting defects");
   } catch (const std::bad_alloc&) {
     return Error(ErrorCode::kLimitExceeded, "out of memory").withContext("detecting defects");
   }
@@ -537,8 +559,8 @@ std::vector<Detection> finalizeDetections(std::vector<Detection> raw, const Dete
   const bool isDefault = p.strategy == DetectorStrategy::kDefault;
   for (auto& d : raw)
     if (isDefault && d.areaPx < p.minAreaPx) d.defectClass = DefectClass::kDust;
-  std::vector<Detection> dets = isDefault && p.mergeDistancePx >= 0.0 ? mergeFragments(std::move(raw), p)
-                                                                       : std::move(raw);
+  std::vector<Detection> dets =
+      isDefault && p.mergeDistancePx >= 0.0 ? mergeFragments(std::move(raw), p) : std::move(raw);
   std::vector<Detection> kept;
   kept.reserve(dets.size());
   for (auto& d : dets) {
@@ -572,7 +594,8 @@ std::vector<Detection> finalizeDetections(std::vector<Detection> raw, const Dete
 
 }  // namespace detail
 
-Result<std::vector<Detection>> detectDefects(const ImageView& image, const DetectorParams& params, JobContext* job) {
+Result<std::vector<Detection>> detectDefects(const ImageView& image, const DetectorParams& params,
+                                             JobContext* job) {
   if (auto v = validateParams(params); !v) return v.error();
   if (image.empty()) return Error(ErrorCode::kInvalidArgument, "cannot detect defects on an empty image");
   if (job && job->cancelled()) return JobContext::cancelledError("detecting defects");
@@ -600,7 +623,8 @@ Result<int> runPaperBaseline(const ImageView& image, const DetectorParams& p) {
       if (cv::contourArea(c) >= p.minAreaPx) ++kept;
     return kept;
   } catch (const cv::Exception& e) {
-    return Error(ErrorCode::kInternal, std::string("OpenCV failed: ") + e.what()).withContext("paper baseline");
+    return Error(ErrorCode::kInternal, std::string("OpenCV failed: ") + e.what())
+        .withContext("paper baseline");
   }
 }
 

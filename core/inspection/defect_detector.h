@@ -17,7 +17,8 @@ enum class DetectorStrategy {
   kPaper,
   /// SpecScan's default: Gaussian smoothing -> local background and noise from robust cell statistics
   /// (median over neighbouring cells of each cell's mean and standard deviation) -> threshold at
-  /// background + max(minContrast, k * noise) -> morphological closing -> connected regions with area >= minArea
+  /// background + max(minContrast, k * noise) -> morphological closing -> connected regions with area >=
+  /// minArea
   /// -> merging of nearby fragments -> class and score per defect.
   kDefault,
 };
@@ -53,34 +54,37 @@ struct PixelBox {
   int right() const { return x + width; }
   int bottom() const { return y + height; }
   long long area() const { return static_cast<long long>(width) * height; }
-  bool operator==(const PixelBox& o) const { return x == o.x && y == o.y && width == o.width && height == o.height; }
+  bool operator==(const PixelBox& o) const {
+    return x == o.x && y == o.y && width == o.width && height == o.height;
+  }
 };
 
 /// One detected defect, in the coordinates of the whole image (or the whole streamed frame).
 struct Detection {
   PixelBox box;
-  std::vector<PixelPoint> contour;  ///< outer outline (polygon, approximated); the convex hull for merged fragments
-  double areaPx = 0.0;              ///< default: pixel count of the region; paper: contour area (as in the paper)
+  std::vector<PixelPoint>
+      contour;          ///< outer outline (polygon, approximated); the convex hull for merged fragments
+  double areaPx = 0.0;  ///< default: pixel count of the region; paper: contour area (as in the paper)
   DefectClass defectClass = DefectClass::kOther;
-  double score = 0.0;               ///< confidence in [0, 1]; see DetectorParams for the formula
-  double meanIntensity = 0.0;       ///< grey level of the input (Mono16: input units) over the region
+  double score = 0.0;          ///< confidence in [0, 1]; see DetectorParams for the formula
+  double meanIntensity = 0.0;  ///< grey level of the input (Mono16: input units) over the region
   double maxIntensity = 0.0;
-  double contrast = 0.0;            ///< |mean - local background| in 8-bit grey levels (default strategy; 0 for paper)
-  double elongation = 1.0;          ///< long / short side of the minimum-area rectangle (>= 1)
-  double solidity = 1.0;            ///< region area / convex hull area, in (0, 1]
-  bool clipped = false;             ///< streaming only: taller than the tile margin, cut at a tile border
+  double contrast = 0.0;  ///< |mean - local background| in 8-bit grey levels (default strategy; 0 for paper)
+  double elongation = 1.0;  ///< long / short side of the minimum-area rectangle (>= 1)
+  double solidity = 1.0;    ///< region area / convex hull area, in (0, 1]
+  bool clipped = false;     ///< streaming only: taller than the tile margin, cut at a tile border
 };
 
-/// Every knob of detection; a recipe stores one of these. Units: pixels and 8-bit grey levels (a Mono16 input is
-/// shifted right by `mono16Shift` first).
+/// Every knob of detection; a recipe stores one of these. Units: pixels and 8-bit grey levels (a Mono16 input
+/// is shifted right by `mono16Shift` first).
 struct DetectorParams {
   DetectorStrategy strategy = DetectorStrategy::kDefault;
   int mono16Shift = 4;  ///< Mono16 -> 8 bit: value >> shift (4 suits 12-bit cameras)
 
   // --- shared ---
-  int gaussianKernel = 5;        ///< odd, >= 1 (1 = no smoothing)
-  double gaussianSigma = 0.0;    ///< 0 = derived from the kernel size as OpenCV does
-  double minAreaPx = 30.0;       ///< the paper's threshold s: smaller regions are dust / noise and are dropped
+  int gaussianKernel = 5;      ///< odd, >= 1 (1 = no smoothing)
+  double gaussianSigma = 0.0;  ///< 0 = derived from the kernel size as OpenCV does
+  double minAreaPx = 30.0;     ///< the paper's threshold s: smaller regions are dust / noise and are dropped
 
   // --- paper ---
   double cannyLow = 50.0;
@@ -90,29 +94,31 @@ struct DetectorParams {
 
   // --- default ---
   DefectPolarity polarity = DefectPolarity::kBright;
-  int cellSize = 16;             ///< statistics cell edge, pixels (>= 4)
-  int backgroundCells = 5;       ///< odd, >= 3: median over this many cells in each direction (5 -> 80 px)
-  double noiseK = 6.0;           ///< threshold = background + max(minContrast, noiseK * local noise sigma)
-  double minContrast = 12.0;     ///< grey levels
-  int closingRadius = 1;         ///< px; 0 = no closing (joins broken scratch edges)
-  double mergeDistancePx = 8.0;  ///< regions whose boxes come closer than this are one defect; < 0: off
-  double scratchElongation = 4.0;///< elongation at or above which a region is a scratch
-  double pitSolidity = 0.7;      ///< solidity at or above which a compact region is a pit / dent
-  bool reportDust = false;       ///< also report regions in [dustMinAreaPx, minAreaPx) as kDust
+  int cellSize = 16;               ///< statistics cell edge, pixels (>= 4)
+  int backgroundCells = 5;         ///< odd, >= 3: median over this many cells in each direction (5 -> 80 px)
+  double noiseK = 6.0;             ///< threshold = background + max(minContrast, noiseK * local noise sigma)
+  double minContrast = 12.0;       ///< grey levels
+  int closingRadius = 1;           ///< px; 0 = no closing (joins broken scratch edges)
+  double mergeDistancePx = 8.0;    ///< regions whose boxes come closer than this are one defect; < 0: off
+  double scratchElongation = 4.0;  ///< elongation at or above which a region is a scratch
+  double pitSolidity = 0.7;        ///< solidity at or above which a compact region is a pit / dent
+  bool reportDust = false;         ///< also report regions in [dustMinAreaPx, minAreaPx) as kDust
   double dustMinAreaPx = 3.0;
-  double maxAreaPx = 0.0;        ///< larger (merged) regions are shading, not defects, and are dropped; 0 = no limit
-  bool reportScratches = true;   ///< a recipe for one defect type (BSData: pitting only) drops the other classes
+  double maxAreaPx =
+      0.0;  ///< larger (merged) regions are shading, not defects, and are dropped; 0 = no limit
+  bool reportScratches =
+      true;  ///< a recipe for one defect type (BSData: pitting only) drops the other classes
   bool reportPits = true;
   bool reportOther = true;
-  double minScore = 0.0;         ///< detections scoring below this are dropped
+  double minScore = 0.0;  ///< detections scoring below this are dropped
   // score = 0.6 * min(1, contrast / (3 * minContrast)) + 0.4 * min(1, area / (4 * minAreaPx)); dust: halved.
   // The paper strategy has no contrast: score = min(1, area / (4 * minAreaPx)).
 };
 
 /// Named parameter sets.
 enum class DetectorPreset {
-  kDarkField,          ///< SpecScan's line-scan cell: bright defects on a dark, vignetted background
-  kBrightFieldPitting, ///< BSData-like photographs: dark pits on a bright, textured, polished surface
+  kDarkField,           ///< SpecScan's line-scan cell: bright defects on a dark, vignetted background
+  kBrightFieldPitting,  ///< BSData-like photographs: dark pits on a bright, textured, polished surface
 };
 /// The parameters of a preset for a strategy.
 DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy);
@@ -122,24 +128,26 @@ Result<void> validateParams(const DetectorParams& params);
 
 /// Detects defects on a whole image. Detections are sorted by (box.y, box.x).
 /// Errors: kInvalidArgument (bad params, empty image), kCancelled (job cancelled; checked between stages),
-/// kInternal (OpenCV failed). Thread-safe: concurrent calls on different or the same (read-only) images are fine.
+/// kInternal (OpenCV failed). Thread-safe: concurrent calls on different or the same (read-only) images are
+/// fine.
 Result<std::vector<Detection>> detectDefects(const ImageView& image, const DetectorParams& params,
                                              JobContext* job = nullptr);
 
-/// The bare OpenCV pipeline of the paper as a yardstick: GaussianBlur -> Canny -> findContours -> contourArea,
-/// nothing else; returns the number of contours with area >= minAreaPx. Used by `bench detection`.
+/// The bare OpenCV pipeline of the paper as a yardstick: GaussianBlur -> Canny -> findContours ->
+/// contourArea, nothing else; returns the number of contours with area >= minAreaPx. Used by `bench
+/// detection`.
 Result<int> runPaperBaseline(const ImageView& image, const DetectorParams& params);
 
 namespace detail {
 
-/// Rows of context either side a window needs so that its pixels, away from this margin, equal the whole-image
-/// computation (filters, cell statistics). Always a multiple of params.cellSize.
+/// Rows of context either side a window needs so that its pixels, away from this margin, equal the
+/// whole-image computation (filters, cell statistics). Always a multiple of params.cellSize.
 int contextRows(const DetectorParams& params);
 
 /// Stage 1 of detection on a horizontal window of an image: `window` holds global rows
 /// [windowY0, windowY0 + window.height) of an image `imageHeight` rows tall; windowY0 must be a multiple of
-/// params.cellSize. Returns the raw regions (global coordinates) whose top row lies in [ownY0, ownY1); a region
-/// that reaches the inexact margin at the window's bottom is flagged clipped. Params must be valid.
+/// params.cellSize. Returns the raw regions (global coordinates) whose top row lies in [ownY0, ownY1); a
+/// region that reaches the inexact margin at the window's bottom is flagged clipped. Params must be valid.
 Result<std::vector<Detection>> detectRegionsInWindow(const ImageView& window, int windowY0, int imageHeight,
                                                      int ownY0, int ownY1, const DetectorParams& params);
 

@@ -7,8 +7,12 @@
 
 namespace specscan::core {
 
-double DetectionCounts::precision() const { return tp + fp == 0 ? 1.0 : static_cast<double>(tp) / (tp + fp); }
-double DetectionCounts::recall() const { return tp + fn == 0 ? 1.0 : static_cast<double>(tp) / (tp + fn); }
+double DetectionCounts::precision() const {
+  return tp + fp == 0 ? 1.0 : static_cast<double>(tp) / (tp + fp);
+}
+double DetectionCounts::recall() const {
+  return tp + fn == 0 ? 1.0 : static_cast<double>(tp) / (tp + fn);
+}
 double DetectionCounts::f1() const {
   const double p = precision(), r = recall();
   return p + r <= 0.0 ? 0.0 : 2.0 * p * r / (p + r);
@@ -24,7 +28,8 @@ double boxIou(const PixelBox& d, const BoxF& t) {
   return uni > 0.0 ? inter / uni : 0.0;
 }
 
-ImageEvaluation evaluateImage(const std::vector<Detection>& dets, const GroundTruth& truth, const MatchOptions& o) {
+ImageEvaluation evaluateImage(const std::vector<Detection>& dets, const GroundTruth& truth,
+                              const MatchOptions& o) {
   const int nd = static_cast<int>(dets.size());
   const int nt = static_cast<int>(truth.regions.size());
   // Candidate pairs with a preference weight: IoU, plus 1 when the centre is inside (the stronger evidence).
@@ -84,12 +89,12 @@ std::string EvaluationTable::format() const {
   for (const auto& r : rows) nameWidth = std::max(nameWidth, r.name.size());
   std::string out;
   char buf[512];
-  std::snprintf(buf, sizeof buf, "%-*s %6s %6s %6s %9s %9s %9s\n", static_cast<int>(nameWidth), "Part", "TP", "FP",
-                "FN", "Precision", "Recall", "F-meas");
+  std::snprintf(buf, sizeof buf, "%-*s %6s %6s %6s %9s %9s %9s\n", static_cast<int>(nameWidth), "Part", "TP",
+                "FP", "FN", "Precision", "Recall", "F-meas");
   out += buf;
   auto line = [&](const std::string& name, const DetectionCounts& c) {
-    std::snprintf(buf, sizeof buf, "%-*s %6d %6d %6d %9.3f %9.3f %9.3f\n", static_cast<int>(nameWidth), name.c_str(),
-                  c.tp, c.fp, c.fn, c.precision(), c.recall(), c.f1());
+    std::snprintf(buf, sizeof buf, "%-*s %6d %6d %6d %9.3f %9.3f %9.3f\n", static_cast<int>(nameWidth),
+                  name.c_str(), c.tp, c.fp, c.fn, c.precision(), c.recall(), c.f1());
     out += buf;
   };
   for (const auto& r : rows) line(r.name, r.counts);

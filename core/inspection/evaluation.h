@@ -15,8 +15,8 @@ namespace specscan::core {
 ///   the detection's pixel box [x, x + w) x [y, y + h)) is >= minIou (disable with minIou > 1);
 /// - centre inside: the centre of the detection's box lies inside the region's exact shape (polygon, mask or
 ///   box), when centreInside is set.
-/// Matching is one-to-one and maximises the number of matched pairs; among equally many, pairs with higher IoU
-/// are preferred. A second detection on an already matched region is a false positive (fragments count
+/// Matching is one-to-one and maximises the number of matched pairs; among equally many, pairs with higher
+/// IoU are preferred. A second detection on an already matched region is a false positive (fragments count
 /// against precision), a region without a detection is a false negative.
 struct MatchOptions {
   double minIou = 0.1;
@@ -62,8 +62,8 @@ struct EvaluationRow {
   DetectionCounts counts;
 };
 
-/// Rows plus their total. The total sums counts first, then derives the metrics (micro average), as Table II's
-/// rows do per region.
+/// Rows plus their total. The total sums counts first, then derives the metrics (micro average), as Table
+/// II's rows do per region.
 struct EvaluationTable {
   std::vector<EvaluationRow> rows;
   void add(const std::string& name, const DetectionCounts& c) { rows.push_back({name, c}); }

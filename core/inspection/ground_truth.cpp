@@ -56,9 +56,11 @@ TruthRegion TruthRegion::fromMask(Image mask, int x0, int y0, std::string label)
 bool TruthRegion::contains(const PointF& p) const {
   if (p.x < box.x0 || p.y < box.y0 || p.x > box.x1 || p.y > box.y1) return false;
   switch (shape) {
-    case Shape::kBox: return true;
+    case Shape::kBox:
+      return true;
     case Shape::kMask: {
-      const int x = static_cast<int>(std::floor(p.x - box.x0)), y = static_cast<int>(std::floor(p.y - box.y0));
+      const int x = static_cast<int>(std::floor(p.x - box.x0)),
+                y = static_cast<int>(std::floor(p.y - box.y0));
       if (x < 0 || y < 0 || x >= mask.width() || y >= mask.height()) return false;
       return mask.at8(x, y) != 0;
     }
@@ -69,7 +71,8 @@ bool TruthRegion::contains(const PointF& p) const {
       for (size_t i = 0, j = n - 1; i < n; j = i++) {
         const PointF& a = polygon[i];
         const PointF& b = polygon[j];
-        if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) inside = !inside;
+        if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x)
+          inside = !inside;
       }
       return inside;
     }
@@ -79,10 +82,14 @@ bool TruthRegion::contains(const PointF& p) const {
 
 const char* truthFormatName(TruthFormat f) {
   switch (f) {
-    case TruthFormat::kMask: return "mask";
-    case TruthFormat::kVoc: return "voc";
-    case TruthFormat::kLabelme: return "labelme";
-    case TruthFormat::kYolo: return "yolo";
+    case TruthFormat::kMask:
+      return "mask";
+    case TruthFormat::kVoc:
+      return "voc";
+    case TruthFormat::kLabelme:
+      return "labelme";
+    case TruthFormat::kYolo:
+      return "yolo";
   }
   return "mask";
 }
@@ -98,10 +105,14 @@ Result<TruthFormat> parseTruthFormat(const std::string& name) {
 
 const char* truthFileExtension(TruthFormat f) {
   switch (f) {
-    case TruthFormat::kMask: return ".png";
-    case TruthFormat::kVoc: return ".xml";
-    case TruthFormat::kLabelme: return ".json";
-    case TruthFormat::kYolo: return ".txt";
+    case TruthFormat::kMask:
+      return ".png";
+    case TruthFormat::kVoc:
+      return ".xml";
+    case TruthFormat::kLabelme:
+      return ".json";
+    case TruthFormat::kYolo:
+      return ".txt";
   }
   return ".png";
 }
@@ -138,7 +149,8 @@ Result<std::string> readText(const std::string& path, bool* missing = nullptr) {
   return text;
 }
 
-// ---- minimal JSON reader (RFC 8259 subset: everything labelme writes) -----------------------------------------
+// ---- minimal JSON reader (RFC 8259 subset: everything labelme writes)
+// -----------------------------------------
 
 struct Json {
   enum class Type { kNull, kBool, kNumber, kString, kArray, kObject };
@@ -181,7 +193,8 @@ class JsonParser {
     return Error(ErrorCode::kCorruptData, "invalid JSON at line " + std::to_string(line) + ": " + err_);
   }
   void skipWs() {
-    while (pos_ < s_.size() && (s_[pos_] == ' ' || s_[pos_] == '\t' || s_[pos_] == '\n' || s_[pos_] == '\r')) ++pos_;
+    while (pos_ < s_.size() && (s_[pos_] == ' ' || s_[pos_] == '\t' || s_[pos_] == '\n' || s_[pos_] == '\r'))
+      ++pos_;
   }
   bool literal(const char* word) {
     const size_t n = std::strlen(word);
@@ -259,10 +272,14 @@ class JsonParser {
     for (int i = 0; i < 4; ++i) {
       const char h = s_[pos_++];
       cp <<= 4;
-      if (h >= '0' && h <= '9') cp |= static_cast<unsigned>(h - '0');
-      else if (h >= 'a' && h <= 'f') cp |= static_cast<unsigned>(h - 'a' + 10);
-      else if (h >= 'A' && h <= 'F') cp |= static_cast<unsigned>(h - 'A' + 10);
-      else return false;
+      if (h >= '0' && h <= '9')
+        cp |= static_cast<unsigned>(h - '0');
+      else if (h >= 'a' && h <= 'f')
+        cp |= static_cast<unsigned>(h - 'a' + 10);
+      else if (h >= 'A' && h <= 'F')
+        cp |= static_cast<unsigned>(h - 'A' + 10);
+      else
+        return false;
     }
     return true;
   }
@@ -288,14 +305,30 @@ class JsonParser {
       }
       const char e = s_[pos_++];
       switch (e) {
-        case '"': out += '"'; break;
-        case '\\': out += '\\'; break;
-        case '/': out += '/'; break;
-        case 'b': out += '\b'; break;
-        case 'f': out += '\f'; break;
-        case 'n': out += '\n'; break;
-        case 'r': out += '\r'; break;
-        case 't': out += '\t'; break;
+        case '"':
+          out += '"';
+          break;
+        case '\\':
+          out += '\\';
+          break;
+        case '/':
+          out += '/';
+          break;
+        case 'b':
+          out += '\b';
+          break;
+        case 'f':
+          out += '\f';
+          break;
+        case 'n':
+          out += '\n';
+          break;
+        case 'r':
+          out += '\r';
+          break;
+        case 't':
+          out += '\t';
+          break;
         case 'u': {
           unsigned cp = 0;
           if (!hex4(cp)) {
@@ -314,7 +347,9 @@ class JsonParser {
           utf8(cp, out);
           break;
         }
-        default: err_ = "bad escape in string"; return false;
+        default:
+          err_ = "bad escape in string";
+          return false;
       }
     }
   }
@@ -394,7 +429,8 @@ class JsonParser {
   std::string err_;
 };
 
-// ---- minimal XML reader (elements and text; attributes, comments, prolog and CDATA are understood) -----------
+// ---- minimal XML reader (elements and text; attributes, comments, prolog and CDATA are understood)
+// -----------
 
 struct XmlNode {
   std::string name;
@@ -488,11 +524,16 @@ class XmlParser {
         return false;
       }
       const std::string ent = raw.substr(i + 1, semi - i - 1);
-      if (ent == "lt") out += '<';
-      else if (ent == "gt") out += '>';
-      else if (ent == "amp") out += '&';
-      else if (ent == "quot") out += '"';
-      else if (ent == "apos") out += '\'';
+      if (ent == "lt")
+        out += '<';
+      else if (ent == "gt")
+        out += '>';
+      else if (ent == "amp")
+        out += '&';
+      else if (ent == "quot")
+        out += '"';
+      else if (ent == "apos")
+        out += '\'';
       else if (!ent.empty() && ent[0] == '#') {
         long cp = std::strtol(ent.c_str() + (ent.size() > 1 && ent[1] == 'x' ? 2 : 1), nullptr,
                               ent.size() > 1 && ent[1] == 'x' ? 16 : 10);
@@ -664,7 +705,8 @@ Result<GroundTruth> parseVocTruth(const std::string& xml, const TruthReadOptions
     const XmlNode* n = parent ? parent->child(tag) : nullptr;
     if (!n) return Error(ErrorCode::kCorruptData, std::string("missing <") + tag + ">");
     if (!parseDouble(trimmed(n->text), out))
-      return Error(ErrorCode::kCorruptData, std::string("<") + tag + "> is not a number: '" + trimmed(n->text) + "'");
+      return Error(ErrorCode::kCorruptData,
+                   std::string("<") + tag + "> is not a number: '" + trimmed(n->text) + "'");
     return {};
   };
   if (const XmlNode* size = root->child("size")) {
@@ -684,7 +726,8 @@ Result<GroundTruth> parseVocTruth(const std::string& xml, const TruthReadOptions
     const XmlNode* bb = obj.child("bndbox");
     if (!bb) return Error(ErrorCode::kCorruptData, where + " has no <bndbox>");
     double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-    for (auto [tag, out] : {std::pair<const char*, double*>{"xmin", &x0}, {"ymin", &y0}, {"xmax", &x1}, {"ymax", &y1}}) {
+    for (auto [tag, out] :
+         {std::pair<const char*, double*>{"xmin", &x0}, {"ymin", &y0}, {"xmax", &x1}, {"ymax", &y1}}) {
       if (auto r = number(bb, tag, *out); !r) return std::move(r).withContext(where).error();
     }
     if (x1 < x0 || y1 < y0) return Error(ErrorCode::kCorruptData, where + " has xmax < xmin or ymax < ymin");
@@ -705,9 +748,11 @@ Result<GroundTruth> loadVocTruth(const std::string& path, const TruthReadOptions
 Result<GroundTruth> parseLabelmeTruth(const std::string& json, const TruthReadOptions& o) {
   auto doc = JsonParser(json).parse();
   if (!doc) return doc.error();
-  if (doc->type != Json::Type::kObject) return Error(ErrorCode::kCorruptData, "labelme file is not a JSON object");
+  if (doc->type != Json::Type::kObject)
+    return Error(ErrorCode::kCorruptData, "labelme file is not a JSON object");
   GroundTruth gt;
-  if (const Json* w = doc->find("imageWidth"); w && w->type == Json::Type::kNumber) gt.width = static_cast<int>(w->number);
+  if (const Json* w = doc->find("imageWidth"); w && w->type == Json::Type::kNumber)
+    gt.width = static_cast<int>(w->number);
   if (const Json* h = doc->find("imageHeight"); h && h->type == Json::Type::kNumber)
     gt.height = static_cast<int>(h->number);
   const Json* shapes = doc->find("shapes");
@@ -732,16 +777,19 @@ Result<GroundTruth> parseLabelmeTruth(const std::string& json, const TruthReadOp
         return Error(ErrorCode::kCorruptData, where + ": a point is not [x, y]");
       pts.push_back(PointF{p.array[0].number, p.array[1].number});
     }
-    if (shapeType == "line" || shapeType == "linestrip" || shapeType == "point" || shapeType == "points") continue;
+    if (shapeType == "line" || shapeType == "linestrip" || shapeType == "point" || shapeType == "points")
+      continue;
     if (!wanted(o, name)) continue;
     if (shapeType == "polygon") {
-      if (pts.size() < 3) return Error(ErrorCode::kCorruptData, where + ": a polygon needs at least 3 points");
+      if (pts.size() < 3)
+        return Error(ErrorCode::kCorruptData, where + ": a polygon needs at least 3 points");
       gt.regions.push_back(TruthRegion::fromPolygon(std::move(pts), name));
     } else if (shapeType == "rectangle") {
       if (pts.size() != 2) return Error(ErrorCode::kCorruptData, where + ": a rectangle needs 2 points");
-      gt.regions.push_back(TruthRegion::fromBox(BoxF{std::min(pts[0].x, pts[1].x), std::min(pts[0].y, pts[1].y),
-                                                     std::max(pts[0].x, pts[1].x), std::max(pts[0].y, pts[1].y)},
-                                                name));
+      gt.regions.push_back(
+          TruthRegion::fromBox(BoxF{std::min(pts[0].x, pts[1].x), std::min(pts[0].y, pts[1].y),
+                                    std::max(pts[0].x, pts[1].x), std::max(pts[0].y, pts[1].y)},
+                               name));
     } else if (shapeType == "circle") {
       if (pts.size() != 2) return Error(ErrorCode::kCorruptData, where + ": a circle needs 2 points");
       const double r = std::hypot(pts[1].x - pts[0].x, pts[1].y - pts[0].y);
@@ -810,7 +858,8 @@ Result<GroundTruth> parseYoloTruth(const std::string& text, const TruthReadOptio
       return Error(ErrorCode::kCorruptData, where + ": odd number of polygon coordinates");
     if (v.size() < 7) return Error(ErrorCode::kCorruptData, where + ": a polygon needs at least 3 points");
     std::vector<PointF> poly;
-    for (size_t k = 1; k + 1 < v.size(); k += 2) poly.push_back(PointF{v[k] * o.imageWidth, v[k + 1] * o.imageHeight});
+    for (size_t k = 1; k + 1 < v.size(); k += 2)
+      poly.push_back(PointF{v[k] * o.imageWidth, v[k + 1] * o.imageHeight});
     gt.regions.push_back(TruthRegion::fromPolygon(std::move(poly), label));
   }
   return gt;
@@ -829,10 +878,14 @@ Result<GroundTruth> loadYoloTruth(const std::string& path, const TruthReadOption
 
 Result<GroundTruth> loadTruth(const std::string& path, TruthFormat format, const TruthReadOptions& options) {
   switch (format) {
-    case TruthFormat::kMask: return loadMaskTruth(path, options);
-    case TruthFormat::kVoc: return loadVocTruth(path, options);
-    case TruthFormat::kLabelme: return loadLabelmeTruth(path, options);
-    case TruthFormat::kYolo: return loadYoloTruth(path, options);
+    case TruthFormat::kMask:
+      return loadMaskTruth(path, options);
+    case TruthFormat::kVoc:
+      return loadVocTruth(path, options);
+    case TruthFormat::kLabelme:
+      return loadLabelmeTruth(path, options);
+    case TruthFormat::kYolo:
+      return loadYoloTruth(path, options);
   }
   return Error(ErrorCode::kInvalidArgument, "unknown truth format");
 }
@@ -853,7 +906,8 @@ struct FastNoise {
   }
   double gauss() {
     const std::uint64_t r = next();
-    const double sum = static_cast<double>((r & 0xFFFF) + ((r >> 16) & 0xFFFF) + ((r >> 32) & 0xFFFF) + (r >> 48));
+    const double sum =
+        static_cast<double>((r & 0xFFFF) + ((r >> 16) & 0xFFFF) + ((r >> 32) & 0xFFFF) + (r >> 48));
     return (sum / 65536.0 - 2.0) * 1.7320508;  // var of the sum = 4/12
   }
 };
@@ -864,7 +918,8 @@ bool overlapsAny(const BoxF& b, const std::vector<BoxF>& taken, double gap) {
   return false;
 }
 
-// Adds `amp * profile(distance)` over a box, where the caller gives the distance of a pixel centre to the shape.
+// Adds `amp * profile(distance)` over a box, where the caller gives the distance of a pixel centre to the
+// shape.
 template <typename Dist>
 void paint(Image& img, const BoxF& box, double amp, double halfWidth, Dist dist) {
   const int x0 = std::max(0, static_cast<int>(std::floor(box.x0)) - 2);
@@ -956,8 +1011,8 @@ SyntheticScene makeSyntheticScene(const SyntheticSceneOptions& o) {
     const double r = uni(0.5, 1.3);
     double px = 0, py = 0;
     if (!place(r + 2, px, py)) continue;
-    paint(scene.image, BoxF{px - r - 1, py - r - 1, px + r + 1, py + r + 1}, o.defectContrast * uni(0.8, 1.2), r,
-          [&](double x, double y) { return std::hypot(x - px, y - py); });
+    paint(scene.image, BoxF{px - r - 1, py - r - 1, px + r + 1, py + r + 1}, o.defectContrast * uni(0.8, 1.2),
+          r, [&](double x, double y) { return std::hypot(x - px, y - py); });
     scene.dust.push_back(BoxF{px - r - 0.5, py - r - 0.5, px + r + 0.5, py + r + 0.5});
   }
   return scene;

@@ -10,7 +10,8 @@
 
 namespace specscan::core {
 
-/// A point in continuous pixel coordinates: pixel (i, j) covers [i, i + 1) x [j, j + 1); its centre is (i + .5, j + .5).
+/// A point in continuous pixel coordinates: pixel (i, j) covers [i, i + 1) x [j, j + 1); its centre is (i +
+/// .5, j + .5).
 struct PointF {
   double x = 0.0;
   double y = 0.0;
@@ -24,15 +25,15 @@ struct BoxF {
   double area() const { return width() > 0 && height() > 0 ? width() * height() : 0.0; }
 };
 
-/// One true defect. Its shape is one of: a polygon (labelme, YOLO, simulator), a pixel mask (PNG masks, simulator)
-/// or only its box (VOC). `box` is always set (the shape's bounds).
+/// One true defect. Its shape is one of: a polygon (labelme, YOLO, simulator), a pixel mask (PNG masks,
+/// simulator) or only its box (VOC). `box` is always set (the shape's bounds).
 struct TruthRegion {
   enum class Shape { kBox, kPolygon, kMask };
   Shape shape = Shape::kBox;
   BoxF box;
   std::vector<PointF> polygon;  ///< kPolygon: vertices, continuous coordinates
-  Image mask;                   ///< kMask: Mono8, non-zero = defect, covering pixels [box.x0, box.x1) x [box.y0, box.y1)
-  std::string label;            ///< class name from the file ("Pitting", "scratch"...), may be empty
+  Image mask;  ///< kMask: Mono8, non-zero = defect, covering pixels [box.x0, box.x1) x [box.y0, box.y1)
+  std::string label;  ///< class name from the file ("Pitting", "scratch"...), may be empty
 
   static TruthRegion fromBox(const BoxF& box, std::string label = {});
   /// The polygon needs >= 3 vertices (asserted).
@@ -89,15 +90,16 @@ Result<GroundTruth> parseVocTruth(const std::string& xml, const TruthReadOptions
 Result<GroundTruth> loadLabelmeTruth(const std::string& path, const TruthReadOptions& options = {});
 Result<GroundTruth> parseLabelmeTruth(const std::string& json, const TruthReadOptions& options = {});
 
-/// YOLO segmentation, one region per line: `class x1 y1 x2 y2 ...` (>= 3 points) normalised to [0, 1]; a line of
-/// exactly 5 numbers is read as a YOLO box `class cx cy w h`. A missing or empty file means defect-free.
-/// Errors: kInvalidArgument (no image size), kCorruptData (a non-numeric token, an odd coordinate count, fewer
-/// than 3 points, a coordinate outside [0, 1] by more than 1e-3), kUnreadable.
+/// YOLO segmentation, one region per line: `class x1 y1 x2 y2 ...` (>= 3 points) normalised to [0, 1]; a line
+/// of exactly 5 numbers is read as a YOLO box `class cx cy w h`. A missing or empty file means defect-free.
+/// Errors: kInvalidArgument (no image size), kCorruptData (a non-numeric token, an odd coordinate count,
+/// fewer than 3 points, a coordinate outside [0, 1] by more than 1e-3), kUnreadable.
 Result<GroundTruth> loadYoloTruth(const std::string& path, const TruthReadOptions& options);
 Result<GroundTruth> parseYoloTruth(const std::string& text, const TruthReadOptions& options);
 
 /// Reads the truth file of a format (dispatches to the loaders above).
-Result<GroundTruth> loadTruth(const std::string& path, TruthFormat format, const TruthReadOptions& options = {});
+Result<GroundTruth> loadTruth(const std::string& path, TruthFormat format,
+                              const TruthReadOptions& options = {});
 
 // ---- synthetic scenes (tests, benchmarks; the simulator will provide its own truth) -----------------------
 
@@ -110,11 +112,11 @@ struct SyntheticSceneOptions {
   int scratches = 6;
   int pits = 6;
   int dust = 30;
-  double background = 30.0;    ///< grey level at the centre
-  double vignetting = 0.5;     ///< fractional fall-off at the corners
-  double noiseSigma = 3.0;     ///< grey levels (Gaussian)
-  double defectContrast = 70.0;///< grey levels above background (scratches fainter: 0.6x .. 1x)
-  int margin = 40;             ///< defects stay this far from the image edges
+  double background = 30.0;      ///< grey level at the centre
+  double vignetting = 0.5;       ///< fractional fall-off at the corners
+  double noiseSigma = 3.0;       ///< grey levels (Gaussian)
+  double defectContrast = 70.0;  ///< grey levels above background (scratches fainter: 0.6x .. 1x)
+  int margin = 40;               ///< defects stay this far from the image edges
 };
 struct SyntheticScene {
   Image image;

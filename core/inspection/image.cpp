@@ -22,7 +22,9 @@ ImageView ImageView::rows(int y0, int count) const {
 }
 
 Image::Image(int width, int height, PixelFormat format)
-    : width_(width), height_(height), format_(format),
+    : width_(width),
+      height_(height),
+      format_(format),
       pixels_(static_cast<std::size_t>(std::max(width, 0)) * std::max(height, 0) * bytesPerPixel(format), 0) {
   assert(width >= 0 && height >= 0);
 }
@@ -80,10 +82,20 @@ Result<Image> fromDecoded(const cv::Mat& decoded, const std::string& what) {
   PixelFormat format = PixelFormat::kMono8;
   cv::Mat packed;
   switch (grey.depth()) {
-    case CV_8U: packed = grey; break;
-    case CV_16U: packed = grey; format = PixelFormat::kMono16; break;
-    case CV_8S: grey.convertTo(packed, CV_8U, 1.0, 128.0); break;
-    case CV_16S: grey.convertTo(packed, CV_16U, 1.0, 32768.0); format = PixelFormat::kMono16; break;
+    case CV_8U:
+      packed = grey;
+      break;
+    case CV_16U:
+      packed = grey;
+      format = PixelFormat::kMono16;
+      break;
+    case CV_8S:
+      grey.convertTo(packed, CV_8U, 1.0, 128.0);
+      break;
+    case CV_16S:
+      grey.convertTo(packed, CV_16U, 1.0, 32768.0);
+      format = PixelFormat::kMono16;
+      break;
     default: {
       // Float images (TIFF, EXR): assume [0, 1] like most writers do.
       grey.convertTo(packed, CV_16U, 65535.0);
@@ -133,6 +145,8 @@ Result<void> saveImage(const ImageView& view, const std::string& path) {
   return {};
 }
 
-void setImageProcessingThreads(int threads) { cv::setNumThreads(threads <= 0 ? -1 : threads); }
+void setImageProcessingThreads(int threads) {
+  cv::setNumThreads(threads <= 0 ? -1 : threads);
+}
 
 }  // namespace specscan::core

@@ -14,7 +14,9 @@ namespace specscan::core {
 enum class PixelFormat { kMono8, kMono16 };
 
 /// Bytes per pixel of a format (1 or 2).
-inline int bytesPerPixel(PixelFormat f) { return f == PixelFormat::kMono8 ? 1 : 2; }
+inline int bytesPerPixel(PixelFormat f) {
+  return f == PixelFormat::kMono8 ? 1 : 2;
+}
 
 /// A non-owning, read-only window on grey-level pixels: row y starts at data + y * strideBytes.
 /// Valid only as long as the memory it points to. Copying is cheap; thread-safe for concurrent reads.
@@ -45,7 +47,9 @@ class Image {
   bool empty() const { return width_ <= 0 || height_ <= 0; }
 
   std::uint8_t* row(int y) { return pixels_.data() + static_cast<std::size_t>(y) * strideBytes(); }
-  const std::uint8_t* row(int y) const { return pixels_.data() + static_cast<std::size_t>(y) * strideBytes(); }
+  const std::uint8_t* row(int y) const {
+    return pixels_.data() + static_cast<std::size_t>(y) * strideBytes();
+  }
   /// Mono8 pixel access (asserted format and bounds).
   std::uint8_t& at8(int x, int y);
   std::uint8_t at8(int x, int y) const;

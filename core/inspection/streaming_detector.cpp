@@ -16,7 +16,8 @@ Result<std::unique_ptr<StreamingDetector>> StreamingDetector::create(int width, 
                                                                      const DetectorParams& params,
                                                                      const StreamingOptions& options) {
   if (width <= 0) return Error(ErrorCode::kInvalidArgument, "streaming detector: frame width must be > 0");
-  if (auto v = validateParams(params); !v) return std::move(v).withContext("creating the streaming detector").error();
+  if (auto v = validateParams(params); !v)
+    return std::move(v).withContext("creating the streaming detector").error();
   if (options.threads < 1 || options.threads > 64)
     return Error(ErrorCode::kInvalidArgument, "streaming detector: threads must be in [1, 64]");
   if (options.tileRows < 1 || options.maxDefectRows < 0 || options.maxTilesInFlight < 1)
@@ -104,8 +105,9 @@ void StreamingDetector::workerLoop() {
           raw_.push_back(std::move(d));
         }
       } else {
-        errors_.push_back(std::move(found.error()).withContext(
-            "detecting rows " + std::to_string(tile.ownY0) + "-" + std::to_string(tile.ownY1)));
+        errors_.push_back(std::move(found.error())
+                              .withContext("detecting rows " + std::to_string(tile.ownY0) + "-" +
+                                           std::to_string(tile.ownY1)));
       }
       ++stats_.tiles;
       --inFlight_;

@@ -1,10 +1,10 @@
 #include "core/mesh/assimp_reader.h"
 
-#include <assimp/Importer.hpp>
-#include <assimp/ProgressHandler.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
+#include <assimp/ProgressHandler.hpp>
 
 #include <exception>
 
@@ -49,7 +49,8 @@ void appendNode(const aiNode* node, const aiScene* scene, const aiMatrix4x4& par
     for (unsigned f = 0; f < m->mNumFaces; ++f) {
       const aiFace& face = m->mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines carry no surface
-      out.triangles.emplace_back(base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
+      out.triangles.emplace_back(base + static_cast<int>(face.mIndices[0]),
+                                 base + static_cast<int>(face.mIndices[1]),
                                  base + static_cast<int>(face.mIndices[2]));
     }
   }
@@ -82,8 +83,7 @@ Result<AssimpMesh> readWithAssimp(const std::string& path, const std::string& lo
       return Error(ErrorCode::kCorruptData, "cannot parse the file as ." + lowerExt + ": " + why);
     }
     const size_t triangles = countTriangles(scene->mRootNode, scene);
-    if (triangles == 0)
-      return Error(ErrorCode::kEmpty, "the file contains no triangles (no surface mesh)");
+    if (triangles == 0) return Error(ErrorCode::kEmpty, "the file contains no triangles (no surface mesh)");
     if (triangles > maxTriangles)
       return Error(ErrorCode::kLimitExceeded, "the mesh has " + std::to_string(triangles) +
                                                   " triangles, above the configured limit of " +

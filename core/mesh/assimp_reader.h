@@ -12,14 +12,14 @@
 namespace specscan::core {
 
 struct AssimpMesh {
-  Mesh mesh;                         ///< in the file's units, node transforms applied, SpecScan's +Z up
+  Mesh mesh;                            ///< in the file's units, node transforms applied, SpecScan's +Z up
   std::optional<double> metresPerUnit;  ///< set when the format fixes or declares the unit (glTF, COLLADA)
-  std::vector<std::string> notes;    ///< e.g. "glTF is +Y up: rotated to +Z up"
+  std::vector<std::string> notes;       ///< e.g. "glTF is +Y up: rotated to +Z up"
 };
 
-/// Reads every triangle of every mesh in the file (points and lines are ignored), applying the node hierarchy.
-/// Y-up formats (glTF by specification, COLLADA as assimp normalises it) are rotated to SpecScan's Z-up.
-/// kCorruptData with assimp's reason when it cannot parse the file, kEmpty when it holds no triangles,
+/// Reads every triangle of every mesh in the file (points and lines are ignored), applying the node
+/// hierarchy. Y-up formats (glTF by specification, COLLADA as assimp normalises it) are rotated to SpecScan's
+/// Z-up. kCorruptData with assimp's reason when it cannot parse the file, kEmpty when it holds no triangles,
 /// kLimitExceeded above maxTriangles, kCancelled when `job` is cancelled. Never throws.
 Result<AssimpMesh> readWithAssimp(const std::string& path, const std::string& lowerExt, size_t maxTriangles,
                                   JobContext* job);

@@ -4,6 +4,7 @@
 #include <BRepBuilderAPI_Sewing.hxx>
 #include <BRepLib.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
+#include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
 #include <IFSelect_ReturnStatus.hxx>
 #include <IGESControl_Reader.hxx>
@@ -30,7 +31,6 @@
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Shell.hxx>
 #include <TopoDS_Solid.hxx>
-#include <BRep_Builder.hxx>
 
 #include <algorithm>
 #include <atomic>
@@ -106,7 +106,9 @@ void report(JobContext* job, double fraction, const std::string& stage) {
   if (job) job->progress(fraction, stage);
 }
 
-bool isCancelled(const JobContext* job) { return job && job->cancelled(); }
+bool isCancelled(const JobContext* job) {
+  return job && job->cancelled();
+}
 
 /// Bridges Open CASCADE's progress/break mechanism to a JobContext, mapping its [0, 1] onto [from, to].
 /// UserBreak() may run on mesher worker threads; it only reads the atomic cancel token. Show() forwards
@@ -177,12 +179,15 @@ Result<TopoDS_Shape> readStep(const std::string& path, JobContext* job) {
   Interface_Static::SetCVal("xstep.cascade.unit", "MM");
   const IFSelect_ReturnStatus status = reader.ReadFile(path.c_str());
   if (status != IFSelect_RetDone)
-    return makeError(ErrorCode::kCorruptData, "the file is not a readable STEP file").withContext("reading STEP");
+    return makeError(ErrorCode::kCorruptData, "the file is not a readable STEP file")
+        .withContext("reading STEP");
   if (isCancelled(job)) return JobContext::cancelledError("reading STEP");
   report(job, kReadEnd, "transferring CAD");
   if (reader.NbRootsForTransfer() <= 0)
-    return makeError(ErrorCode::kCorruptData, "the STEP file holds no shapes").withContext("transferring STEP");
-  Handle(JobProgressIndicator) indicator = new JobProgressIndicator(job, kReadEnd, kTransferEnd, "transferring CAD");
+    return makeError(ErrorCode::kCorruptData, "the STEP file holds no shapes")
+        .withContext("transferring STEP");
+  Handle(JobProgressIndicator) indicator =
+      new JobProgressIndicator(job, kReadEnd, kTransferEnd, "transferring CAD");
   const Standard_Integer transferred = reader.TransferRoots(indicator->Start());
   if (isCancelled(job)) return JobContext::cancelledError("transferring STEP");
   TopoDS_Shape shape = transferred > 0 ? reader.OneShape() : TopoDS_Shape();
@@ -197,14 +202,17 @@ Result<TopoDS_Shape> readIges(const std::string& path, JobContext* job) {
   Interface_Static::SetCVal("xstep.cascade.unit", "MM");  // see readStep
   const IFSelect_ReturnStatus status = reader.ReadFile(path.c_str());
   if (status != IFSelect_RetDone)
-    return makeError(ErrorCode::kCorruptData, "the file is not a readable IGES file").withContext("reading IGES");
+    return makeError(ErrorCode::kCorruptData, "the file is not a readable IGES file")
+        .withContext("reading IGES");
   if (isCancelled(job)) return JobContext::cancelledError("reading IGES");
   report(job, kReadEnd, "transferring CAD");
   // Blanked IGES entities are construction geometry (trim curves, references), not part surface.
   reader.SetReadVisible(Standard_True);
   if (reader.NbRootsForTransfer() <= 0)
-    return makeError(ErrorCode::kCorruptData, "the IGES file holds no visible shapes").withContext("transferring IGES");
-  Handle(JobProgressIndicator) indicator = new JobProgressIndicator(job, kReadEnd, kTransferEnd, "transferring CAD");
+    return makeError(ErrorCode::kCorruptData, "the IGES file holds no visible shapes")
+        .withContext("transferring IGES");
+  Handle(JobProgressIndicator) indicator =
+      new JobProgressIndicator(job, kReadEnd, kTransferEnd, "transferring CAD");
   const Standard_Integer transferred = reader.TransferRoots(indicator->Start());
   if (isCancelled(job)) return JobContext::cancelledError("transferring IGES");
   TopoDS_Shape shape = transferred > 0 ? reader.OneShape() : TopoDS_Shape();
@@ -241,12 +249,14 @@ TopoDS_Shape sewLooseFaces(const TopoDS_Shape& shape, JobContext* job, std::vect
   BRepBuilderAPI_Sewing sewing(kSewingToleranceMm);
   sewing.Load(shape);
   // Sewing large IGES models takes seconds; the indicator only carries the user's break to it.
-  Handle(JobProgressIndicator) indicator = new JobProgressIndicator(job, kTransferEnd, kTransferEnd, "sewing");
+  Handle(JobProgressIndicator) indicator =
+      new JobProgressIndicator(job, kTransferEnd, kTransferEnd, "sewing");
   sewing.Perform(indicator->Start());
   if (isCancelled(job)) return shape;  // the caller checks the token next
   const TopoDS_Shape sewn = sewing.SewedShape();
   if (sewn.IsNull()) {
-    warn(warnings, "could not sew " + std::to_string(looseFaces) + " loose faces; the mesh will have open edges");
+    warn(warnings,
+         "could not sew " + std::to_string(looseFaces) + " loose faces; the mesh will have open edges");
     return shape;
   }
 
@@ -269,7 +279,8 @@ TopoDS_Shape sewLooseFaces(const TopoDS_Shape& shape, JobContext* job, std::vect
     }
     builder.Add(result, shell);
   }
-  for (TopExp_Explorer ex(sewn, TopAbs_FACE, TopAbs_SHELL); ex.More(); ex.Next()) builder.Add(result, ex.Current());
+  for (TopExp_Explorer ex(sewn, TopAbs_FACE, TopAbs_SHELL); ex.More(); ex.Next())
+    builder.Add(result, ex.Current());
   warn(warnings, "sewed " + std::to_string(looseFaces) + " loose faces together (" + std::to_string(solids) +
                      " closed solids)");
   return result;
@@ -342,7 +353,8 @@ size_t countOpenMeshEdges(const Mesh& mesh) {
       ++uses[std::min(a, b) << 32 | std::max(a, b)];
     }
   }
-  return static_cast<size_t>(std::count_if(uses.begin(), uses.end(), [](const auto& e) { return e.second == 1; }));
+  return static_cast<size_t>(
+      std::count_if(uses.begin(), uses.end(), [](const auto& e) { return e.second == 1; }));
 }
 
 Result<Mesh> readCadFileImpl(const std::string& path, const CadTessellation& tessellation, JobContext* job,
@@ -356,7 +368,8 @@ Result<Mesh> readCadFileImpl(const std::string& path, const CadTessellation& tes
   if (format == CadFormat::kUnknown)
     return makeError(ErrorCode::kUnsupportedFormat, "only .step, .stp, .iges and .igs are CAD files");
   std::error_code fsError;
-  if (!std::filesystem::exists(path, fsError)) return makeError(ErrorCode::kNotFound, "the file does not exist");
+  if (!std::filesystem::exists(path, fsError))
+    return makeError(ErrorCode::kNotFound, "the file does not exist");
   if (!std::filesystem::is_regular_file(path, fsError))
     return makeError(ErrorCode::kUnreadable, "the path is not a regular file");
 
@@ -391,7 +404,8 @@ Result<Mesh> readCadFileImpl(const std::string& path, const CadTessellation& tes
   params.Angle = tessellation.angularToleranceDeg * (kPi / 180.0);
   params.Relative = Standard_False;
   params.InParallel = Standard_True;
-  Handle(JobProgressIndicator) indicator = new JobProgressIndicator(job, kTransferEnd, kMeshEnd, "tessellating");
+  Handle(JobProgressIndicator) indicator =
+      new JobProgressIndicator(job, kTransferEnd, kMeshEnd, "tessellating");
   BRepMesh_IncrementalMesh mesher(shape, params, indicator->Start());
   // IMeshData_UserBreak overlaps other status bits, so the token is the reliable cancel signal.
   if (isCancelled(job)) return JobContext::cancelledError("tessellating");
@@ -464,7 +478,8 @@ Result<Mesh> readCadFileImpl(const std::string& path, const CadTessellation& tes
 
   Mesh mesh = weld(raw);
   if (mesh.triangles.empty())
-    return makeError(ErrorCode::kEmpty, "tessellation produced only degenerate triangles").withContext("tessellating");
+    return makeError(ErrorCode::kEmpty, "tessellation produced only degenerate triangles")
+        .withContext("tessellating");
   // Free edges alone are no reason to worry when their twins coincide and the weld closed the mesh.
   if (const size_t open = countOpenMeshEdges(mesh); open > 0)
     warn(warnings, "the part has open shells (" + std::to_string(freeEdges) + " free edges); its mesh has " +
@@ -493,8 +508,8 @@ Result<Mesh> readCadFile(const std::string& path, const CadTessellation& tessell
     return std::move(readCadFileImpl(path, tessellation, job, warnings)).withContext(context);
   } catch (const Standard_Failure& failure) {
     const char* what = failure.GetMessageString();
-    return makeError(ErrorCode::kCorruptData,
-                     std::string("Open CASCADE failed: ") + (what && *what ? what : failure.DynamicType()->Name()))
+    return makeError(ErrorCode::kCorruptData, std::string("Open CASCADE failed: ") +
+                                                  (what && *what ? what : failure.DynamicType()->Name()))
         .withContext(context);
   } catch (const std::bad_alloc&) {
     return makeError(ErrorCode::kLimitExceeded, "out of memory while tessellating").withContext(context);

@@ -18,11 +18,11 @@ struct CadTessellation {
 /// True for .step, .stp, .iges, .igs (case-insensitive).
 bool isCadExtension(const std::string& lowerExtension);
 
-/// Reads a STEP (.step/.stp) or IGES (.iges/.igs) file, heals it lightly, tessellates every face with the given
-/// tolerances and returns one mesh in METRES (STEP/IGES declare their unit; Open CASCADE converts it).
-/// Vertices on edges shared by two faces are joined, so a closed solid gives a watertight mesh; reversed faces
-/// are flipped so normals point out of solids. Notes for the user (free faces, failed faces) go to `warnings`.
-/// Errors: kCorruptData (unparsable file, no shapes), kEmpty (no faces / nothing tessellated),
+/// Reads a STEP (.step/.stp) or IGES (.iges/.igs) file, heals it lightly, tessellates every face with the
+/// given tolerances and returns one mesh in METRES (STEP/IGES declare their unit; Open CASCADE converts it).
+/// Vertices on edges shared by two faces are joined, so a closed solid gives a watertight mesh; reversed
+/// faces are flipped so normals point out of solids. Notes for the user (free faces, failed faces) go to
+/// `warnings`. Errors: kCorruptData (unparsable file, no shapes), kEmpty (no faces / nothing tessellated),
 /// kInvalidArgument (bad tolerances), kCancelled. Never throws (Open CASCADE exceptions are caught).
 /// Thread-safe for different files.
 Result<Mesh> readCadFile(const std::string& path, const CadTessellation& tessellation, JobContext* job,

@@ -17,7 +17,9 @@ constexpr const char* kDemoPrefix = "demo:";
 using Ring = std::vector<Eigen::Vector3d>;
 
 // sign(v) * |v|^e: the superellipse parametrisation, odd in v so the outline stays symmetric.
-double signedPow(double v, double e) { return std::copysign(std::pow(std::abs(v), e), v); }
+double signedPow(double v, double e) {
+  return std::copysign(std::pow(std::abs(v), e), v);
+}
 
 /// Closes a stack of rings (all of the same size, counter-clockwise seen from +z) between two pole
 /// vertices into a sphere-like watertight mesh. Rings run from the bottom pole to the top pole, so
@@ -61,7 +63,8 @@ Mesh stitchRingStack(std::string name, const Eigen::Vector3d& bottomPole, const 
       }
     }
   }
-  for (int j = 0; j < n; ++j) mesh.triangles.emplace_back(at(ringCount - 1, j), at(ringCount - 1, j + 1), top);
+  for (int j = 0; j < n; ++j)
+    mesh.triangles.emplace_back(at(ringCount - 1, j), at(ringCount - 1, j + 1), top);
 
   mesh.computeNormals();
   return mesh;
@@ -70,14 +73,14 @@ Mesh stitchRingStack(std::string name, const Eigen::Vector3d& bottomPole, const 
 /// Parameters of a dome part: a superellipse footprint, height profile z = height * (1 - s^p)^(1/q)
 /// over rings scaled by s about the apex point.
 struct DomeSpec {
-  double lengthX = 0.0;          ///< footprint extent along x, m
-  double widthY = 0.0;           ///< footprint extent along y, m
-  double height = 0.0;           ///< apex height, m
-  double superellipseN = 2.0;    ///< 2 = ellipse, larger = squarer
-  double taper = 0.0;            ///< relative width change per unit x/a: > 0 makes the +x end wider
-  double apexX = 0.0;            ///< apex x as a fraction of the half length (negative = towards -x)
+  double lengthX = 0.0;        ///< footprint extent along x, m
+  double widthY = 0.0;         ///< footprint extent along y, m
+  double height = 0.0;         ///< apex height, m
+  double superellipseN = 2.0;  ///< 2 = ellipse, larger = squarer
+  double taper = 0.0;          ///< relative width change per unit x/a: > 0 makes the +x end wider
+  double apexX = 0.0;          ///< apex x as a fraction of the half length (negative = towards -x)
   double profileP = 2.0;
-  double profileQ = 2.0;         ///< > 1 gives a vertical tangent at the rim
+  double profileQ = 2.0;  ///< > 1 gives a vertical tangent at the rim
 };
 
 /// Footprint outline with `n` points spaced evenly by arc length, counter-clockwise from +x,
@@ -167,9 +170,13 @@ int segmentsFor(double length, double spacing, int minimum) {
 
 }  // namespace
 
-std::vector<std::string> demoPartNames() { return {"mirror", "mouse", "bottle", "ycb-bottle"}; }
+std::vector<std::string> demoPartNames() {
+  return {"mirror", "mouse", "bottle", "ycb-bottle"};
+}
 
-bool isDemoSource(const std::string& source) { return source.rfind(kDemoPrefix, 0) == 0; }
+bool isDemoSource(const std::string& source) {
+  return source.rfind(kDemoPrefix, 0) == 0;
+}
 
 Mesh makeMirrorHousing(int resolution) {
   assert(resolution >= kMinResolution);
@@ -194,10 +201,10 @@ Mesh makeMouseShell(int resolution) {
   spec.widthY = 0.060;
   spec.height = 0.035;
   spec.superellipseN = 2.2;
-  spec.taper = -0.10;        // front (+x) is the narrow end where the buttons sit; the palm end is wider
-  spec.apexX = -0.30;        // the hump is towards the back (-x)
+  spec.taper = -0.10;  // front (+x) is the narrow end where the buttons sit; the palm end is wider
+  spec.apexX = -0.30;  // the hump is towards the back (-x)
   spec.profileP = 2.0;
-  spec.profileQ = 1.6;       // > 1: steep side walls meeting the flat bottom
+  spec.profileQ = 1.6;  // > 1: steep side walls meeting the flat bottom
   return makeDome("demo:mouse", spec, resolution);
 }
 
@@ -234,8 +241,9 @@ Mesh makeBottle(int resolution) {
     return Eigen::Vector2d(r, kShoulderStart + (kShoulderEnd - kShoulderStart) * t);
   });
   const double neckTop = kHeight - kCapEdgeRadius;
-  appendSection(profile, segmentsFor(neckTop - kShoulderEnd, spacing, 4),
-                [&](double t) { return Eigen::Vector2d(kNeckRadius, kShoulderEnd + (neckTop - kShoulderEnd) * t); });
+  appendSection(profile, segmentsFor(neckTop - kShoulderEnd, spacing, 4), [&](double t) {
+    return Eigen::Vector2d(kNeckRadius, kShoulderEnd + (neckTop - kShoulderEnd) * t);
+  });
   appendSection(profile, segmentsFor(0.5 * kPi * kCapEdgeRadius, spacing, 2), [&](double t) {
     const double a = 0.5 * kPi * t;
     return Eigen::Vector2d(kNeckRadius - kCapEdgeRadius + kCapEdgeRadius * std::cos(a),
@@ -262,12 +270,14 @@ Mesh makeBottle(int resolution) {
 
 Result<Mesh> makeGeneratedDemoPart(const std::string& name, int resolution) {
   // Callers may pass the source string as typed ("demo:mirror") or the bare name.
-  const std::string bare = isDemoSource(name) ? name.substr(std::char_traits<char>::length(kDemoPrefix)) : name;
+  const std::string bare =
+      isDemoSource(name) ? name.substr(std::char_traits<char>::length(kDemoPrefix)) : name;
   const bool generated = bare == "mirror" || bare == "mouse" || bare == "bottle";
   if (!generated) {
     if (bare == "ycb-bottle") {
-      return makeError(ErrorCode::kNotFound,
-                       "demo part 'ycb-bottle' is not generated: it is a shipped file loaded by the mesh loader");
+      return makeError(
+          ErrorCode::kNotFound,
+          "demo part 'ycb-bottle' is not generated: it is a shipped file loaded by the mesh loader");
     }
     std::string valid;
     for (const auto& n : demoPartNames()) valid += (valid.empty() ? "" : ", ") + n;

@@ -12,11 +12,12 @@ namespace specscan::core {
 /// Triangles are counter-clockwise seen from outside (outward normals) when the source was consistent.
 /// Not thread-safe for concurrent modification; concurrent reads are fine.
 struct Mesh {
-  std::string name;                           ///< what the user called it (file name or demo name)
-  std::vector<Eigen::Vector3d> vertices;      ///< metres
-  std::vector<Eigen::Vector3i> triangles;     ///< indices into vertices
-  std::vector<Eigen::Vector3d> faceNormals;   ///< unit, one per triangle (filled by computeNormals)
-  std::vector<Eigen::Vector3d> vertexNormals; ///< unit, area-weighted, one per vertex (filled by computeNormals)
+  std::string name;                          ///< what the user called it (file name or demo name)
+  std::vector<Eigen::Vector3d> vertices;     ///< metres
+  std::vector<Eigen::Vector3i> triangles;    ///< indices into vertices
+  std::vector<Eigen::Vector3d> faceNormals;  ///< unit, one per triangle (filled by computeNormals)
+  std::vector<Eigen::Vector3d>
+      vertexNormals;  ///< unit, area-weighted, one per vertex (filled by computeNormals)
 
   size_t vertexCount() const { return vertices.size(); }
   size_t triangleCount() const { return triangles.size(); }

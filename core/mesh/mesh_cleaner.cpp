@@ -36,8 +36,8 @@ Result<CleanReport> validateAndClean(Mesh& mesh) {
   CleanReport report;
   for (size_t i = 0; i < mesh.vertices.size(); ++i) {
     if (!mesh.vertices[i].allFinite())
-      return Error(ErrorCode::kCorruptData, "vertex " + std::to_string(i) +
-                                                " has a NaN or infinite coordinate: the file is corrupt");
+      return Error(ErrorCode::kCorruptData,
+                   "vertex " + std::to_string(i) + " has a NaN or infinite coordinate: the file is corrupt");
   }
   const int vertexCount = static_cast<int>(mesh.vertices.size());
   for (size_t t = 0; t < mesh.triangles.size(); ++t) {
@@ -59,8 +59,10 @@ Result<CleanReport> validateAndClean(Mesh& mesh) {
   for (size_t i = 0; i < mesh.vertices.size(); ++i) {
     const auto& v = mesh.vertices[i];
     auto [it, inserted] = seen.emplace(PositionKey{v.x(), v.y(), v.z()}, static_cast<int>(unique.size()));
-    if (inserted) unique.push_back(v);
-    else ++report.mergedVertices;
+    if (inserted)
+      unique.push_back(v);
+    else
+      ++report.mergedVertices;
     remap[i] = it->second;
   }
 

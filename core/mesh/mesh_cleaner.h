@@ -16,8 +16,8 @@ struct CleanReport {
 
 /// Checks every coordinate is finite and every index in range, joins vertices at identical positions, drops
 /// degenerate triangles, removes unused vertices and recomputes normals. In place.
-/// kCorruptData for NaN/Inf coordinates or bad indices (naming the first one), kEmpty when no triangle is left
-/// (saying how many degenerate ones were dropped). O(n) expected. Thread-safe for different meshes.
+/// kCorruptData for NaN/Inf coordinates or bad indices (naming the first one), kEmpty when no triangle is
+/// left (saying how many degenerate ones were dropped). O(n) expected. Thread-safe for different meshes.
 Result<CleanReport> validateAndClean(Mesh& mesh);
 
 }  // namespace specscan::core

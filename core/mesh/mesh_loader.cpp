@@ -49,7 +49,8 @@ std::string formatMm(double metres) {
 }
 
 // Applies units, validates and cleans: the common tail of every source.
-Result<LoadedMesh> finish(Mesh mesh, MeshImportReport report, const MeshLoadOptions& options, JobContext* job) {
+Result<LoadedMesh> finish(Mesh mesh, MeshImportReport report, const MeshLoadOptions& options,
+                          JobContext* job) {
   report.inputTriangles = mesh.triangles.size();
   if (mesh.triangles.size() > options.maxTriangles)
     return Error(ErrorCode::kLimitExceeded, "the mesh has " + std::to_string(mesh.triangles.size()) +
@@ -78,7 +79,8 @@ Result<LoadedMesh> finish(Mesh mesh, MeshImportReport report, const MeshLoadOpti
                               " edges with inconsistently oriented neighbours");
   const Eigen::Vector3d size = stats.bounds.sizes();
   const double largest = size.maxCoeff();
-  const std::string sizeText = formatMm(size.x()) + " x " + formatMm(size.y()) + " x " + formatMm(size.z()) + " mm";
+  const std::string sizeText =
+      formatMm(size.x()) + " x " + formatMm(size.y()) + " x " + formatMm(size.z()) + " mm";
   if (!report.unitsFromFile && largest < 0.01)
     report.warnings.push_back("the part is only " + sizeText + " assuming " + lengthUnitName(report.units) +
                               ": if the file is in metres, load it with units m");
@@ -158,13 +160,14 @@ Result<LoadedMesh> loadFile(const std::string& path, const MeshLoadOptions& opti
   if (isCadExtension(ext)) {
     report.format = formatName(ext, false);
     std::vector<std::string> warnings;
-    auto mesh = readCadFile(path, CadTessellation{options.chordalToleranceMm, options.angularToleranceDeg}, job,
-                            &warnings);
+    auto mesh = readCadFile(path, CadTessellation{options.chordalToleranceMm, options.angularToleranceDeg},
+                            job, &warnings);
     if (!mesh) return Error(mesh.error()).withContext("reading " + report.format);
     report.warnings = std::move(warnings);
     report.units = LengthUnit::kMetre;  // the reader converts the file's declared unit
     report.unitsFromFile = true;
-    if (options.units) report.warnings.push_back(report.format + " declares its own unit: the given unit is ignored");
+    if (options.units)
+      report.warnings.push_back(report.format + " declares its own unit: the given unit is ignored");
     return finish(std::move(*mesh), std::move(report), options, job);
   }
 
@@ -208,18 +211,24 @@ std::optional<LengthUnit> parseLengthUnit(std::string_view text) {
 
 const char* lengthUnitName(LengthUnit unit) {
   switch (unit) {
-    case LengthUnit::kMillimetre: return "mm";
-    case LengthUnit::kMetre: return "m";
-    case LengthUnit::kInch: return "in";
+    case LengthUnit::kMillimetre:
+      return "mm";
+    case LengthUnit::kMetre:
+      return "m";
+    case LengthUnit::kInch:
+      return "in";
   }
   return "mm";
 }
 
 double metresPerUnit(LengthUnit unit) {
   switch (unit) {
-    case LengthUnit::kMillimetre: return 1e-3;
-    case LengthUnit::kMetre: return 1.0;
-    case LengthUnit::kInch: return 0.0254;
+    case LengthUnit::kMillimetre:
+      return 1e-3;
+    case LengthUnit::kMetre:
+      return 1.0;
+    case LengthUnit::kInch:
+      return 0.0254;
   }
   return 1e-3;
 }
@@ -231,11 +240,13 @@ std::vector<std::string> supportedMeshExtensions() {
 }
 
 Result<LoadedMesh> loadMesh(const std::string& source, const MeshLoadOptions& options, JobContext* job) {
-  if (options.maxTriangles == 0) return Error(ErrorCode::kInvalidArgument, "the triangle limit must be positive");
+  if (options.maxTriangles == 0)
+    return Error(ErrorCode::kInvalidArgument, "the triangle limit must be positive");
   if (job && job->cancelled()) return JobContext::cancelledError("loading " + source);
   auto result = isDemoSource(source) ? loadDemo(source, options, job) : loadFile(source, options, job);
   if (!result) return std::move(result).withContext("loading " + source);
-  if (result->mesh.name.empty()) result->mesh.name = isDemoSource(source) ? source : fs::path(source).filename().string();
+  if (result->mesh.name.empty())
+    result->mesh.name = isDemoSource(source) ? source : fs::path(source).filename().string();
   logInfo("loaded " + source + ": " + std::to_string(result->mesh.triangleCount()) + " triangles (" +
           result->report.format + ")");
   return result;

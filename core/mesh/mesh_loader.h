@@ -37,13 +37,13 @@ struct MeshLoadOptions {
 
 /// What the import did, for the user to check (a wrong unit shows as an absurd bounding box).
 struct MeshImportReport {
-  std::string source;            ///< path or demo name as given
-  std::string format;            ///< "STL (binary)", "OBJ", "STEP", "demo", ...
+  std::string source;  ///< path or demo name as given
+  std::string format;  ///< "STL (binary)", "OBJ", "STEP", "demo", ...
   LengthUnit units = LengthUnit::kMillimetre;
-  bool unitsFromFile = false;    ///< the file declared its unit (glTF, STEP, IGES, COLLADA, 3MF)
-  size_t inputTriangles = 0;     ///< triangles after triangulation, before cleaning
-  size_t droppedDegenerate = 0;  ///< zero-area or repeated-index triangles removed
-  size_t mergedVertices = 0;     ///< duplicate vertices joined
+  bool unitsFromFile = false;         ///< the file declared its unit (glTF, STEP, IGES, COLLADA, 3MF)
+  size_t inputTriangles = 0;          ///< triangles after triangulation, before cleaning
+  size_t droppedDegenerate = 0;       ///< zero-area or repeated-index triangles removed
+  size_t mergedVertices = 0;          ///< duplicate vertices joined
   std::vector<std::string> warnings;  ///< things the user should know (units guessed, open boundaries, ...)
 };
 
@@ -54,11 +54,11 @@ struct LoadedMesh {
 
 /// Loads `source`: a file path (STL ASCII/binary, OBJ, PLY, OFF, glTF/GLB, COLLADA .dae, 3MF, STEP/.stp,
 /// IGES/.igs) or a demo name (`demo:mirror`, `demo:mouse`, `demo:bottle`, `demo:ycb-bottle`, optionally
-/// `demo:mirror?res=N`). Triangulates, joins identical vertices, drops degenerate triangles (counted), scales to
-/// metres and computes normals.
-/// Fails with a clear Error (never crashes) for a missing/unreadable/empty/truncated/garbage file, an unknown
-/// format, no triangles, NaN/Inf coordinates, only degenerate triangles, or more than options.maxTriangles.
-/// Checks `job` for cancellation between stages. Thread-safe (no shared state).
+/// `demo:mirror?res=N`). Triangulates, joins identical vertices, drops degenerate triangles (counted), scales
+/// to metres and computes normals. Fails with a clear Error (never crashes) for a
+/// missing/unreadable/empty/truncated/garbage file, an unknown format, no triangles, NaN/Inf coordinates,
+/// only degenerate triangles, or more than options.maxTriangles. Checks `job` for cancellation between
+/// stages. Thread-safe (no shared state).
 Result<LoadedMesh> loadMesh(const std::string& source, const MeshLoadOptions& options = {},
                             JobContext* job = nullptr);
 

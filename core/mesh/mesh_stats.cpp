@@ -43,12 +43,16 @@ MeshStats computeMeshStats(const Mesh& mesh) {
       ++j;
     }
     const size_t uses = j - i;
-    if (uses == 1) ++s.boundaryEdges;
-    else if (uses > 2) ++s.nonManifoldEdges;
-    else if (forward != 1) ++s.inconsistentEdges;
+    if (uses == 1)
+      ++s.boundaryEdges;
+    else if (uses > 2)
+      ++s.nonManifoldEdges;
+    else if (forward != 1)
+      ++s.inconsistentEdges;
     i = j;
   }
-  s.watertight = s.triangles > 0 && s.boundaryEdges == 0 && s.nonManifoldEdges == 0 && s.inconsistentEdges == 0;
+  s.watertight =
+      s.triangles > 0 && s.boundaryEdges == 0 && s.nonManifoldEdges == 0 && s.inconsistentEdges == 0;
   return s;
 }
 

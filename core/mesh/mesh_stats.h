@@ -12,13 +12,13 @@ struct MeshStats {
   size_t vertices = 0;
   size_t triangles = 0;
   double areaM2 = 0.0;
-  Eigen::AlignedBox3d bounds;     ///< metres
-  size_t degenerateTriangles = 0; ///< zero-area triangles still in the mesh
-  size_t boundaryEdges = 0;       ///< edges used by exactly one triangle (open boundary)
-  size_t nonManifoldEdges = 0;    ///< edges used by three or more triangles
-  size_t inconsistentEdges = 0;   ///< edges whose two triangles traverse them in the same direction
-  bool watertight = false;        ///< every edge shared by exactly two consistently oriented triangles
-  double volumeM3 = 0.0;          ///< signed volume (positive for outward normals); meaningful when watertight
+  Eigen::AlignedBox3d bounds;      ///< metres
+  size_t degenerateTriangles = 0;  ///< zero-area triangles still in the mesh
+  size_t boundaryEdges = 0;        ///< edges used by exactly one triangle (open boundary)
+  size_t nonManifoldEdges = 0;     ///< edges used by three or more triangles
+  size_t inconsistentEdges = 0;    ///< edges whose two triangles traverse them in the same direction
+  bool watertight = false;         ///< every edge shared by exactly two consistently oriented triangles
+  double volumeM3 = 0.0;  ///< signed volume (positive for outward normals); meaningful when watertight
 };
 
 /// O(triangles log triangles). Pure function; thread-safe.

@@ -41,8 +41,10 @@ Result<StlProbe> probeStl(const std::string& path, uint64_t fileSize, uint64_t m
     uint64_t facets = 0;
     bool endsolid = false;
     while (in >> word) {
-      if (word == "facet") ++facets;
-      else if (word.rfind("endsolid", 0) == 0) endsolid = true;
+      if (word == "facet")
+        ++facets;
+      else if (word.rfind("endsolid", 0) == 0)
+        endsolid = true;
       if (facets > maxTriangles) break;
     }
     probe.binary = false;
@@ -52,8 +54,8 @@ Result<StlProbe> probeStl(const std::string& path, uint64_t fileSize, uint64_t m
                                                   " triangles (the configured limit)");
     if (facets == 0) return Error(ErrorCode::kEmpty, "ASCII STL contains no facets (zero triangles)");
     if (!endsolid)
-      return Error(ErrorCode::kCorruptData,
-                   "ASCII STL ends without 'endsolid' after " + std::to_string(facets) + " facets: truncated");
+      return Error(ErrorCode::kCorruptData, "ASCII STL ends without 'endsolid' after " +
+                                                std::to_string(facets) + " facets: truncated");
     return probe;
   }
 
@@ -68,15 +70,15 @@ Result<StlProbe> probeStl(const std::string& path, uint64_t fileSize, uint64_t m
   const uint64_t expected = kBinaryHeaderBytes + kBinaryTriangleBytes * static_cast<uint64_t>(count);
   if (count == 0) return Error(ErrorCode::kEmpty, "binary STL declares zero triangles");
   if (fileSize < expected)
-    return Error(ErrorCode::kCorruptData,
-                 "binary STL is truncated or not an STL: header declares " + std::to_string(count) +
-                     " triangles (" + std::to_string(expected) + " bytes) but the file has " +
-                     std::to_string(fileSize) + " bytes");
+    return Error(ErrorCode::kCorruptData, "binary STL is truncated or not an STL: header declares " +
+                                              std::to_string(count) + " triangles (" +
+                                              std::to_string(expected) + " bytes) but the file has " +
+                                              std::to_string(fileSize) + " bytes");
   if (fileSize > expected + 4096)
-    return Error(ErrorCode::kCorruptData,
-                 "not a valid STL: binary header declares " + std::to_string(count) + " triangles (" +
-                     std::to_string(expected) + " bytes) but the file has " + std::to_string(fileSize) +
-                     " bytes, and it is not ASCII STL text");
+    return Error(ErrorCode::kCorruptData, "not a valid STL: binary header declares " + std::to_string(count) +
+                                              " triangles (" + std::to_string(expected) +
+                                              " bytes) but the file has " + std::to_string(fileSize) +
+                                              " bytes, and it is not ASCII STL text");
   if (count > maxTriangles)
     return Error(ErrorCode::kLimitExceeded, "binary STL has " + std::to_string(count) +
                                                 " triangles, above the configured limit of " +

@@ -14,8 +14,8 @@ struct StlProbe {
 };
 
 /// Reads the header (binary) or scans the text (ASCII) of an STL file.
-/// kCorruptData for a binary file whose size does not match its triangle count (truncated or garbage, with the
-/// numbers in the message), kEmpty for zero triangles, kLimitExceeded above maxTriangles.
+/// kCorruptData for a binary file whose size does not match its triangle count (truncated or garbage, with
+/// the numbers in the message), kEmpty for zero triangles, kLimitExceeded above maxTriangles.
 Result<StlProbe> probeStl(const std::string& path, uint64_t fileSize, uint64_t maxTriangles);
 
 }  // namespace specscan::core

@@ -21,9 +21,12 @@ struct CellHash {
 
 }  // namespace
 
-Result<Coverage> measureCoverage(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& normals,
-                                 const std::vector<Patch>& patches, const PatchPlanParams& params, JobContext* job) {
-  if (points.size() != normals.size()) return Error(ErrorCode::kInvalidArgument, "points and normals differ in size");
+Result<Coverage> measureCoverage(const std::vector<Eigen::Vector3d>& points,
+                                 const std::vector<Eigen::Vector3d>& normals,
+                                 const std::vector<Patch>& patches, const PatchPlanParams& params,
+                                 JobContext* job) {
+  if (points.size() != normals.size())
+    return Error(ErrorCode::kInvalidArgument, "points and normals differ in size");
   Coverage out;
   out.samples = points.size();
   if (points.empty()) return out;
@@ -37,7 +40,8 @@ Result<Coverage> measureCoverage(const std::vector<Eigen::Vector3d>& points, con
   for (const auto& p : patches) cell = std::max(cell, std::min(p.lengthM, params.maxScanLengthM) * 0.25);
   std::unordered_map<CellKey, std::vector<int>, CellHash> grid;
   auto key = [&](const Eigen::Vector3d& q) {
-    return CellKey{static_cast<int64_t>(std::floor(q.x() / cell)), static_cast<int64_t>(std::floor(q.y() / cell)),
+    return CellKey{static_cast<int64_t>(std::floor(q.x() / cell)),
+                   static_cast<int64_t>(std::floor(q.y() / cell)),
                    static_cast<int64_t>(std::floor(q.z() / cell))};
   };
   for (size_t k = 0; k < patches.size(); ++k) {
@@ -81,9 +85,12 @@ Result<Coverage> measureCoverage(const std::vector<Eigen::Vector3d>& points, con
       ++covered;
       continue;
     }
-    if (!underPass) ++out.outsideEveryPass;
-    else if (!inFocus) ++out.outOfFocus;
-    else ++out.tooOblique;
+    if (!underPass)
+      ++out.outsideEveryPass;
+    else if (!inFocus)
+      ++out.outOfFocus;
+    else
+      ++out.tooOblique;
     out.uncoveredIndices.push_back(static_cast<int>(i));
     if (out.uncovered.size() < 10000) out.uncovered.push_back(points[i]);
   }

@@ -13,11 +13,13 @@ namespace specscan::core {
 
 struct Coverage;  // scan_plan.h
 
-/// A point counts as covered when it lies inside at least one pass's scan volume (x within the pass, |y| within
-/// half the ROI width, |z| within V_D / 2 of the focal plane, in the patch frame) and its normal is within beta of
-/// that pass's camera axis. Points are equal-area samples of the exterior surface, independent of the planning
-/// samples, so the figure is not true by construction. Thread-safe; O(points x patches near each point).
-Result<Coverage> measureCoverage(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& normals,
+/// A point counts as covered when it lies inside at least one pass's scan volume (x within the pass, |y|
+/// within half the ROI width, |z| within V_D / 2 of the focal plane, in the patch frame) and its normal is
+/// within beta of that pass's camera axis. Points are equal-area samples of the exterior surface, independent
+/// of the planning samples, so the figure is not true by construction. Thread-safe; O(points x patches near
+/// each point).
+Result<Coverage> measureCoverage(const std::vector<Eigen::Vector3d>& points,
+                                 const std::vector<Eigen::Vector3d>& normals,
                                  const std::vector<Patch>& patches, const PatchPlanParams& params,
                                  JobContext* job = nullptr);
 

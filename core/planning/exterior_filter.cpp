@@ -20,7 +20,9 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr long long kMaxLines = 1LL << 22;  // 4 M lines (~150 MB of per-line state): 0.125 deg spacing
 constexpr int kMaxRaysPerPoint = 1 << 16;
 
-Error invalid(const std::string& msg) { return Error(ErrorCode::kInvalidArgument, msg).withContext(kStage); }
+Error invalid(const std::string& msg) {
+  return Error(ErrorCode::kInvalidArgument, msg).withContext(kStage);
+}
 
 Result<void> validate(const Mesh& mesh, const SurfaceSamples& samples, const ExteriorParams& p) {
   if (p.mode == ExteriorMode::kLineEjection) {
@@ -64,7 +66,8 @@ Result<void> validate(const Mesh& mesh, const SurfaceSamples& samples, const Ext
 // touches a pole). Candidates then go through the exact predicate, so the result equals the brute force.
 // ---------------------------------------------------------------------------------------------------------
 
-Result<std::vector<int>> lineEjection(const SurfaceSamples& samples, const ExteriorParams& p, JobContext* job) {
+Result<std::vector<int>> lineEjection(const SurfaceSamples& samples, const ExteriorParams& p,
+                                      JobContext* job) {
   const size_t n = samples.size();
   // Sequential sum in index order: the centroid, hence every predicate below, is reproducible bit for bit.
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
@@ -308,9 +311,9 @@ Result<std::vector<int>> rayCast(const Mesh& mesh, const SurfaceSamples& samples
       finished.wait_for(lock, std::chrono::milliseconds(20));
       if (running == 0 || !job) continue;
       lock.unlock();
-      job->progress(0.05 + 0.95 * static_cast<double>(done.load(std::memory_order_relaxed)) /
-                                 static_cast<double>(n),
-                    kStage);
+      job->progress(
+          0.05 + 0.95 * static_cast<double>(done.load(std::memory_order_relaxed)) / static_cast<double>(n),
+          kStage);
       lock.lock();
     }
   }
@@ -328,10 +331,11 @@ Result<std::vector<int>> rayCast(const Mesh& mesh, const SurfaceSamples& samples
 Result<std::vector<int>> filterExterior(const Mesh& mesh, const SurfaceSamples& samples,
                                         const ExteriorParams& params, JobContext* job) {
   if (auto v = validate(mesh, samples, params); !v.ok()) return v.error();
-  if (samples.size() == 0) return Error(ErrorCode::kEmpty, "there are no sample points to filter").withContext(kStage);
+  if (samples.size() == 0)
+    return Error(ErrorCode::kEmpty, "there are no sample points to filter").withContext(kStage);
   if (job && job->cancelled()) return JobContext::cancelledError(kStage);
   auto r = params.mode == ExteriorMode::kLineEjection ? lineEjection(samples, params, job)
-                                                       : rayCast(mesh, samples, params, job);
+                                                      : rayCast(mesh, samples, params, job);
   if (!r.ok()) return r;
   if (r->empty())
     return Error(ErrorCode::kEmpty, "no sample point lies on the exterior surface").withContext(kStage);

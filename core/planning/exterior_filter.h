@@ -28,7 +28,8 @@ struct ExteriorParams {
 };
 
 /// Indices (ascending, no duplicates) into samples.points of the exterior points.
-/// kInvalidArgument for bad parameters, kEmpty when no point is kept, kCancelled. Thread-safe; uses all cores.
+/// kInvalidArgument for bad parameters, kEmpty when no point is kept, kCancelled. Thread-safe; uses all
+/// cores.
 Result<std::vector<int>> filterExterior(const Mesh& mesh, const SurfaceSamples& samples,
                                         const ExteriorParams& params, JobContext* job = nullptr);
 

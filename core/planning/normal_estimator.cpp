@@ -50,7 +50,8 @@ Result<std::vector<Eigen::Vector3d>> estimateNormals(const Mesh& mesh, const Sur
 
   if (source == NormalSource::kMeshFace || source == NormalSource::kMeshInterpolated) {
     for (size_t k = 0; k < indices.size(); ++k) {
-      if (job && (k & 0xFFFF) == 0 && job->cancelled()) return JobContext::cancelledError("estimating normals");
+      if (job && (k & 0xFFFF) == 0 && job->cancelled())
+        return JobContext::cancelledError("estimating normals");
       const int i = indices[k];
       const int t = samples.triangles[i];
       const Eigen::Vector3d& face = mesh.faceNormals[t];
@@ -63,14 +64,17 @@ Result<std::vector<Eigen::Vector3d>> estimateNormals(const Mesh& mesh, const Sur
           barycentric(samples.points[i], mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]);
       Eigen::Vector3d n = bc[0] * mesh.vertexNormals[tri[0]] + bc[1] * mesh.vertexNormals[tri[1]] +
                           bc[2] * mesh.vertexNormals[tri[2]];
-      // At sharp edges the interpolated normal can lean far from the face; the face is then the better answer.
-      normals[k] = (n.norm() > 1e-9 && n.normalized().dot(face) > 0.5) ? Eigen::Vector3d(n.normalized()) : face;
+      // At sharp edges the interpolated normal can lean far from the face; the face is then the better
+      // answer.
+      normals[k] =
+          (n.norm() > 1e-9 && n.normalized().dot(face) > 0.5) ? Eigen::Vector3d(n.normalized()) : face;
     }
     if (job) job->progress(1.0, "normals");
     return normals;
   }
 
-  if (neighbours < 3) return Error(ErrorCode::kInvalidArgument, "normal estimation needs at least 3 neighbours");
+  if (neighbours < 3)
+    return Error(ErrorCode::kInvalidArgument, "normal estimation needs at least 3 neighbours");
   try {
     std::vector<Eigen::Vector3d> pts(indices.size());
     for (size_t k = 0; k < indices.size(); ++k) pts[k] = samples.points[indices[k]];

@@ -14,10 +14,10 @@ namespace specscan::core {
 
 enum class NormalSource;  // scan_plan.h
 
-/// Normals for samples.points[indices[i]]. Mesh-based sources are exact for the CAD surface; kPcl estimates them
-/// from the cloud alone (PCL NormalEstimationOMP, k neighbours, 2 threads) as the paper does, then flips each to
-/// agree with its source triangle so it points out of the part.
-/// kInvalidArgument (k < 3, bad indices), kInternal (PCL failure), kCancelled. Thread-safe.
+/// Normals for samples.points[indices[i]]. Mesh-based sources are exact for the CAD surface; kPcl estimates
+/// them from the cloud alone (PCL NormalEstimationOMP, k neighbours, 2 threads) as the paper does, then flips
+/// each to agree with its source triangle so it points out of the part. kInvalidArgument (k < 3, bad
+/// indices), kInternal (PCL failure), kCancelled. Thread-safe.
 Result<std::vector<Eigen::Vector3d>> estimateNormals(const Mesh& mesh, const SurfaceSamples& samples,
                                                      const std::vector<int>& indices, NormalSource source,
                                                      int neighbours, JobContext* job = nullptr);

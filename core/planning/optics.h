@@ -6,9 +6,9 @@
 namespace specscan::core {
 
 /// Sensor, lens and working distance. Defaults: the paper's cell (Basler raL2048-48gm, 2048 px of 7 um;
-/// Schneider Cinegon 1.8/16; working distance 15.7 mm as the paper states), with the lens stopped down to f/16:
-/// at its full aperture f/1.8 eq. 16 gives a depth of view of 0.033 mm, which splits a curved part into tens of
-/// thousands of passes (see docs/planning.md).
+/// Schneider Cinegon 1.8/16; working distance 15.7 mm as the paper states), with the lens stopped down to
+/// f/16: at its full aperture f/1.8 eq. 16 gives a depth of view of 0.033 mm, which splits a curved part into
+/// tens of thousands of passes (see docs/planning.md).
 struct CameraOptics {
   int pixels = 2048;                 ///< n: pixels on the line
   double pixelSizeM = 7.0e-6;        ///< pixel pitch
@@ -37,8 +37,8 @@ struct CameraOptics {
   Result<void> validate() const;
 };
 
-/// Time to travel `distance` with a trapezoidal (or triangular, if too short) velocity profile that starts and
-/// ends at rest, with cruise speed v and acceleration a. Inputs in m, m/s, m/s^2; returns s.
+/// Time to travel `distance` with a trapezoidal (or triangular, if too short) velocity profile that starts
+/// and ends at rest, with cruise speed v and acceleration a. Inputs in m, m/s, m/s^2; returns s.
 double trapezoidTime(double distance, double v, double a);
 
 }  // namespace specscan::core

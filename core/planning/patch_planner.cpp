@@ -23,7 +23,8 @@ double cross2(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::V
 
 // Andrew's monotone chain; counter-clockwise, no repeated last point.
 std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> p) {
-  std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  std::sort(p.begin(), p.end(),
+            [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
   p.erase(std::unique(p.begin(), p.end()), p.end());
   if (p.size() < 3) return p;
   std::vector<Eigen::Vector2d> h(2 * p.size());
@@ -62,7 +63,8 @@ Eigen::Vector3d travelAxis(const std::vector<Eigen::Vector3d>& points, const std
       }
     }
   } else {
-    // Rotating calipers over hull edge directions: the minimum-area enclosing rectangle has a side on the hull.
+    // Rotating calipers over hull edge directions: the minimum-area enclosing rectangle has a side on the
+    // hull.
     double bestArea = std::numeric_limits<double>::max();
     for (size_t i = 0; i < hull.size(); ++i) {
       Eigen::Vector2d e = hull[(i + 1) % hull.size()] - hull[i];
@@ -98,7 +100,8 @@ struct Cell {
   double margin;
   std::vector<int> members;  // points inside the grown cell
   int ownCount = 0;          // of which inside the cell itself
-  double curvature = 0.0;    // largest curvature (1/m) seen in this cell or its parents, for the sag between samples
+  double curvature =
+      0.0;  // largest curvature (1/m) seen in this cell or its parents, for the sag between samples
 };
 
 struct Evaluated {
@@ -112,13 +115,18 @@ class Planner {
  public:
   Planner(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& normals,
           const PatchPlanParams& params)
-      : points_(points), normals_(normals), params_(params),
-        fov_(params.optics.fieldOfViewM()), dov_(params.optics.depthOfViewM()),
-        cosBeta_(std::cos(params.betaRad)), halfSpacing_(0.5 * params.sampleSpacingM) {}
+      : points_(points),
+        normals_(normals),
+        params_(params),
+        fov_(params.optics.fieldOfViewM()),
+        dov_(params.optics.depthOfViewM()),
+        cosBeta_(std::cos(params.betaRad)),
+        halfSpacing_(0.5 * params.sampleSpacingM) {}
 
-  // Builds the patch of a cell: its normal from the cell's points (eq. 4), and a pass long and wide enough for
-  // the whole grown cell (not only its sample points), so the surface between samples is scanned too.
-  Evaluated evaluate(const Cell& cell, const RegionFrame& frame, const Eigen::Vector3d& regionX, int region) const {
+  // Builds the patch of a cell: its normal from the cell's points (eq. 4), and a pass long and wide enough
+  // for the whole grown cell (not only its sample points), so the surface between samples is scanned too.
+  Evaluated evaluate(const Cell& cell, const RegionFrame& frame, const Eigen::Vector3d& regionX,
+                     int region) const {
     const std::vector<int>& members = cell.members;
     Evaluated out;
     Patch& p = out.patch;
@@ -134,7 +142,8 @@ class Planner {
     double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300, zmin = 1e300, zmax = -1e300;
     double minCos = 1.0;
     // No surface of the cell is farther than its half-diagonal from a sample; usually a spacing is the bound.
-    const double cellReach = 0.5 * std::hypot(cell.x1 - cell.x0 + 2.0 * cell.margin, cell.y1 - cell.y0 + 2.0 * cell.margin);
+    const double cellReach =
+        0.5 * std::hypot(cell.x1 - cell.x0 + 2.0 * cell.margin, cell.y1 - cell.y0 + 2.0 * cell.margin);
     const double gap = std::min(halfSpacing_, cellReach);
     for (int i : members) {
       const Eigen::Vector3d& q = points_[i];
@@ -209,7 +218,8 @@ class Planner {
     p.lineRateHz = params_.optics.lineRateHz(params_.speedMps);
     const double kappa = params_.optics.pixelFootprintM();
     const int n = params_.optics.pixels;
-    // ROI across the line: the patch width plus one pixel each side, in steps of 8 px (GigE cameras' increment).
+    // ROI across the line: the patch width plus one pixel each side, in steps of 8 px (GigE cameras'
+    // increment).
     int roi = static_cast<int>(std::ceil(p.widthM / kappa)) + 2;
     roi = std::min(n, ((roi + 7) / 8) * 8);
     p.roiWidthPx = roi;
@@ -264,7 +274,8 @@ class Planner {
     Cell c{x0, x1, y0, y1, margin, {}, 0};
     for (int i : candidates) {
       const Eigen::Vector3d q = frame.R * points_[i];
-      const bool inGrown = q.x() >= x0 - margin && q.x() <= x1 + margin && q.y() >= y0 - margin && q.y() <= y1 + margin;
+      const bool inGrown =
+          q.x() >= x0 - margin && q.x() <= x1 + margin && q.y() >= y0 - margin && q.y() <= y1 + margin;
       if (!inGrown) continue;
       c.members.push_back(i);
       // Half-open cells, closed at the far edge of the region, so every point is owned by exactly one cell.
@@ -283,7 +294,8 @@ class Planner {
 
   std::array<Cell, 2> splitCells(const Cell& c, const RegionFrame& frame, int axis) const {
     const double size = 0.5 * (axis == 0 ? (c.x1 - c.x0) : (c.y1 - c.y0));
-    const double margin = size < 4.0 * halfSpacing_ ? 0.0 : std::min(c.margin, std::max(2.0 * halfSpacing_, 0.125 * size));
+    const double margin =
+        size < 4.0 * halfSpacing_ ? 0.0 : std::min(c.margin, std::max(2.0 * halfSpacing_, 0.125 * size));
     if (axis == 0) {
       const double m = 0.5 * (c.x0 + c.x1);
       return {makeCell(c.x0, m, c.y0, c.y1, margin, c.members, frame),
@@ -310,16 +322,19 @@ class Planner {
 }  // namespace
 
 Result<std::vector<Patch>> planPatches(const std::vector<Eigen::Vector3d>& points,
-                                       const std::vector<Eigen::Vector3d>& normals, const Segmentation& regions,
-                                       const PatchPlanParams& params, JobContext* job, PatchPlanStats* stats) {
+                                       const std::vector<Eigen::Vector3d>& normals,
+                                       const Segmentation& regions, const PatchPlanParams& params,
+                                       JobContext* job, PatchPlanStats* stats) {
   if (points.size() != normals.size() || regions.labels.size() != points.size())
     return Error(ErrorCode::kInvalidArgument, "points, normals and region labels differ in size");
   if (!(params.betaRad > 0.0) || !(params.betaRad < M_PI / 2))
     return Error(ErrorCode::kInvalidArgument, "beta must be between 0 and 90 degrees");
-  if (!(params.maxScanLengthM > 0.0)) return Error(ErrorCode::kInvalidArgument, "the maximum scan length must be positive");
+  if (!(params.maxScanLengthM > 0.0))
+    return Error(ErrorCode::kInvalidArgument, "the maximum scan length must be positive");
   if (!(params.speedMps > 0.0) || !(params.accelerationMps2 > 0.0))
     return Error(ErrorCode::kInvalidArgument, "scan speed and acceleration must be positive");
-  if (auto ok = params.optics.validate(); !ok) return Error(ok.error()).withContext("checking the camera optics");
+  if (auto ok = params.optics.validate(); !ok)
+    return Error(ok.error()).withContext("checking the camera optics");
 
   std::vector<std::vector<int>> members(regions.regionCount());
   for (size_t i = 0; i < regions.labels.size(); ++i) {
@@ -340,8 +355,8 @@ Result<std::vector<Patch>> planPatches(const std::vector<Eigen::Vector3d>& point
   }
   Planner planner(points, normals, effective);
   const double fov = params.optics.fieldOfViewM();
-  // Neighbouring patches overlap by 5% of the field of view (at least one sample spacing), so that the surface
-  // between sample points and between regions is seen.
+  // Neighbouring patches overlap by 5% of the field of view (at least one sample spacing), so that the
+  // surface between sample points and between regions is seen.
   const double margin = std::max(0.05 * fov, effective.sampleSpacingM);
   std::vector<Patch> patches;
   PatchPlanStats localStats;
@@ -378,7 +393,8 @@ Result<std::vector<Patch>> planPatches(const std::vector<Eigen::Vector3d>& point
           const double cx0 = x0 + s * dx, cx1 = s + 1 == slices ? x1 : x0 + (s + 1) * dx;
           const double cy0 = y0 + b * dy, cy1 = b + 1 == bands ? y1 : y0 + (b + 1) * dy;
           cells.push_back(planner.makeCell(s == 0 ? cx0 : std::nextafter(cx0, 1e300), cx1,
-                                           b == 0 ? cy0 : std::nextafter(cy0, 1e300), cy1, cellMargin, members[r], frame));
+                                           b == 0 ? cy0 : std::nextafter(cy0, 1e300), cy1, cellMargin,
+                                           members[r], frame));
         }
       return cells;
     };
@@ -400,7 +416,8 @@ Result<std::vector<Patch>> planPatches(const std::vector<Eigen::Vector3d>& point
           trial.push_back(std::move(e.patch));
         }
         if (all) {
-          patches.insert(patches.end(), std::make_move_iterator(trial.begin()), std::make_move_iterator(trial.end()));
+          patches.insert(patches.end(), std::make_move_iterator(trial.begin()),
+                         std::make_move_iterator(trial.end()));
           done = true;
           ++localStats.uniformSplitRegions;
         }
@@ -409,7 +426,8 @@ Result<std::vector<Patch>> planPatches(const std::vector<Eigen::Vector3d>& point
     }
     if (!done) {
       const int slices = std::max(1, static_cast<int>(std::ceil((x1 - x0) / usableLength)));
-      for (Cell& c : gridCells(slices, margin)) planner.refine(std::move(c), frame, x, static_cast<int>(r), patches, job);
+      for (Cell& c : gridCells(slices, margin))
+        planner.refine(std::move(c), frame, x, static_cast<int>(r), patches, job);
       if (planner.cancelled()) return JobContext::cancelledError("planning patches");
     }
     (void)before;
@@ -427,8 +445,8 @@ double patchFitRatio(const Patch& patch, const std::vector<Eigen::Vector3d>& poi
   for (int i : patch.points) {
     const Eigen::Vector3d q = T_patch_part * points[i];
     const double along = q.x() < 0 ? -q.x() : std::max(0.0, q.x() - patch.lengthM);
-    worst = std::max({worst, along > 0.0 ? 1.0 + along / params.maxScanLengthM : 0.0, std::abs(q.y()) / (0.5 * fov),
-                      std::abs(q.z()) / (0.5 * dov)});
+    worst = std::max({worst, along > 0.0 ? 1.0 + along / params.maxScanLengthM : 0.0,
+                      std::abs(q.y()) / (0.5 * fov), std::abs(q.z()) / (0.5 * dov)});
     worst = std::max(worst, std::acos(std::clamp(normals[i].dot(patch.normal), -1.0, 1.0)) / params.betaRad);
   }
   return worst;

@@ -20,10 +20,11 @@ enum class ScanDirection {
 };
 
 struct PatchPlanParams {
-  double betaRad = 10.0 * 3.14159265358979323846 / 180.0;  ///< normal similarity (eq. 7): max angle to the patch normal; (0, pi/2)
-  double maxScanLengthM = 0.25;  ///< V_L: the longest linear pass
-  CameraOptics optics;           ///< gives V_F, V_D and the working distance w
-  double speedMps = 0.05;        ///< v: scanning speed, for the line rate (eq. 17)
+  double betaRad = 10.0 * 3.14159265358979323846 /
+                   180.0;          ///< normal similarity (eq. 7): max angle to the patch normal; (0, pi/2)
+  double maxScanLengthM = 0.25;    ///< V_L: the longest linear pass
+  CameraOptics optics;             ///< gives V_F, V_D and the working distance w
+  double speedMps = 0.05;          ///< v: scanning speed, for the line rate (eq. 17)
   double accelerationMps2 = 0.05;  ///< a: for the run-up before and after each pass
   ScanDirection direction = ScanDirection::kLongAxis;
   /// Paper mode: split each region uniformly into k_j slices along x (k_j increased until every patch fits);
@@ -35,26 +36,27 @@ struct PatchPlanParams {
   double sampleSpacingM = 0.0;
 };
 
-/// One linear pass of the camera. Frames are right-handed; transforms map the child frame into the part frame.
+/// One linear pass of the camera. Frames are right-handed; transforms map the child frame into the part
+/// frame.
 struct Patch {
   int region = -1;
-  std::vector<int> points;         ///< indices into the planning cloud
-  Eigen::Vector3d normal;          ///< r_jk: mean of its points' normals (eq. 4), unit, part frame
-  double maxAngleRad = 0.0;        ///< max angle of a point normal to `normal` (< beta)
+  std::vector<int> points;   ///< indices into the planning cloud
+  Eigen::Vector3d normal;    ///< r_jk: mean of its points' normals (eq. 4), unit, part frame
+  double maxAngleRad = 0.0;  ///< max angle of a point normal to `normal` (< beta)
   /// Patch frame: origin on the scan centre line at the start of the pass, in the focal plane; +x travel,
   /// +z = normal, +y across the line.
   Eigen::Isometry3d T_part_patch = Eigen::Isometry3d::Identity();
-  double lengthM = 0.0;            ///< extent along x (<= V_L)
-  double widthM = 0.0;             ///< extent along y (<= V_F)
-  double depthM = 0.0;             ///< extent along z (<= V_D)
+  double lengthM = 0.0;  ///< extent along x (<= V_L)
+  double widthM = 0.0;   ///< extent along y (<= V_F)
+  double depthM = 0.0;   ///< extent along z (<= V_D)
   /// Camera (optical) frame at the first and the last line: +z along the view (eta = -r), +x the travel
   /// (tau), at working distance w from the focal plane (eq. 10).
   Eigen::Isometry3d T_part_cameraStart = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d T_part_cameraEnd = Eigen::Isometry3d::Identity();
-  double lineRateHz = 0.0;         ///< eq. 17 at the plan's speed
-  int roiOffsetPx = 0;             ///< camera ROI across the line covering the patch's width (adaptive ROI)
+  double lineRateHz = 0.0;  ///< eq. 17 at the plan's speed
+  int roiOffsetPx = 0;      ///< camera ROI across the line covering the patch's width (adaptive ROI)
   int roiWidthPx = 0;
-  int lines = 0;                   ///< lines of the pass: length / pixel footprint
+  int lines = 0;  ///< lines of the pass: length / pixel footprint
 };
 
 struct PatchPlanStats {
@@ -66,9 +68,9 @@ struct PatchPlanStats {
 /// V_L x V_F x V_D box around its centre line) and normal similarity (eq. 7), by construction.
 /// kInvalidArgument for bad parameters or inconsistent sizes; kCancelled. Thread-safe.
 Result<std::vector<Patch>> planPatches(const std::vector<Eigen::Vector3d>& points,
-                                       const std::vector<Eigen::Vector3d>& normals, const Segmentation& regions,
-                                       const PatchPlanParams& params, JobContext* job = nullptr,
-                                       PatchPlanStats* stats = nullptr);
+                                       const std::vector<Eigen::Vector3d>& normals,
+                                       const Segmentation& regions, const PatchPlanParams& params,
+                                       JobContext* job = nullptr, PatchPlanStats* stats = nullptr);
 
 /// Checks the two conditions for a given patch against its points (used by tests and after transforms).
 /// Returns the largest violation as a fraction (<= 1 means it fits) for: x within [0, length], |y| <= V_F/2,

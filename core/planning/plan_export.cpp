@@ -65,9 +65,12 @@ void appendJsonString(std::string& out, std::string_view s) {
       // One UTF-8 sequence: lead byte, continuation count, and the smallest code point it may encode.
       int extra = 0;
       uint32_t cp = 0, minCp = 0;
-      if ((c & 0xe0) == 0xc0) extra = 1, cp = c & 0x1f, minCp = 0x80;
-      else if ((c & 0xf0) == 0xe0) extra = 2, cp = c & 0x0f, minCp = 0x800;
-      else if ((c & 0xf8) == 0xf0) extra = 3, cp = c & 0x07, minCp = 0x10000;
+      if ((c & 0xe0) == 0xc0)
+        extra = 1, cp = c & 0x1f, minCp = 0x80;
+      else if ((c & 0xf0) == 0xe0)
+        extra = 2, cp = c & 0x0f, minCp = 0x800;
+      else if ((c & 0xf8) == 0xf0)
+        extra = 3, cp = c & 0x07, minCp = 0x10000;
       bool valid = extra > 0 && i + extra < s.size();
       for (int k = 1; valid && k <= extra; ++k) {
         const auto cc = static_cast<unsigned char>(s[i + k]);
@@ -181,30 +184,39 @@ class JsonWriter {
 
 const char* strategyName(SegmentationStrategy s) {
   switch (s) {
-    case SegmentationStrategy::kPaper: return "paper";
-    case SegmentationStrategy::kFast: return "fast";
+    case SegmentationStrategy::kPaper:
+      return "paper";
+    case SegmentationStrategy::kFast:
+      return "fast";
   }
   return "unknown";
 }
 const char* exteriorName(ExteriorMode m) {
   switch (m) {
-    case ExteriorMode::kLineEjection: return "line_ejection";
-    case ExteriorMode::kRayCast: return "ray_cast";
+    case ExteriorMode::kLineEjection:
+      return "line_ejection";
+    case ExteriorMode::kRayCast:
+      return "ray_cast";
   }
   return "unknown";
 }
 const char* normalsName(NormalSource n) {
   switch (n) {
-    case NormalSource::kMeshInterpolated: return "mesh_interpolated";
-    case NormalSource::kMeshFace: return "mesh_face";
-    case NormalSource::kPcl: return "pcl";
+    case NormalSource::kMeshInterpolated:
+      return "mesh_interpolated";
+    case NormalSource::kMeshFace:
+      return "mesh_face";
+    case NormalSource::kPcl:
+      return "pcl";
   }
   return "unknown";
 }
 const char* directionName(ScanDirection d) {
   switch (d) {
-    case ScanDirection::kPaperShortestEdge: return "paper_shortest_edge";
-    case ScanDirection::kLongAxis: return "long_axis";
+    case ScanDirection::kPaperShortestEdge:
+      return "paper_shortest_edge";
+    case ScanDirection::kLongAxis:
+      return "long_axis";
   }
   return "unknown";
 }
@@ -225,7 +237,9 @@ bool tourIsValid(const ScanPlan& plan) {
   return plan.tour.reversed.size() == plan.tour.order.size();
 }
 
-bool validPatchIndex(const ScanPlan& plan, int id) { return id >= 0 && static_cast<size_t>(id) < plan.patches.size(); }
+bool validPatchIndex(const ScanPlan& plan, int id) {
+  return id >= 0 && static_cast<size_t>(id) < plan.patches.size();
+}
 
 Error ioError(int err, const std::string& what) {
   return Error(ErrorCode::kIoError, what + ": " + std::generic_category().message(err));
@@ -426,14 +440,16 @@ std::string planToCsv(const ScanPlan& plan) {
     if (!validPatchIndex(plan, id)) continue;
     const Patch& p = plan.patches[id];
     const bool rev = k < t.reversed.size() && t.reversed[k];
-    out += std::to_string(k) + ',' + std::to_string(id) + ',' + std::to_string(p.region) + ',' + (rev ? '1' : '0');
+    out += std::to_string(k) + ',' + std::to_string(id) + ',' + std::to_string(p.region) + ',' +
+           (rev ? '1' : '0');
     for (const auto& pose : {tourStartPose(plan.patches, t, k), tourEndPose(plan.patches, t, k)}) {
       const Eigen::Matrix<double, 6, 1> v = toUrPose(pose);
       for (int c = 0; c < 6; ++c) num(v[c]);
     }
     num(p.lengthM);
     num(p.lineRateHz);
-    out += ',' + std::to_string(p.roiOffsetPx) + ',' + std::to_string(p.roiWidthPx) + ',' + std::to_string(p.lines);
+    out += ',' + std::to_string(p.roiOffsetPx) + ',' + std::to_string(p.roiWidthPx) + ',' +
+           std::to_string(p.lines);
     out += '\n';
   }
   return out;
@@ -453,7 +469,8 @@ Result<void> validateForUrScript(const ScanPlan& plan, const Eigen::Isometry3d& 
   if (!positive(plan.params.patches.speedMps)) return bad("the scan speed must be positive");
   if (!positive(plan.params.patches.accelerationMps2)) return bad("the scan acceleration must be positive");
   if (!positive(plan.params.transferSpeedMps)) return bad("the transfer speed must be positive");
-  if (!positive(plan.params.transferAccelerationMps2)) return bad("the transfer acceleration must be positive");
+  if (!positive(plan.params.transferAccelerationMps2))
+    return bad("the transfer acceleration must be positive");
   if (!(options.approachClearanceM >= 0.0) || !std::isfinite(options.approachClearanceM))
     return bad("the approach clearance must not be negative");
   for (size_t k = 0; k < t.order.size(); ++k) {
@@ -500,7 +517,8 @@ std::string planToUrScript(const ScanPlan& plan, const Eigen::Isometry3d& T_base
   s += "# passes: " + std::to_string(t.order.size()) + " at v = " + fixed(v, 6) + " m/s, a = " + fixed(a, 6) +
        " m/s^2, run-up and run-out " + fixed(runUp, 6) + " m; transfers at v = " + fixed(vt, 6) +
        " m/s, a = " + fixed(at, 6) + " m/s^2; clearance " + fixed(clearance, 6) + " m\n";
-  s += "# poses: p[x, y, z, rx, ry, rz] of the camera (the TCP) in the robot base frame; m, rotation vector rad\n";
+  s += "# poses: p[x, y, z, rx, ry, rz] of the camera (the TCP) in the robot base frame; m, rotation vector "
+       "rad\n";
   s += "def specscan_scan():\n";
   s += "  # TCP = camera optical frame: +z view axis, +x travel\n";
   s += "  set_tcp(" + pose(T_flange_camera) + ")\n";
@@ -540,7 +558,8 @@ std::string planToUrScript(const ScanPlan& plan, const Eigen::Isometry3d& T_base
 
 Result<void> writeFileAtomically(const std::string& path, const std::string& content) {
   if (path.empty()) return Error(ErrorCode::kInvalidArgument, "no file name given");
-  if (path.back() == '/') return Error(ErrorCode::kInvalidArgument, "'" + path + "' names a folder, not a file");
+  if (path.back() == '/')
+    return Error(ErrorCode::kInvalidArgument, "'" + path + "' names a folder, not a file");
   const size_t slash = path.rfind('/');
   const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
   const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
@@ -555,7 +574,8 @@ Result<void> writeFileAtomically(const std::string& path, const std::string& con
     tmp = (slash == std::string::npos ? std::string() : path.substr(0, slash + 1)) + "." + base + ".tmp-" +
           std::to_string(::getpid()) + "-" + std::to_string(counter.fetch_add(1));
     fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0 && errno != EEXIST) return ioError(errno, "cannot create a file in " + dir).withContext(context);
+    if (fd < 0 && errno != EEXIST)
+      return ioError(errno, "cannot create a file in " + dir).withContext(context);
   }
   if (fd < 0) return ioError(EEXIST, "cannot create a temporary file in " + dir).withContext(context);
 

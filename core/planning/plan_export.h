@@ -18,33 +18,37 @@ inline constexpr int kPlanJsonVersion = 1;
 
 /// The plan as a JSON document (UTF-8, 2-space indented, trailing newline). Schema, version 1:
 ///
-///     {"format": "specscan-plan", "version": 1, "generator": "SpecScan 0.1.0", "part": "<name>", "units": "m",
-///      "params": {gamma_deg, beta_deg, samples, density_per_mm2, seed (sampling), segmentation_seed, strategy
+///     {"format": "specscan-plan", "version": 1, "generator": "SpecScan 0.1.0", "part": "<name>", "units":
+///     "m",
+///      "params": {gamma_deg, beta_deg, samples, density_per_mm2, seed (sampling), segmentation_seed,
+///      strategy
 ///                 ("paper"|"fast"), max_regions, exterior_mode ("line_ejection"|"ray_cast"),
 ///                 exterior {polar_steps, azimuth_steps, line_tolerance_deg, rays_per_point, seed},
-///                 normals_source ("mesh_interpolated"|"mesh_face"|"pcl"), normal_neighbours, split_disconnected,
-///                 scan_direction ("paper_shortest_edge"|"long_axis"), paper_uniform_split,
-///                 optics {pixels, pixel_size_m, focal_length_m, f_number, working_distance_m, max_line_rate_hz,
+///                 normals_source ("mesh_interpolated"|"mesh_face"|"pcl"), normal_neighbours,
+///                 split_disconnected, scan_direction ("paper_shortest_edge"|"long_axis"),
+///                 paper_uniform_split, optics {pixels, pixel_size_m, focal_length_m, f_number,
+///                 working_distance_m, max_line_rate_hz,
 ///                         field_of_view_m, depth_of_view_m},
 ///                 speed_mps, acceleration_mps2, max_scan_length_m, transfer_speed_mps,
 ///                 transfer_acceleration_mps2, two_opt, max_two_opt_passes, coverage_samples_per_point},
 ///      "stats": {N_M, N_E, N_R, N_R_before_split, patches, coverage, path_length_m, nn_path_length_m,
-///                scan_time_s, sampling_s, exterior_s, normals_s, segmentation_s, patches_s, tour_s, coverage_s,
-///                total_s},
+///                scan_time_s, sampling_s, exterior_s, normals_s, segmentation_s, patches_s, tour_s,
+///                coverage_s, total_s},
 ///      "coverage": {fraction, samples, uncovered_points},
 ///      "regions": [{id, size, normal [3], max_angle_deg}],
-///      "patches": [{id, region, point_count, normal [3], max_angle_deg, length_m, width_m, depth_m, line_rate_hz,
+///      "patches": [{id, region, point_count, normal [3], max_angle_deg, length_m, width_m, depth_m,
+///      line_rate_hz,
 ///                   roi_offset_px, roi_width_px, lines, T_part_patch [16],
 ///                   camera_start {position [3], rotation_vector [3], matrix [16]}, camera_end {...}}],
 ///      "tour": {order [], reversed [] (0|1 per position), transfer_m, nn_transfer_m, scan_m, two_opt_moves}}
 ///
-/// Frames: everything in the part frame; a pose's `matrix` is the 4x4 T_part_child, row-major; `rotation_vector`
-/// is its axis * angle (rad, norm in [0, pi], as toUrPose()). Camera poses are the patch's own (start -> end
-/// along +x); a pass that the tour marks reversed is scanned end -> start with the camera turned 180 deg about
-/// its view axis (tourStartPose()). Units: metres, seconds, Hz; angles in degrees where the key says `_deg`.
-/// Numbers are written with the shortest digits that read back to the same double (full precision), in the C
-/// locale whatever the process locale; a NaN or infinite value is written as null. The point cloud is not part
-/// of the document. Never fails; thread-safe.
+/// Frames: everything in the part frame; a pose's `matrix` is the 4x4 T_part_child, row-major;
+/// `rotation_vector` is its axis * angle (rad, norm in [0, pi], as toUrPose()). Camera poses are the patch's
+/// own (start -> end along +x); a pass that the tour marks reversed is scanned end -> start with the camera
+/// turned 180 deg about its view axis (tourStartPose()). Units: metres, seconds, Hz; angles in degrees where
+/// the key says `_deg`. Numbers are written with the shortest digits that read back to the same double (full
+/// precision), in the C locale whatever the process locale; a NaN or infinite value is written as null. The
+/// point cloud is not part of the document. Never fails; thread-safe.
 std::string planToJson(const ScanPlan& plan);
 
 /// Writes planToJson() to `path` atomically (a temporary file in the same folder, fsync, rename), so readers
@@ -73,21 +77,24 @@ struct UrScriptOptions {
   double approachClearanceM = 0.02;
 };
 
-/// kInvalidArgument naming what makes the plan unfit for planToUrScript(): an empty tour or one naming missing
-/// patches, `reversed` not matching `order` in size, non-finite poses or poses further than 100 m from the
-/// base, T_base_part / T_flange_camera not rigid, a scan or transfer speed / acceleration not positive
+/// kInvalidArgument naming what makes the plan unfit for planToUrScript(): an empty tour or one naming
+/// missing patches, `reversed` not matching `order` in size, non-finite poses or poses further than 100 m
+/// from the base, T_base_part / T_flange_camera not rigid, a scan or transfer speed / acceleration not
+/// positive
 /// (>= 1e-6), a negative clearance.
 Result<void> validateForUrScript(const ScanPlan& plan, const Eigen::Isometry3d& T_base_part,
-                                 const Eigen::Isometry3d& T_flange_camera, const UrScriptOptions& options = {});
+                                 const Eigen::Isometry3d& T_flange_camera,
+                                 const UrScriptOptions& options = {});
 
 /// A URScript program (ASCII) a UR controller runs as is: `def specscan_scan():` ... `end`, then
 /// `specscan_scan()`. It sets the TCP to the camera (`set_tcp(T_flange_camera)`), so every movel target is a
 /// camera pose T_base_camera = T_base_part * T_part_camera as `p[x, y, z, rx, ry, rz]` (m, rotation vector in
-/// rad, in the controller's base frame: for ROS users that is `base`, not `base_link`, which is turned 180 deg
-/// about z). Per pass, in tour order, four movel (two when approachClearanceM == 0):
+/// rad, in the controller's base frame: for ROS users that is `base`, not `base_link`, which is turned 180
+/// deg about z). Per pass, in tour order, four movel (two when approachClearanceM == 0):
 ///   1. transfer to the approach pose (run-up start backed off by the clearance), at the transfer a, v;
 ///   2. down to the run-up start, at the transfer a, v (skipped with no clearance);
-///   3. one linear move from the run-up start to the run-out end at the plan's a and v: the pass lengthened by
+///   3. one linear move from the run-up start to the run-out end at the plan's a and v: the pass lengthened
+///   by
 ///      v^2 / (2a) at each end, so the camera is at constant speed v over the whole pass;
 ///   4. back off from the run-out end by the clearance (skipped with no clearance).
 /// Comment lines name the pass, patch, region, line rate, ROI and line count. Positions with 8 decimals
@@ -111,8 +118,8 @@ Eigen::Matrix<double, 6, 1> toUrPose(const Eigen::Isometry3d& T);
 Eigen::Isometry3d fromUrPose(const Eigen::Matrix<double, 6, 1>& pose);
 
 /// Writes `content` to `path` atomically (temporary file in the same folder with the process umask applied,
-/// fsync, rename, fsync of the folder). kInvalidArgument for an empty path or one ending in '/'; kIoError with
-/// the OS's reason; nothing is left behind on failure. Thread-safe.
+/// fsync, rename, fsync of the folder). kInvalidArgument for an empty path or one ending in '/'; kIoError
+/// with the OS's reason; nothing is left behind on failure. Thread-safe.
 Result<void> writeFileAtomically(const std::string& path, const std::string& content);
 
 }  // namespace specscan::core

@@ -14,17 +14,23 @@
 #include "core/planning/surface_sampler.h"
 
 // Notes on the paper (Sec. III.B, Algorithm 1) and the choices made where it is silent or ambiguous:
-//  * "while sigma_t > sigma_{t-1}" with sigma_{-1} = -1: the inner loop is a do-while, so every K gets at least one
+//  * "while sigma_t > sigma_{t-1}" with sigma_{-1} = -1: the inner loop is a do-while, so every K gets at
+//  least one
 //    assign + update pass, and it stops at the first pass that does not increase sigma (equal counts as "no
 //    increase", the paper's "smaller than" read together with the strict '>' of the pseudo-code).
-//  * sigma_t counts non-empty regions whose max alpha_ij (measured against the region's *updated* mean, eq. 4) is
-//    below gamma. An empty region keeps its r_j, does not count towards sigma, and is dropped from the output.
-//  * The "until" test (max alpha_ij < gamma over all points) is evaluated on the state the inner loop ended in, i.e.
-//    after its last update. That state is what is returned, even when an earlier pass of the same K had a larger
-//    sigma: only the returned state needs to, and does, satisfy the criterion. finalK is that K.
+//  * sigma_t counts non-empty regions whose max alpha_ij (measured against the region's *updated* mean, eq.
+//  4) is
+//    below gamma. An empty region keeps its r_j, does not count towards sigma, and is dropped from the
+//    output.
+//  * The "until" test (max alpha_ij < gamma over all points) is evaluated on the state the inner loop ended
+//  in, i.e.
+//    after its last update. That state is what is returned, even when an earlier pass of the same K had a
+//    larger sigma: only the returned state needs to, and does, satisfy the criterion. finalK is that K.
 //  * The random r_j of every K come from one Rng(seed) stream, so a run is reproducible for a seed.
-//  * Eq. 4 and 5 are applied to the normalised input normals (inputs are accepted within 1e-3 of unit length).
-//  * "alpha < gamma" is tested as n.r > cos(gamma) + kCosMargin: the tiny margin keeps the guarantee true for an
+//  * Eq. 4 and 5 are applied to the normalised input normals (inputs are accepted within 1e-3 of unit
+//  length).
+//  * "alpha < gamma" is tested as n.r > cos(gamma) + kCosMargin: the tiny margin keeps the guarantee true for
+//  an
 //    independent acos-based check that sums the means in another order.
 namespace specscan::core {
 namespace {
@@ -58,7 +64,9 @@ struct Directions {
   double dot(size_t i, const Eigen::Vector3d& v) const { return x[i] * v.x() + y[i] * v.y() + z[i] * v.z(); }
 };
 
-bool isCancelled(const JobContext* job) { return job != nullptr && job->cancelled(); }
+bool isCancelled(const JobContext* job) {
+  return job != nullptr && job->cancelled();
+}
 
 /// Read-only view of the input normals as unit vectors, normalised on access: the fast path never copies the
 /// whole input (on large clouds, first-touching a copy costs more than the arithmetic it saves).
@@ -77,11 +85,13 @@ std::optional<Error> checkNormals(const std::vector<Eigen::Vector3d>& normals) {
   if (normals.empty()) return Error(ErrorCode::kInvalidArgument, "there are no normals to segment");
   for (size_t i = 0; i < normals.size(); ++i) {
     const Eigen::Vector3d& n = normals[i];
-    if (!n.allFinite()) return Error(ErrorCode::kInvalidArgument, "normal " + std::to_string(i) + " is not finite");
+    if (!n.allFinite())
+      return Error(ErrorCode::kInvalidArgument, "normal " + std::to_string(i) + " is not finite");
     const double len = n.norm();
     if (!(std::abs(len - 1.0) <= kUnitTolerance))
-      return Error(ErrorCode::kInvalidArgument,
-                   "normal " + std::to_string(i) + " is not a unit vector (length " + std::to_string(len) + ")");
+      return Error(
+          ErrorCode::kInvalidArgument,
+          "normal " + std::to_string(i) + " is not a unit vector (length " + std::to_string(len) + ")");
   }
   return std::nullopt;
 }
@@ -93,10 +103,10 @@ Directions toDirections(const UnitView& n) {
   return d;
 }
 
-// Best centre (largest dot = smallest angle, eq. 5) for one block of kBlock points; ties go to the lower index, as
-// a sequential argmin would. The centre loop is outside so the loop over the block is branch-free. GCC does not
-// if-convert the compare-select under the default -ftrapping-math, so GCC/Clang get explicit 2-lane vectors (4x
-// faster than the branchy scalar loop); other compilers get the portable loop.
+// Best centre (largest dot = smallest angle, eq. 5) for one block of kBlock points; ties go to the lower
+// index, as a sequential argmin would. The centre loop is outside so the loop over the block is branch-free.
+// GCC does not if-convert the compare-select under the default -ftrapping-math, so GCC/Clang get explicit
+// 2-lane vectors (4x faster than the branchy scalar loop); other compilers get the portable loop.
 #if defined(__GNUC__)
 using Vec2d = double __attribute__((vector_size(16)));
 using Vec2l = int64_t __attribute__((vector_size(16)));
@@ -163,9 +173,9 @@ void assignRange(const Directions& pts, size_t begin, size_t end, const Directio
   std::copy_n(out, m, label + b);
 }
 
-// Assigns every point to its nearest centre. Work is handed out in chunks of about a million dot products (~1 ms)
-// so a cancel is seen quickly; two threads share the chunks when the pass is large enough to pay for a thread.
-// Returns false when the job was cancelled (labels are then partial).
+// Assigns every point to its nearest centre. Work is handed out in chunks of about a million dot products (~1
+// ms) so a cancel is seen quickly; two threads share the chunks when the pass is large enough to pay for a
+// thread. Returns false when the job was cancelled (labels are then partial).
 bool assignNearest(const Directions& pts, const Directions& cen, std::vector<int>& label, JobContext* job) {
   const size_t n = pts.size();
   const size_t k = std::max<size_t>(1, cen.size());
@@ -200,10 +210,12 @@ bool assignNearest(const Directions& pts, const Directions& cen, std::vector<int
   return !stop.load();
 }
 
-double safeAcos(double c) { return std::acos(std::clamp(c, -1.0, 1.0)); }
+double safeAcos(double c) {
+  return std::acos(std::clamp(c, -1.0, 1.0));
+}
 
-// Builds the output from a per-point cluster id: regions renumbered by first appearance in point order, means by
-// eq. 4 over the final members, max angles measured point by point.
+// Builds the output from a per-point cluster id: regions renumbered by first appearance in point order, means
+// by eq. 4 over the final members, max angles measured point by point.
 Segmentation finalise(const UnitView& n, std::vector<int> cluster, int clusterCount) {
   Segmentation s;
   std::vector<int> remap(static_cast<size_t>(clusterCount), -1);
@@ -221,14 +233,16 @@ Segmentation finalise(const UnitView& n, std::vector<int> cluster, int clusterCo
     ++s.sizes[static_cast<size_t>(s.labels[i])];
   }
   s.meanNormals.resize(static_cast<size_t>(next));
-  for (int j = 0; j < next; ++j) s.meanNormals[static_cast<size_t>(j)] = sums[static_cast<size_t>(j)].normalized();
+  for (int j = 0; j < next; ++j)
+    s.meanNormals[static_cast<size_t>(j)] = sums[static_cast<size_t>(j)].normalized();
   std::vector<double> minDot(static_cast<size_t>(next), 2.0);
   for (size_t i = 0; i < n.size(); ++i) {
     const auto j = static_cast<size_t>(s.labels[i]);
     minDot[j] = std::min(minDot[j], n.dot(i, s.meanNormals[j]));
   }
   s.maxAngleRad.resize(static_cast<size_t>(next));
-  for (int j = 0; j < next; ++j) s.maxAngleRad[static_cast<size_t>(j)] = safeAcos(minDot[static_cast<size_t>(j)]);
+  for (int j = 0; j < next; ++j)
+    s.maxAngleRad[static_cast<size_t>(j)] = safeAcos(minDot[static_cast<size_t>(j)]);
   return s;
 }
 
@@ -248,8 +262,8 @@ Result<Segmentation> segmentPaper(const UnitView& unit, const SegmentationParams
   int passes = 0;
   for (int k = 1;; ++k) {
     if (k > params.maxRegions)
-      return Error(ErrorCode::kLimitExceeded, "the paper's K-means needs more than " +
-                                                  std::to_string(params.maxRegions) + " regions")
+      return Error(ErrorCode::kLimitExceeded,
+                   "the paper's K-means needs more than " + std::to_string(params.maxRegions) + " regions")
           .withContext(kStage);
     const auto kk = static_cast<size_t>(k);
     centres.resize(kk);
@@ -275,7 +289,8 @@ Result<Segmentation> segmentPaper(const UnitView& unit, const SegmentationParams
       minDot.assign(kk, 2.0);
       for (size_t i = 0; i < count; ++i) {
         const auto j = static_cast<size_t>(label[i]);
-        minDot[j] = std::min(minDot[j], centres.x[j] * n.x[i] + centres.y[j] * n.y[i] + centres.z[j] * n.z[i]);
+        minDot[j] =
+            std::min(minDot[j], centres.x[j] * n.x[i] + centres.y[j] * n.y[i] + centres.z[j] * n.z[i]);
       }
       sigma = 0;
       int nonEmpty = 0;
@@ -289,7 +304,8 @@ Result<Segmentation> segmentPaper(const UnitView& unit, const SegmentationParams
         }
       }
       converged = sigma == nonEmpty;
-      if (job) job->progress(0.99 * static_cast<double>(satisfiedPoints) / static_cast<double>(count), "segmenting");
+      if (job)
+        job->progress(0.99 * static_cast<double>(satisfiedPoints) / static_cast<double>(count), "segmenting");
     } while (sigma > sigmaPrev);
     if (converged) {
       Segmentation s = finalise(unit, std::move(label), k);
@@ -304,45 +320,48 @@ Result<Segmentation> segmentPaper(const UnitView& unit, const SegmentationParams
 // ---------------------------------------------------------------------------------------------------------------
 // Fast strategy
 //
-// 1. Items. Normals are binned on a gnomonic cube map with cells about gamma/6 wide (a dense table for small grids,
-//    a hash table sized by the point count otherwise). Sampled CAD surfaces repeat normals a lot (the demo bottle:
-//    7,823 points, ~550 items at 15 deg), and a million points on a sphere give ~7,000 items. An item carries the
-//    sum of its normals (so every mean below is exactly eq. 4 over points), its unit mean u, and its spread e (max
-//    angle of its points to u). By the triangle inequality u.r > cos(gamma - e) proves all its points are within
-//    gamma of r; only items that fail this are checked point by point, so every validity test below is exact for
-//    the actual points. One item always satisfies gamma (its cell is far narrower than gamma), which makes the
-//    repair terminate.
+// 1. Items. Normals are binned on a gnomonic cube map with cells about gamma/6 wide (a dense table for small
+// grids,
+//    a hash table sized by the point count otherwise). Sampled CAD surfaces repeat normals a lot (the demo
+//    bottle: 7,823 points, ~550 items at 15 deg), and a million points on a sphere give ~7,000 items. An item
+//    carries the sum of its normals (so every mean below is exactly eq. 4 over points), its unit mean u, and
+//    its spread e (max angle of its points to u). By the triangle inequality u.r > cos(gamma - e) proves all
+//    its points are within gamma of r; only items that fail this are checked point by point, so every
+//    validity test below is exact for the actual points. One item always satisfies gamma (its cell is far
+//    narrower than gamma), which makes the repair terminate.
 // 2. Seeding: farthest-point traversal from a seed-chosen item, stopping once every item is within
 //    kSeedSpacing * gamma of a seed: deterministic, spread like a packing, and close to the final count.
-// 3. A few rounds of weighted spherical k-means (Lloyd, assignment by max dot, vectorised, 2 threads when large);
+// 3. A few rounds of weighted spherical k-means (Lloyd, assignment by max dot, vectorised, 2 threads when
+// large);
 //    after each round every region that violates gamma gets one extra centre at its worst item (warm start).
 // 4. Guaranteed repair: any region still violating is bisected (2-means seeded by its worst item and the item
 //    farthest from that) recursively until every piece satisfies gamma.
 // 5. Merge: pairs of regions whose means are within 2 gamma (necessary for a valid union) are merged, closest
 //    first, when the union, with the union's own mean, still satisfies gamma. Repeated until nothing merges.
-// 6. Dissolve: smallest first, a region is removed when all of its items can move to nearby regions that still
-//    satisfy gamma with their new means. Steps 5-6 are what bring N_R below the paper's; every change is checked
-//    exactly, so the guarantee holds for the final members.
-// The constants below were tuned on uniform spheres and the three demo parts at 15/18/20 deg: more Lloyd passes or
-// other seed spacings change N_R by a few percent either way and only cost time.
+// 6. Dissolve: smallest first, a region is removed when all of its items can move to nearby regions that
+// still
+//    satisfy gamma with their new means. Steps 5-6 are what bring N_R below the paper's; every change is
+//    checked exactly, so the guarantee holds for the final members.
+// The constants below were tuned on uniform spheres and the three demo parts at 15/18/20 deg: more Lloyd
+// passes or other seed spacings change N_R by a few percent either way and only cost time.
 
 constexpr double kSeedSpacing = 1.2;
 constexpr int kMaxRounds = 6;
 constexpr int kFirstLloydPasses = 4;
 constexpr int kLaterLloydPasses = 2;
 constexpr double kCellsPerGamma = 6.0;
-// A cell's angular diameter is at most 2 sqrt(2) / res <= sqrt(2) gamma / kCellsPerGamma; it must stay below gamma
-// for a one-item region to always meet gamma, which is what makes the repair terminate.
+// A cell's angular diameter is at most 2 sqrt(2) / res <= sqrt(2) gamma / kCellsPerGamma; it must stay below
+// gamma for a one-item region to always meet gamma, which is what makes the repair terminate.
 static_assert(kCellsPerGamma > 2.0, "cube-map cells must be much narrower than gamma");
 
 struct Items {
-  Directions u;                       ///< unit mean of each item
-  std::vector<Eigen::Vector3d> sum;   ///< sum of the item's normals
-  std::vector<double> cosSafe;        ///< u.r above this: every point of the item is within gamma of r
-  std::vector<char> single;           ///< item is one direction (u itself): no point check needed
-  std::vector<size_t> start;          ///< CSR: points of item i are order[start[i] .. start[i+1])
+  Directions u;                      ///< unit mean of each item
+  std::vector<Eigen::Vector3d> sum;  ///< sum of the item's normals
+  std::vector<double> cosSafe;       ///< u.r above this: every point of the item is within gamma of r
+  std::vector<char> single;          ///< item is one direction (u itself): no point check needed
+  std::vector<size_t> start;         ///< CSR: points of item i are order[start[i] .. start[i+1])
   std::vector<int> order;
-  std::vector<int> itemOf;            ///< item of each point
+  std::vector<int> itemOf;  ///< item of each point
   size_t size() const { return u.size(); }
 };
 
@@ -373,8 +392,8 @@ uint64_t cubeCell(double x, double y, double z, uint64_t res) {
   return (face * res + iu) * res + iv;
 }
 
-/// Maps occupied cube-map cells to item ids: a dense table when the grid is small, else open addressing sized by
-/// the point count, so memory stays linear in the number of points.
+/// Maps occupied cube-map cells to item ids: a dense table when the grid is small, else open addressing sized
+/// by the point count, so memory stays linear in the number of points.
 class CellTable {
  public:
   CellTable(uint64_t cells, size_t points) {
@@ -414,8 +433,8 @@ Items buildItems(const UnitView& n, double gamma, JobContext* job, bool& cancell
   Items it;
   const size_t count = n.size();
   const double cosLimit = std::cos(gamma) + kCosMargin;
-  // Cell width in face coordinates 2/res bounds its angular width (the gnomonic map only shrinks towards the face
-  // edges), so a cell's diagonal is below sqrt(2) * gamma / kCellsPerGamma: far below gamma.
+  // Cell width in face coordinates 2/res bounds its angular width (the gnomonic map only shrinks towards the
+  // face edges), so a cell's diagonal is below sqrt(2) * gamma / kCellsPerGamma: far below gamma.
   const double resD = std::ceil(2.0 * kCellsPerGamma / gamma);
   it.itemOf.resize(count);
   if (resD > static_cast<double>(1 << 20)) {  // absurdly small gamma: keys would overflow; one item per point
@@ -455,7 +474,8 @@ Items buildItems(const UnitView& n, double gamma, JobContext* job, bool& cancell
   for (size_t j = 0; j < m; ++j) it.start[j + 1] = it.start[j] + counts[j];
   it.order.resize(count);
   std::vector<size_t> fill(it.start.begin(), it.start.end() - 1);
-  for (size_t i = 0; i < count; ++i) it.order[fill[static_cast<size_t>(it.itemOf[i])]++] = static_cast<int>(i);
+  for (size_t i = 0; i < count; ++i)
+    it.order[fill[static_cast<size_t>(it.itemOf[i])]++] = static_cast<int>(i);
   it.u.resize(m);
   for (size_t j = 0; j < m; ++j) it.u.set(j, it.sum[j].normalized());
   std::vector<double> minDot(m, 2.0);
@@ -518,8 +538,8 @@ struct Partition {
   std::vector<Eigen::Vector3d> sums;
 };
 
-// Splits one cluster in two by 2-means seeded at its worst item and the item farthest from it. Both halves are
-// non-empty: the seeds differ in direction (a cluster of one direction always satisfies gamma).
+// Splits one cluster in two by 2-means seeded at its worst item and the item farthest from it. Both halves
+// are non-empty: the seeds differ in direction (a cluster of one direction always satisfies gamma).
 std::pair<std::vector<int>, std::vector<int>> bisect(const Items& it, const std::vector<int>& members,
                                                      int worstItem) {
   const auto w = static_cast<size_t>(worstItem);
@@ -655,9 +675,10 @@ bool mergeRegions(const Items& it, const UnitView& n, Partition& part, double ga
   return true;
 }
 
-// Tries to remove regions one at a time, smallest first: each item of the region moves to the nearby region whose
-// mean is closest, and the move is kept only if every receiving region still satisfies gamma with its new mean.
-// Catches what pairwise merging cannot (a region that straddles several neighbours). Returns false when cancelled.
+// Tries to remove regions one at a time, smallest first: each item of the region moves to the nearby region
+// whose mean is closest, and the move is kept only if every receiving region still satisfies gamma with its
+// new mean. Catches what pairwise merging cannot (a region that straddles several neighbours). Returns false
+// when cancelled.
 bool dissolveRegions(const Items& it, const UnitView& n, Partition& part, double gamma, double cosLimit,
                      JobContext* job) {
   const double cosNear = std::cos(std::min(3.0 * gamma, M_PI));
@@ -741,8 +762,8 @@ bool dissolveRegions(const Items& it, const UnitView& n, Partition& part, double
   return true;
 }
 
-// Weighted spherical k-means on the items from the given centres. Ends after an update, so the centres are the
-// eq. 4 means of the labels. Returns false when cancelled.
+// Weighted spherical k-means on the items from the given centres. Ends after an update, so the centres are
+// the eq. 4 means of the labels. Returns false when cancelled.
 bool lloyd(const Items& it, Directions& centres, std::vector<int>& label, int maxPasses, int& passes,
            JobContext* job) {
   std::vector<int> previous;
@@ -844,7 +865,8 @@ Result<Segmentation> segmentFast(const UnitView& n, const SegmentationParams& pa
   if (!mergeRegions(it, n, part, gamma, cosLimit, job)) return JobContext::cancelledError(kStage);
   if (!dissolveRegions(it, n, part, gamma, cosLimit, job)) return JobContext::cancelledError(kStage);
   if (part.members.size() > static_cast<size_t>(params.maxRegions))
-    return Error(ErrorCode::kLimitExceeded, std::to_string(part.members.size()) + " regions exceed the limit of " +
+    return Error(ErrorCode::kLimitExceeded, std::to_string(part.members.size()) +
+                                                " regions exceed the limit of " +
                                                 std::to_string(params.maxRegions))
         .withContext(kStage);
 
@@ -883,7 +905,8 @@ class VoxelGrid {
     for (size_t c = 0; c < keys_.size(); ++c) start_[c + 1] += start_[c];
     members_.resize(subset.size());
     std::vector<size_t> fill(start_.begin(), start_.end() - 1);
-    for (size_t k = 0; k < subset.size(); ++k) members_[fill[static_cast<size_t>(cellOf_[k])]++] = static_cast<int>(k);
+    for (size_t k = 0; k < subset.size(); ++k)
+      members_[fill[static_cast<size_t>(cellOf_[k])]++] = static_cast<int>(k);
   }
 
   struct Key {
@@ -945,8 +968,8 @@ int findRoot(std::vector<int>& parent, int i) {
   return i;
 }
 
-// Connected components of a subset (ascending point indices) under "closer than link"; each component comes out
-// in ascending order, components ordered by their first point. Returns false when cancelled.
+// Connected components of a subset (ascending point indices) under "closer than link"; each component comes
+// out in ascending order, components ordered by their first point. Returns false when cancelled.
 bool components(const std::vector<Eigen::Vector3d>& points, const std::vector<int>& subset, double link,
                 std::vector<std::vector<int>>& out, JobContext* job) {
   out.clear();
@@ -1042,8 +1065,8 @@ std::pair<std::vector<int>, std::vector<int>> bisectPoints(const UnitView& n, co
 
 }  // namespace
 
-Result<Segmentation> segmentByNormals(const std::vector<Eigen::Vector3d>& normals, const SegmentationParams& params,
-                                      JobContext* job) {
+Result<Segmentation> segmentByNormals(const std::vector<Eigen::Vector3d>& normals,
+                                      const SegmentationParams& params, JobContext* job) {
   if (!(params.gammaRad > 0.0 && params.gammaRad < M_PI / 2))
     return Error(ErrorCode::kInvalidArgument, "gamma must be between 0 and 90 degrees (exclusive), got " +
                                                   std::to_string(params.gammaRad) + " rad")
@@ -1058,15 +1081,16 @@ Result<Segmentation> segmentByNormals(const std::vector<Eigen::Vector3d>& normal
 }
 
 Result<Segmentation> splitDisconnectedRegions(const std::vector<Eigen::Vector3d>& points,
-                                              const std::vector<Eigen::Vector3d>& normals, const Segmentation& in,
-                                              double linkDistance, JobContext* job) {
+                                              const std::vector<Eigen::Vector3d>& normals,
+                                              const Segmentation& in, double linkDistance, JobContext* job) {
   if (points.size() != normals.size() || in.labels.size() != points.size())
     return Error(ErrorCode::kInvalidArgument, "points (" + std::to_string(points.size()) + "), normals (" +
                                                   std::to_string(normals.size()) + ") and labels (" +
                                                   std::to_string(in.labels.size()) + ") differ in number")
         .withContext(kSplitStage);
   if (!(linkDistance > 0.0) || !std::isfinite(linkDistance))
-    return Error(ErrorCode::kInvalidArgument, "the link distance must be positive and finite").withContext(kSplitStage);
+    return Error(ErrorCode::kInvalidArgument, "the link distance must be positive and finite")
+        .withContext(kSplitStage);
   Segmentation out;
   out.iterations = in.iterations;
   out.finalK = in.finalK;
@@ -1074,24 +1098,26 @@ Result<Segmentation> splitDisconnectedRegions(const std::vector<Eigen::Vector3d>
   const auto regions = in.regionCount();
   for (size_t i = 0; i < points.size(); ++i) {
     if (!points[i].allFinite())
-      return Error(ErrorCode::kInvalidArgument, "point " + std::to_string(i) + " is not finite").withContext(kSplitStage);
+      return Error(ErrorCode::kInvalidArgument, "point " + std::to_string(i) + " is not finite")
+          .withContext(kSplitStage);
     if ((points[i].cwiseAbs() / linkDistance).maxCoeff() > 1e15)
       return Error(ErrorCode::kInvalidArgument, "the link distance is too small for the extent of the points")
           .withContext(kSplitStage);
     if (in.labels[i] < 0 || static_cast<size_t>(in.labels[i]) >= regions)
-      return Error(ErrorCode::kInvalidArgument,
-                   "label " + std::to_string(in.labels[i]) + " of point " + std::to_string(i) + " is out of range")
+      return Error(ErrorCode::kInvalidArgument, "label " + std::to_string(in.labels[i]) + " of point " +
+                                                    std::to_string(i) + " is out of range")
           .withContext(kSplitStage);
   }
   if (auto bad = checkNormals(normals)) return std::move(bad->withContext(kSplitStage));
   const UnitView n(normals);
 
   std::vector<std::vector<int>> members(regions);
-  for (size_t i = 0; i < points.size(); ++i) members[static_cast<size_t>(in.labels[i])].push_back(static_cast<int>(i));
+  for (size_t i = 0; i < points.size(); ++i)
+    members[static_cast<size_t>(in.labels[i])].push_back(static_cast<int>(i));
 
-  // The threshold the input was built with is not part of Segmentation, so pieces are held to the tightest bound
-  // the input is known to meet: the largest max angle of its regions (measured here, not taken on trust). Any
-  // gamma the input satisfied is then satisfied by the pieces too.
+  // The threshold the input was built with is not part of Segmentation, so pieces are held to the tightest
+  // bound the input is known to meet: the largest max angle of its regions (measured here, not taken on
+  // trust). Any gamma the input satisfied is then satisfied by the pieces too.
   auto measure = [&](const std::vector<int>& m, Eigen::Vector3d& mean, double& minDot, size_t& worst) {
     Eigen::Vector3d s = Eigen::Vector3d::Zero();
     for (int i : m) s += n.at(static_cast<size_t>(i));
@@ -1126,8 +1152,8 @@ Result<Segmentation> splitDisconnectedRegions(const std::vector<Eigen::Vector3d>
     pieces.clear();
     queue.clear();
     queue.push_back(std::move(members[r]));
-    // A piece's own mean differs from its region's, so a piece can exceed the bound; it is then bisected by normal
-    // and the halves go back through the connectivity test (a half need not be connected).
+    // A piece's own mean differs from its region's, so a piece can exceed the bound; it is then bisected by
+    // normal and the halves go back through the connectivity test (a half need not be connected).
     while (!queue.empty()) {
       std::vector<int> set = std::move(queue.back());
       queue.pop_back();

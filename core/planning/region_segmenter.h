@@ -20,7 +20,7 @@ struct SegmentationParams {
   double gammaRad = 20.0 * 3.14159265358979323846 / 180.0;  ///< must be in (0, pi/2)
   SegmentationStrategy strategy = SegmentationStrategy::kFast;
   uint64_t seed = 1;
-  int maxRegions = 5000;       ///< safety stop: kLimitExceeded beyond it
+  int maxRegions = 5000;  ///< safety stop: kLimitExceeded beyond it
 };
 
 struct Segmentation {
@@ -36,14 +36,15 @@ struct Segmentation {
 /// Segments unit normals so that every point's angle to its region's mean normal is below gamma.
 /// Deterministic for a seed. kInvalidArgument (gamma outside (0, 90) deg, empty input, non-unit normals),
 /// kLimitExceeded (more than maxRegions), kCancelled (checked at least every ~50 ms). Thread-safe.
-Result<Segmentation> segmentByNormals(const std::vector<Eigen::Vector3d>& normals, const SegmentationParams& params,
-                                      JobContext* job = nullptr);
+Result<Segmentation> segmentByNormals(const std::vector<Eigen::Vector3d>& normals,
+                                      const SegmentationParams& params, JobContext* job = nullptr);
 
 /// Splits every region into its spatially connected pieces (points closer than linkDistance are connected),
 /// so a region is one piece of surface; recomputes mean normals and max angles (pieces keep the guarantee).
 /// Empty regions are removed and labels renumbered. kInvalidArgument for sizes that do not match.
 Result<Segmentation> splitDisconnectedRegions(const std::vector<Eigen::Vector3d>& points,
-                                              const std::vector<Eigen::Vector3d>& normals, const Segmentation& in,
-                                              double linkDistance, JobContext* job = nullptr);
+                                              const std::vector<Eigen::Vector3d>& normals,
+                                              const Segmentation& in, double linkDistance,
+                                              JobContext* job = nullptr);
 
 }  // namespace specscan::core

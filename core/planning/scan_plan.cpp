@@ -16,14 +16,19 @@ namespace specscan::core {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
 
 // Forwards a stage's progress into its share [from, to] of the whole job.
 class StageJob {
  public:
   StageJob(JobContext& parent, double from, double to)
-      : parent_(parent), from_(from), to_(to),
-        ctx_([this](double f, const std::string& stage) { parent_.progress(from_ + f * (to_ - from_), stage); },
+      : parent_(parent),
+        from_(from),
+        to_(to),
+        ctx_([this](double f,
+                    const std::string& stage) { parent_.progress(from_ + f * (to_ - from_), stage); },
              parent.token()) {}
   JobContext* get() { return &ctx_; }
 
@@ -36,7 +41,8 @@ class StageJob {
 constexpr double kDeg = M_PI / 180.0;
 
 // Drops the exterior points that lie on the face the part rests on: the camera cannot get under the table.
-size_t dropTableContact(const Mesh& mesh, const SurfaceSamples& samples, double tolerance, std::vector<int>& indices) {
+size_t dropTableContact(const Mesh& mesh, const SurfaceSamples& samples, double tolerance,
+                        std::vector<int>& indices) {
   if (!(tolerance > 0.0)) return 0;
   const double zTable = mesh.bounds().min().z();
   const size_t before = indices.size();
@@ -49,21 +55,25 @@ size_t dropTableContact(const Mesh& mesh, const SurfaceSamples& samples, double 
   return before - indices.size();
 }
 
-// Adds the uncovered check points to the planning cloud, each to the region of its nearest planning point when
-// the region's recomputed mean normal keeps every member within gamma (otherwise the point is left out).
+// Adds the uncovered check points to the planning cloud, each to the region of its nearest planning point
+// when the region's recomputed mean normal keeps every member within gamma (otherwise the point is left out).
 size_t addUncovered(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& normals,
                     const Coverage& coverage, double gamma, double spacing, ScanPlan& plan) {
   if (coverage.uncoveredIndices.empty() || !(spacing > 0.0)) return 0;
-  // Nearest planning point through a hash grid of cell = spacing (search the 27 neighbouring cells, then wider).
+  // Nearest planning point through a hash grid of cell = spacing (search the 27 neighbouring cells, then
+  // wider).
   struct Key {
     int64_t x, y, z;
     bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
   };
   struct Hash {
-    size_t operator()(const Key& k) const { return static_cast<size_t>(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL); }
+    size_t operator()(const Key& k) const {
+      return static_cast<size_t>(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
+    }
   };
   auto key = [&](const Eigen::Vector3d& q) {
-    return Key{static_cast<int64_t>(std::floor(q.x() / spacing)), static_cast<int64_t>(std::floor(q.y() / spacing)),
+    return Key{static_cast<int64_t>(std::floor(q.x() / spacing)),
+               static_cast<int64_t>(std::floor(q.y() / spacing)),
                static_cast<int64_t>(std::floor(q.z() / spacing))};
   };
   std::unordered_map<Key, std::vector<int>, Hash> grid;
@@ -101,8 +111,8 @@ size_t addUncovered(const std::vector<Eigen::Vector3d>& points, const std::vecto
     if (seg.maxAngleRad[region] + shift >= gamma || normals[u].dot(mean) <= cosGamma) continue;
     sums[region] += normals[u];
     seg.meanNormals[region] = mean;
-    seg.maxAngleRad[region] = std::max(seg.maxAngleRad[region] + shift,
-                                       std::acos(std::clamp(normals[u].dot(mean), -1.0, 1.0)));
+    seg.maxAngleRad[region] =
+        std::max(seg.maxAngleRad[region] + shift, std::acos(std::clamp(normals[u].dot(mean), -1.0, 1.0)));
     seg.labels.push_back(region);
     ++seg.sizes[region];
     plan.points.push_back(q);
@@ -115,8 +125,8 @@ size_t addUncovered(const std::vector<Eigen::Vector3d>& points, const std::vecto
 }  // namespace
 
 size_t automaticSampleCount(const Mesh& mesh, const CameraOptics& optics) {
-  // Typical curvature: how fast vertex normals turn along the mesh edges (90th percentile, so sharp CAD edges,
-  // where a line-scan pass cannot follow anyway, do not drive the density).
+  // Typical curvature: how fast vertex normals turn along the mesh edges (90th percentile, so sharp CAD
+  // edges, where a line-scan pass cannot follow anyway, do not drive the density).
   std::vector<double> curvature;
   curvature.reserve(mesh.triangles.size() * 3);
   for (const auto& t : mesh.triangles)
@@ -151,16 +161,19 @@ Result<void> PlanParams::validate() const {
     return Error(ErrorCode::kInvalidArgument, "beta must be between 0 and 90 degrees (exclusive), not " +
                                                   std::to_string(patches.betaRad / kDeg));
   if (sampling.count > 0 && sampling.count < 100)
-    return Error(ErrorCode::kInvalidArgument, "at least 100 samples are needed, not " + std::to_string(sampling.count));
+    return Error(ErrorCode::kInvalidArgument,
+                 "at least 100 samples are needed, not " + std::to_string(sampling.count));
   if (sampling.count == 0 && sampling.densityPerMm2 < 0.0)
     return Error(ErrorCode::kInvalidArgument, "the sample density must be positive");
   if (auto ok = patches.optics.validate(); !ok) return Error(ok.error());
   if (!(patches.speedMps > 0.0) || !(patches.accelerationMps2 > 0.0))
     return Error(ErrorCode::kInvalidArgument, "scan speed and acceleration must be positive");
-  if (!(patches.maxScanLengthM > 0.0)) return Error(ErrorCode::kInvalidArgument, "the maximum pass length must be positive");
+  if (!(patches.maxScanLengthM > 0.0))
+    return Error(ErrorCode::kInvalidArgument, "the maximum pass length must be positive");
   if (!(transferSpeedMps > 0.0) || !(transferAccelerationMps2 > 0.0))
     return Error(ErrorCode::kInvalidArgument, "transfer speed and acceleration must be positive");
-  if (coverageSamplesPerPoint < 1) return Error(ErrorCode::kInvalidArgument, "coverage needs at least 1 sample per point");
+  if (coverageSamplesPerPoint < 1)
+    return Error(ErrorCode::kInvalidArgument, "coverage needs at least 1 sample per point");
   if (coverageRounds < 1 || coverageRounds > 20)
     return Error(ErrorCode::kInvalidArgument, "coverage rounds must be between 1 and 20");
   if (normals == NormalSource::kPcl && normalNeighbours < 3)
@@ -222,7 +235,8 @@ Result<ScanPlan> planScan(const Mesh& meshIn, const PlanParams& params, JobConte
 
   // 3. Normals
   StageJob normalJob(job, 0.25, 0.35);
-  auto normals = estimateNormals(mesh, *samples, *exterior, params.normals, params.normalNeighbours, normalJob.get());
+  auto normals =
+      estimateNormals(mesh, *samples, *exterior, params.normals, params.normalNeighbours, normalJob.get());
   if (!normals) return Error(normals.error()).withContext("estimating normals");
   plan.normals = std::move(*normals);
   auto t3 = Clock::now();
@@ -246,12 +260,13 @@ Result<ScanPlan> planScan(const Mesh& meshIn, const PlanParams& params, JobConte
   st.segmentationS = seconds(t3, t4);
 
   // 5-8. Patches, tour and coverage. Coverage is measured on an independent, denser sample of the exterior
-  // surface. Where that sample finds surface no pass sees (the planning samples were too sparse to show how the
-  // surface bends between them), those points join the planning cloud and the passes are planned again; the
-  // next round measures on a fresh sample (another seed), so the figure reported never comes from points the
-  // planner has seen.
+  // surface. Where that sample finds surface no pass sees (the planning samples were too sparse to show how
+  // the surface bends between them), those points join the planning cloud and the passes are planned again;
+  // the next round measures on a fresh sample (another seed), so the figure reported never comes from points
+  // the planner has seen.
   PatchPlanParams patchParams = params.patches;
-  if (!(patchParams.sampleSpacingM > 0.0)) patchParams.sampleSpacingM = std::sqrt(topo.areaM2 / static_cast<double>(st.sampled));
+  if (!(patchParams.sampleSpacingM > 0.0))
+    patchParams.sampleSpacingM = std::sqrt(topo.areaM2 / static_cast<double>(st.sampled));
   const int rounds = std::max(1, params.coverageRounds);
   double patchesS = 0.0, tourS = 0.0, coverageS = 0.0;
   for (int round = 0; round < rounds; ++round) {
@@ -284,8 +299,8 @@ Result<ScanPlan> planScan(const Mesh& meshIn, const PlanParams& params, JobConte
     auto coverExterior = filterExterior(mesh, *coverSamples, ce, covJob.get());
     if (!coverExterior) return Error(coverExterior.error()).withContext("coverage exterior");
     dropTableContact(mesh, *coverSamples, params.tableContactToleranceM, *coverExterior);
-    auto coverNormals = estimateNormals(mesh, *coverSamples, *coverExterior, NormalSource::kMeshInterpolated, 0,
-                                        covJob.get());
+    auto coverNormals = estimateNormals(mesh, *coverSamples, *coverExterior, NormalSource::kMeshInterpolated,
+                                        0, covJob.get());
     if (!coverNormals) return Error(coverNormals.error()).withContext("coverage normals");
     std::vector<Eigen::Vector3d> coverPoints;
     coverPoints.reserve(coverExterior->size());
@@ -326,8 +341,9 @@ Result<ScanPlan> planScan(const Mesh& meshIn, const PlanParams& params, JobConte
   auto t7 = Clock::now();
   st.totalS = seconds(tStart, t7);
   job.progress(1.0, "plan ready");
-  logInfo("plan of " + plan.partName + ": N_E " + std::to_string(st.exterior) + ", N_R " + std::to_string(st.regions) +
-          ", " + std::to_string(st.patches) + " passes, coverage " + std::to_string(st.coverage));
+  logInfo("plan of " + plan.partName + ": N_E " + std::to_string(st.exterior) + ", N_R " +
+          std::to_string(st.regions) + ", " + std::to_string(st.patches) + " passes, coverage " +
+          std::to_string(st.coverage));
   return plan;
 }
 

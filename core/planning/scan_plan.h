@@ -30,21 +30,21 @@ struct PlanParams {
   SamplingParams sampling{0, 0.0, 1};
   ExteriorParams exterior;
   NormalSource normals = NormalSource::kMeshInterpolated;
-  int normalNeighbours = 20;            ///< k for kPcl
-  SegmentationParams segmentation;      ///< gamma, strategy, seed
-  bool splitDisconnected = true;        ///< a region is one connected piece of surface
-  PatchPlanParams patches;              ///< beta, optics, v, a, V_L
+  int normalNeighbours = 20;        ///< k for kPcl
+  SegmentationParams segmentation;  ///< gamma, strategy, seed
+  bool splitDisconnected = true;    ///< a region is one connected piece of surface
+  PatchPlanParams patches;          ///< beta, optics, v, a, V_L
   TourParams tour;
-  double transferSpeedMps = 0.25;       ///< moves between passes
+  double transferSpeedMps = 0.25;  ///< moves between passes
   double transferAccelerationMps2 = 0.5;
-  int coverageSamplesPerPoint = 4;      ///< coverage is measured on an independent sample this much denser
+  int coverageSamplesPerPoint = 4;  ///< coverage is measured on an independent sample this much denser
   /// Rounds of plan -> measure coverage -> add the uncovered check points to the planning cloud (1 = no
   /// refinement). Each round measures on a fresh sample, so the reported coverage is never measured on
   /// points the planner used.
   int coverageRounds = 4;
   /// The part rests on the table at its lowest z (part frame +z up): surface within this distance of that
-  /// plane, facing down (normal within 60 deg of -z), cannot be seen and is neither planned nor counted in the
-  /// coverage. <= 0 keeps it.
+  /// plane, facing down (normal within 60 deg of -z), cannot be seen and is neither planned nor counted in
+  /// the coverage. <= 0 keeps it.
   double tableContactToleranceM = 0.0005;
 
   /// kInvalidArgument naming the parameter (gamma/beta outside (0, 90) deg, samples < 100, bad optics, ...).
@@ -58,7 +58,7 @@ struct Coverage {
   double fraction = 0.0;  ///< exterior area inside a patch's scan volume and within beta of its camera axis
   size_t samples = 0;     ///< points it was measured on
   std::vector<Eigen::Vector3d> uncovered;  ///< where it is not covered (part frame), at most 10,000 points
-  std::vector<int> uncoveredIndices;       ///< all uncovered check points, as indices into the measured points
+  std::vector<int> uncoveredIndices;  ///< all uncovered check points, as indices into the measured points
   // Why the uncovered points are not covered (each counted once, by the first reason that applies):
   size_t outsideEveryPass = 0;  ///< not under any pass's line and travel
   size_t outOfFocus = 0;        ///< under a pass, but farther than V_D / 2 from its focal plane
@@ -66,18 +66,18 @@ struct Coverage {
 };
 
 struct PlanStats {
-  size_t sampled = 0;            ///< N_M
-  size_t exterior = 0;           ///< N_E
-  size_t onTable = 0;            ///< exterior points on the face the part rests on (not planned)
-  size_t regions = 0;            ///< N_R (after the optional connectivity split)
-  size_t regionsBeforeSplit = 0; ///< N_R of the segmentation alone
+  size_t sampled = 0;             ///< N_M
+  size_t exterior = 0;            ///< N_E
+  size_t onTable = 0;             ///< exterior points on the face the part rests on (not planned)
+  size_t regions = 0;             ///< N_R (after the optional connectivity split)
+  size_t regionsBeforeSplit = 0;  ///< N_R of the segmentation alone
   size_t patches = 0;
-  double pathLengthM = 0.0;      ///< transfers + passes of the final tour
+  double pathLengthM = 0.0;                  ///< transfers + passes of the final tour
   double nearestNeighbourPathLengthM = 0.0;  ///< the same with the paper's nearest-neighbour order
-  double scanTimeS = 0.0;        ///< passes at v with run-up + transfers, trapezoidal profiles
+  double scanTimeS = 0.0;                    ///< passes at v with run-up + transfers, trapezoidal profiles
   double coverage = 0.0;
-  int coverageRounds = 0;        ///< plan / measure rounds done
-  size_t addedPoints = 0;        ///< check points that joined the planning cloud between rounds
+  int coverageRounds = 0;  ///< plan / measure rounds done
+  size_t addedPoints = 0;  ///< check points that joined the planning cloud between rounds
   double samplingS = 0.0, exteriorS = 0.0, normalsS = 0.0, segmentationS = 0.0, patchesS = 0.0, tourS = 0.0,
          coverageS = 0.0, totalS = 0.0;
 };

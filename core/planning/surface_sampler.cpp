@@ -15,7 +15,9 @@ uint64_t splitmix64(uint64_t& x) {
   return z ^ (z >> 31);
 }
 
-inline uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+inline uint64_t rotl(uint64_t x, int k) {
+  return (x << k) | (x >> (64 - k));
+}
 
 }  // namespace
 
@@ -35,7 +37,9 @@ uint64_t Rng::next() {
   return result;
 }
 
-double Rng::uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+double Rng::uniform() {
+  return static_cast<double>(next() >> 11) * 0x1.0p-53;
+}
 
 Eigen::Vector3d Rng::unitVector() {
   // Archimedes: z uniform in [-1, 1] and an azimuth give a uniform point on the sphere.
@@ -58,14 +62,16 @@ Result<SurfaceSamples> sampleSurface(const Mesh& mesh, const SamplingParams& par
   size_t count = params.count;
   if (count == 0) {
     if (!(params.densityPerMm2 > 0.0) || !std::isfinite(params.densityPerMm2))
-      return Error(ErrorCode::kInvalidArgument, "give a positive sample count or a positive density (points/mm^2)");
+      return Error(ErrorCode::kInvalidArgument,
+                   "give a positive sample count or a positive density (points/mm^2)");
     const double n = std::ceil(params.densityPerMm2 * total * 1e6);
     if (n > static_cast<double>(kMaxSamples))
       return Error(ErrorCode::kInvalidArgument, "a density of " + std::to_string(params.densityPerMm2) +
                                                     " points/mm^2 gives more than 50 million points");
     count = static_cast<size_t>(n);
   }
-  if (count > kMaxSamples) return Error(ErrorCode::kInvalidArgument, "more than 50 million sample points requested");
+  if (count > kMaxSamples)
+    return Error(ErrorCode::kInvalidArgument, "more than 50 million sample points requested");
 
   SurfaceSamples out;
   out.points.resize(count);
@@ -78,8 +84,9 @@ Result<SurfaceSamples> sampleSurface(const Mesh& mesh, const SamplingParams& par
       job->progress(static_cast<double>(i) / static_cast<double>(count), "sampling");
     }
     const double pick = rng.uniform() * total;
-    const size_t t = std::min<size_t>(static_cast<size_t>(std::upper_bound(prefix.begin(), prefix.end(), pick) - prefix.begin()),
-                                      prefix.size() - 1);
+    const size_t t = std::min<size_t>(
+        static_cast<size_t>(std::upper_bound(prefix.begin(), prefix.end(), pick) - prefix.begin()),
+        prefix.size() - 1);
     double r1 = rng.uniform(), r2 = rng.uniform();
     if (r1 + r2 > 1.0) {  // reflect into the triangle: uniform barycentric coordinates
       r1 = 1.0 - r1;

@@ -20,16 +20,17 @@ struct SurfaceSamples {
 };
 
 struct SamplingParams {
-  size_t count = 0;           ///< number of points; used when > 0
-  double densityPerMm2 = 0.0; ///< points per mm^2 of surface; used when count == 0
-  uint64_t seed = 1;          ///< same seed, same mesh -> bit-identical cloud on every machine
+  size_t count = 0;            ///< number of points; used when > 0
+  double densityPerMm2 = 0.0;  ///< points per mm^2 of surface; used when count == 0
+  uint64_t seed = 1;           ///< same seed, same mesh -> bit-identical cloud on every machine
 };
 
 /// Samples uniformly by area: the triangle by its area (binary search in the area prefix sums), the point by
 /// uniform barycentric coordinates. Deterministic across platforms (own integer-based RNG conversion).
 /// kInvalidArgument when neither count nor density is positive or the result would exceed 50 M points,
 /// kEmpty for a zero-area mesh, kCancelled. Thread-safe.
-Result<SurfaceSamples> sampleSurface(const Mesh& mesh, const SamplingParams& params, JobContext* job = nullptr);
+Result<SurfaceSamples> sampleSurface(const Mesh& mesh, const SamplingParams& params,
+                                     JobContext* job = nullptr);
 
 /// A small, portable random source: splitmix64-seeded xoshiro256**; doubles in [0, 1) from the top 53 bits.
 /// Not thread-safe; one per thread.
@@ -37,7 +38,7 @@ class Rng {
  public:
   explicit Rng(uint64_t seed);
   uint64_t next();
-  double uniform();  ///< [0, 1)
+  double uniform();              ///< [0, 1)
   Eigen::Vector3d unitVector();  ///< uniform on the unit sphere
 
  private:

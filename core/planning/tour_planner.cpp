@@ -39,7 +39,8 @@ constexpr double kTopToleranceM = 1e-9;
 const char* const kStage = "ordering patches";
 
 // Static k-d tree over points with per-node live counts, for nearest-live-point queries (with removal) and
-// k-nearest queries over all points. Ties on distance go to the lower point index, so results are deterministic.
+// k-nearest queries over all points. Ties on distance go to the lower point index, so results are
+// deterministic.
 class PointTree {
  public:
   explicit PointTree(std::vector<Eigen::Vector3d> points)
@@ -189,8 +190,8 @@ class PointTree {
 };
 
 Eigen::Isometry3d turnedAboutView(const Eigen::Isometry3d& T) {
-  // 180 deg about the camera's own z: the view axis stays, +x (travel) and +y flip, so a pass scanned from its
-  // end still travels along the camera's +x.
+  // 180 deg about the camera's own z: the view axis stays, +x (travel) and +y flip, so a pass scanned from
+  // its end still travels along the camera's +x.
   Eigen::Isometry3d out = T;
   out.linear().col(0) = -T.linear().col(0);
   out.linear().col(1) = -T.linear().col(1);
@@ -200,7 +201,8 @@ Eigen::Isometry3d turnedAboutView(const Eigen::Isometry3d& T) {
 // The sequence being improved. Pass ends are numbered 2*patch (start) and 2*patch+1 (end).
 class Sequence {
  public:
-  Sequence(const std::vector<Eigen::Vector3d>& ends, std::vector<int> order, std::vector<char> reversedByPatch)
+  Sequence(const std::vector<Eigen::Vector3d>& ends, std::vector<int> order,
+           std::vector<char> reversedByPatch)
       : ends_(ends), order_(std::move(order)), rev_(std::move(reversedByPatch)), pos_(rev_.size(), -1) {
     for (size_t i = 0; i < order_.size(); ++i) pos_[order_[i]] = static_cast<int>(i);
   }
@@ -249,7 +251,8 @@ class Sequence {
 }  // namespace
 
 Result<Tour> planTour(const std::vector<Patch>& patches, const TourParams& params, JobContext* job) {
-  if (patches.empty()) return Error(ErrorCode::kInvalidArgument, "there are no patches to order").withContext(kStage);
+  if (patches.empty())
+    return Error(ErrorCode::kInvalidArgument, "there are no patches to order").withContext(kStage);
   if (params.maxTwoOptPasses < 0)
     return Error(ErrorCode::kInvalidArgument, "maxTwoOptPasses must not be negative").withContext(kStage);
   if (job && job->cancelled()) return JobContext::cancelledError(kStage);
@@ -262,7 +265,8 @@ Result<Tour> planTour(const std::vector<Patch>& patches, const TourParams& param
     ends[2 * i] = patches[i].T_part_cameraStart.translation();
     ends[2 * i + 1] = patches[i].T_part_cameraEnd.translation();
     if (!ends[2 * i].allFinite() || !ends[2 * i + 1].allFinite())
-      return Error(ErrorCode::kInvalidArgument, "patch " + std::to_string(i) + " has a non-finite camera position")
+      return Error(ErrorCode::kInvalidArgument,
+                   "patch " + std::to_string(i) + " has a non-finite camera position")
           .withContext(kStage);
   }
 
@@ -276,8 +280,8 @@ Result<Tour> planTour(const std::vector<Patch>& patches, const TourParams& param
   std::vector<int> groupOf(n);
   std::vector<std::vector<int>> groupEnds(regionCount);  // global end ids, ascending
   for (int i = 0; i < n; ++i) {
-    groupOf[i] = static_cast<int>(std::lower_bound(regionValues.begin(), regionValues.end(), patches[i].region) -
-                                  regionValues.begin());
+    groupOf[i] = static_cast<int>(
+        std::lower_bound(regionValues.begin(), regionValues.end(), patches[i].region) - regionValues.begin());
     groupEnds[groupOf[i]].push_back(2 * i);
     groupEnds[groupOf[i]].push_back(2 * i + 1);
   }
@@ -304,9 +308,10 @@ Result<Tour> planTour(const std::vector<Patch>& patches, const TourParams& param
     std::vector<Eigen::Vector3d> local;
     local.reserve(groupEnds[group].size());
     for (int e : groupEnds[group]) local.push_back(ends[e]);
-    PointTree passTree(std::move(local));  // live = pass not yet scanned; local index k <-> groupEnds[group][k]
-    int localNext = static_cast<int>(std::lower_bound(groupEnds[group].begin(), groupEnds[group].end(), next) -
-                                     groupEnds[group].begin());
+    PointTree passTree(
+        std::move(local));  // live = pass not yet scanned; local index k <-> groupEnds[group][k]
+    int localNext = static_cast<int>(
+        std::lower_bound(groupEnds[group].begin(), groupEnds[group].end(), next) - groupEnds[group].begin());
     while (localNext >= 0) {
       const int entry = groupEnds[group][localNext];
       const int patch = entry >> 1;

@@ -33,8 +33,8 @@ class TestCliInfo : public QObject {
     const auto doc = QJsonDocument::fromJson(r.out, &pe);
     QVERIFY2(pe.error == QJsonParseError::NoError, r.out.constData());
     const auto o = doc.object();
-    for (const char* key : {"vertices", "triangles", "area_m2", "size_mm", "bbox_min_m", "bbox_max_m", "watertight",
-                            "degenerate_dropped", "non_manifold_edges", "boundary_edges"})
+    for (const char* key : {"vertices", "triangles", "area_m2", "size_mm", "bbox_min_m", "bbox_max_m",
+                            "watertight", "degenerate_dropped", "non_manifold_edges", "boundary_edges"})
       QVERIFY2(o.contains(key), key);
     QVERIFY(o["watertight"].toBool());
     QVERIFY(o["triangles"].toDouble() > 1000);

@@ -23,13 +23,12 @@ class TestCliPlan : public QObject {
  private slots:
   void jsonSummaryAndExports() {
     QTemporaryDir dir;
-    const auto r = run({"plan", "demo:mirror", "--json", "--out",
-                        dir.filePath("plan.json"), "--csv", dir.filePath("plan.csv"), "--urscript",
-                        dir.filePath("plan.script")});
+    const auto r = run({"plan", "demo:mirror", "--json", "--out", dir.filePath("plan.json"), "--csv",
+                        dir.filePath("plan.csv"), "--urscript", dir.filePath("plan.script")});
     QVERIFY2(r.exitCode == 0, r.err.constData());
     const auto o = QJsonDocument::fromJson(r.out).object();
-    for (const char* key : {"N_E", "gamma", "N_R", "patches", "coverage", "segmentation_s", "plan_s", "path_length_m",
-                            "scan_time_s"})
+    for (const char* key : {"N_E", "gamma", "N_R", "patches", "coverage", "segmentation_s", "plan_s",
+                            "path_length_m", "scan_time_s"})
       QVERIFY2(o.contains(key), key);
     QCOMPARE(o["gamma"].toDouble(), 20.0);
     QVERIFY(o["patches"].toDouble() > 0);
@@ -58,11 +57,12 @@ class TestCliPlan : public QObject {
     QVERIFY(r.out.contains("scan time"));
   }
   void badParameters() {
-    for (const QStringList& args : {QStringList{"--gamma", "0"}, QStringList{"--gamma", "90"}, QStringList{"--beta", "-5"},
-                                    QStringList{"--beta", "90"}, QStringList{"--samples", "99"},
-                                    QStringList{"--working-distance", "0"}, QStringList{"--f-number", "-1"},
-                                    QStringList{"--focal-length", "abc"}, QStringList{"--strategy", "magic"},
-                                    QStringList{"--speed", "5"}, QStringList{"--samples", "1000", "--density", "1"}}) {
+    for (const QStringList& args :
+         {QStringList{"--gamma", "0"}, QStringList{"--gamma", "90"}, QStringList{"--beta", "-5"},
+          QStringList{"--beta", "90"}, QStringList{"--samples", "99"}, QStringList{"--working-distance", "0"},
+          QStringList{"--f-number", "-1"}, QStringList{"--focal-length", "abc"},
+          QStringList{"--strategy", "magic"}, QStringList{"--speed", "5"},
+          QStringList{"--samples", "1000", "--density", "1"}}) {
       const auto r = run(QStringList{"plan", "demo:mouse"} + args);
       QVERIFY2(r.exitCode == 2, qPrintable(args.join(' ')));
       QVERIFY(r.err.startsWith("specscan-cli: error: "));
@@ -89,7 +89,8 @@ class TestCliPlan : public QObject {
       if (o["case"] == "table1") ++table1;
       if (o["case"] == "scaling") {
         ++scaling;
-        for (const char* key : {"normals_segmentation_s", "plan_s", "peak_rss_mb", "pcl_normals_regiongrowing_s"})
+        for (const char* key :
+             {"normals_segmentation_s", "plan_s", "peak_rss_mb", "pcl_normals_regiongrowing_s"})
           QVERIFY2(o.contains(key), key);
       }
     }

@@ -7,7 +7,9 @@
 namespace specscan::tests {
 namespace {
 
-void writeText(const QString& path, const QString& text) { writeBytes(path, text.toUtf8()); }
+void writeText(const QString& path, const QString& text) {
+  writeBytes(path, text.toUtf8());
+}
 
 template <typename T>
 void put(QByteArray& out, T value) {
@@ -39,26 +41,27 @@ QString gltfJson(const core::Mesh& m, int bufferBytes, const QString& uri) {
   }
   const int posBytes = static_cast<int>(m.vertices.size() * 12);
   const int idxBytes = static_cast<int>(m.triangles.size() * 6);
-  QString json = QString(R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
-                         R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],)"
-                         R"("buffers":[{"byteLength":%1%2}],)"
-                         R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":%3,"target":34962},)"
-                         R"({"buffer":0,"byteOffset":%3,"byteLength":%4,"target":34963}],)"
-                         R"("accessors":[{"bufferView":0,"componentType":5126,"count":%5,"type":"VEC3",)"
-                         R"("min":[%6,%7,%8],"max":[%9,%10,%11]},)"
-                         R"({"bufferView":1,"componentType":5123,"count":%12,"type":"SCALAR"}]})")
-                     .arg(bufferBytes)
-                     .arg(uri.isEmpty() ? QString() : QString(R"(,"uri":"%1")").arg(uri))
-                     .arg(posBytes)
-                     .arg(idxBytes)
-                     .arg(m.vertices.size())
-                     .arg(lo.x())
-                     .arg(lo.y())
-                     .arg(lo.z())
-                     .arg(hi.x())
-                     .arg(hi.y())
-                     .arg(hi.z())
-                     .arg(m.triangles.size() * 3);
+  QString json =
+      QString(R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
+              R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],)"
+              R"("buffers":[{"byteLength":%1%2}],)"
+              R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":%3,"target":34962},)"
+              R"({"buffer":0,"byteOffset":%3,"byteLength":%4,"target":34963}],)"
+              R"("accessors":[{"bufferView":0,"componentType":5126,"count":%5,"type":"VEC3",)"
+              R"("min":[%6,%7,%8],"max":[%9,%10,%11]},)"
+              R"({"bufferView":1,"componentType":5123,"count":%12,"type":"SCALAR"}]})")
+          .arg(bufferBytes)
+          .arg(uri.isEmpty() ? QString() : QString(R"(,"uri":"%1")").arg(uri))
+          .arg(posBytes)
+          .arg(idxBytes)
+          .arg(m.vertices.size())
+          .arg(lo.x())
+          .arg(lo.y())
+          .arg(lo.z())
+          .arg(hi.x())
+          .arg(hi.y())
+          .arg(hi.z())
+          .arg(m.triangles.size() * 3);
   return json;
 }
 
@@ -136,7 +139,8 @@ core::Mesh makeBox(double a, double b, double c) {
 
 void writeBytes(const QString& path, const QByteArray& bytes) {
   QFile f(path);
-  if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate)) qFatal("cannot write fixture %s", qPrintable(path));
+  if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate))
+    qFatal("cannot write fixture %s", qPrintable(path));
   f.write(bytes);
 }
 
@@ -147,7 +151,10 @@ void writeAsciiStl(const QString& path, const core::Mesh& m) {
     s += QString("  facet normal %1 %2 %3\n    outer loop\n").arg(n.x()).arg(n.y()).arg(n.z());
     for (int k = 0; k < 3; ++k) {
       const auto& v = m.vertices[m.triangles[t][k]];
-      s += QString("      vertex %1 %2 %3\n").arg(v.x(), 0, 'g', 17).arg(v.y(), 0, 'g', 17).arg(v.z(), 0, 'g', 17);
+      s += QString("      vertex %1 %2 %3\n")
+               .arg(v.x(), 0, 'g', 17)
+               .arg(v.y(), 0, 'g', 17)
+               .arg(v.z(), 0, 'g', 17);
     }
     s += "    endloop\n  endfacet\n";
   }
@@ -177,21 +184,25 @@ void writeObj(const QString& path, const core::Mesh& m) {
 }
 
 void writePlyAscii(const QString& path, const core::Mesh& m) {
-  QString s = QString("ply\nformat ascii 1.0\nelement vertex %1\nproperty float x\nproperty float y\nproperty float z\n"
-                      "element face %2\nproperty list uchar int vertex_indices\nend_header\n")
-                  .arg(m.vertices.size())
-                  .arg(m.triangles.size());
+  QString s =
+      QString(
+          "ply\nformat ascii 1.0\nelement vertex %1\nproperty float x\nproperty float y\nproperty float z\n"
+          "element face %2\nproperty list uchar int vertex_indices\nend_header\n")
+          .arg(m.vertices.size())
+          .arg(m.triangles.size());
   for (const auto& v : m.vertices) s += QString("%1 %2 %3\n").arg(v.x()).arg(v.y()).arg(v.z());
   for (const auto& t : m.triangles) s += QString("3 %1 %2 %3\n").arg(t[0]).arg(t[1]).arg(t[2]);
   writeText(path, s);
 }
 
 void writePlyBinary(const QString& path, const core::Mesh& m) {
-  QByteArray out = QString("ply\nformat binary_little_endian 1.0\nelement vertex %1\nproperty float x\nproperty float y\n"
-                           "property float z\nelement face %2\nproperty list uchar int vertex_indices\nend_header\n")
-                       .arg(m.vertices.size())
-                       .arg(m.triangles.size())
-                       .toLatin1();
+  QByteArray out =
+      QString(
+          "ply\nformat binary_little_endian 1.0\nelement vertex %1\nproperty float x\nproperty float y\n"
+          "property float z\nelement face %2\nproperty list uchar int vertex_indices\nend_header\n")
+          .arg(m.vertices.size())
+          .arg(m.triangles.size())
+          .toLatin1();
   for (const auto& v : m.vertices)
     for (int d = 0; d < 3; ++d) put<float>(out, static_cast<float>(v[d]));
   for (const auto& t : m.triangles) {
@@ -210,7 +221,8 @@ void writeOff(const QString& path, const core::Mesh& m) {
 
 void writeGltf(const QString& path, const core::Mesh& m) {
   const QByteArray buf = gltfBuffer(m);
-  writeText(path, gltfJson(m, buf.size(), "data:application/octet-stream;base64," + QString::fromLatin1(buf.toBase64())));
+  writeText(path, gltfJson(m, buf.size(),
+                           "data:application/octet-stream;base64," + QString::fromLatin1(buf.toBase64())));
 }
 
 void writeGlb(const QString& path, const core::Mesh& m) {
@@ -234,8 +246,7 @@ void writeCollada(const QString& path, const core::Mesh& m, double metresPerUnit
   QString positions, indices;
   for (const auto& v : m.vertices) positions += QString("%1 %2 %3 ").arg(v.x()).arg(v.y()).arg(v.z());
   for (const auto& t : m.triangles) indices += QString("%1 %2 %3 ").arg(t[0]).arg(t[1]).arg(t[2]);
-  const QString s =
-      QString(R"(<?xml version="1.0" encoding="utf-8"?>
+  const QString s = QString(R"(<?xml version="1.0" encoding="utf-8"?>
 <COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
   <asset><unit name="unit" meter="%1"/><up_axis>Z_UP</up_axis></asset>
   <library_geometries>
@@ -253,12 +264,12 @@ void writeCollada(const QString& path, const core::Mesh& m, double metresPerUnit
   <scene><instance_visual_scene url="#Scene"/></scene>
 </COLLADA>
 )")
-          .arg(metresPerUnit)
-          .arg(m.vertices.size() * 3)
-          .arg(positions)
-          .arg(m.vertices.size())
-          .arg(m.triangles.size())
-          .arg(indices);
+                        .arg(metresPerUnit)
+                        .arg(m.vertices.size() * 3)
+                        .arg(positions)
+                        .arg(m.vertices.size())
+                        .arg(m.triangles.size())
+                        .arg(indices);
   writeText(path, s);
 }
 
@@ -266,9 +277,11 @@ void write3mf(const QString& path, const core::Mesh& m) {
   QString model = R"(<?xml version="1.0" encoding="UTF-8"?>
 <model unit="millimeter" xml:lang="en-US" xmlns="http://schemas.microsoft.com/3dmanufacturing/core/2015/02">
 <resources><object id="1" type="model"><mesh><vertices>)";
-  for (const auto& v : m.vertices) model += QString(R"(<vertex x="%1" y="%2" z="%3"/>)").arg(v.x()).arg(v.y()).arg(v.z());
+  for (const auto& v : m.vertices)
+    model += QString(R"(<vertex x="%1" y="%2" z="%3"/>)").arg(v.x()).arg(v.y()).arg(v.z());
   model += "</vertices><triangles>";
-  for (const auto& t : m.triangles) model += QString(R"(<triangle v1="%1" v2="%2" v3="%3"/>)").arg(t[0]).arg(t[1]).arg(t[2]);
+  for (const auto& t : m.triangles)
+    model += QString(R"(<triangle v1="%1" v2="%2" v3="%3"/>)").arg(t[0]).arg(t[1]).arg(t[2]);
   model += R"(</triangles></mesh></object></resources><build><item objectid="1"/></build></model>)";
   const QByteArray types =
       R"(<?xml version="1.0" encoding="UTF-8"?><Types xmlns="http://schemas.openxmlformats.org/package/2006/content-types">)"
@@ -277,7 +290,9 @@ void write3mf(const QString& path, const core::Mesh& m) {
   const QByteArray rels =
       R"(<?xml version="1.0" encoding="UTF-8"?><Relationships xmlns="http://schemas.openxmlformats.org/package/2006/relationships">)"
       R"(<Relationship Target="/3D/3dmodel.model" Id="rel0" Type="http://schemas.microsoft.com/3dmanufacturing/2013/01/3dmodel"/></Relationships>)";
-  writeBytes(path, storedZip({{"[Content_Types].xml", types}, {"_rels/.rels", rels}, {"3D/3dmodel.model", model.toUtf8()}}));
+  writeBytes(path, storedZip({{"[Content_Types].xml", types},
+                              {"_rels/.rels", rels},
+                              {"3D/3dmodel.model", model.toUtf8()}}));
 }
 
 }  // namespace specscan::tests

@@ -164,8 +164,10 @@ class TestCadReader : public QObject {
   }
 
   void extensions() {
-    for (const char* ext : {"step", "stp", "iges", "igs", "STEP", ".stp"}) QVERIFY2(specscan::core::isCadExtension(ext), ext);
-    for (const char* ext : {"stl", "obj", "", "st", "stepx"}) QVERIFY2(!specscan::core::isCadExtension(ext), ext);
+    for (const char* ext : {"step", "stp", "iges", "igs", "STEP", ".stp"})
+      QVERIFY2(specscan::core::isCadExtension(ext), ext);
+    for (const char* ext : {"stl", "obj", "", "st", "stepx"})
+      QVERIFY2(!specscan::core::isCadExtension(ext), ext);
   }
 
   void readsSolids_data() {
@@ -275,8 +277,8 @@ class TestCadReader : public QObject {
       worstSag = std::max(worstSag, sag);
       if (sag > chordal) ++over;
     }
-    qInfo("%s chordal %.3f mm: worst centroid sag %.4f mm, %zu of %zu triangles over the tolerance", qPrintable(file),
-          chordalMm, worstSag * 1e3, over, result->triangleCount());
+    qInfo("%s chordal %.3f mm: worst centroid sag %.4f mm, %zu of %zu triangles over the tolerance",
+          qPrintable(file), chordalMm, worstSag * 1e3, over, result->triangleCount());
     // BRepMesh checks its deflection on edges and sampled interior points only: next to the seam of the
     // STEP sphere a few triangles (~1 %) sag up to ~1.7x the tolerance. Hold it to that, not to an ideal.
     QVERIFY2(over * 100 <= result->triangleCount(), qPrintable(QString::number(over)));
@@ -368,7 +370,8 @@ class TestCadReader : public QObject {
   void rejectsBadTolerances() {
     QFETCH(double, chordalMm);
     QFETCH(double, angularDeg);
-    auto result = readCadFile(fixture("box.step").toStdString(), tolerance(chordalMm, angularDeg), nullptr, nullptr);
+    auto result =
+        readCadFile(fixture("box.step").toStdString(), tolerance(chordalMm, angularDeg), nullptr, nullptr);
     QVERIFY(!result.ok());
     QCOMPARE(result.error().code, ErrorCode::kInvalidArgument);
   }
@@ -413,8 +416,9 @@ class TestCadReader : public QObject {
   void rejectsShapesWithoutFaces() {
     QFETCH(QString, name);
     QFETCH(bool, edge);
-    const TopoDS_Shape shape = edge ? TopoDS_Shape(BRepBuilderAPI_MakeEdge(gp_Pnt(0, 0, 0), gp_Pnt(10, 0, 0)).Edge())
-                                    : TopoDS_Shape(BRepBuilderAPI_MakeVertex(gp_Pnt(1, 2, 3)).Vertex());
+    const TopoDS_Shape shape =
+        edge ? TopoDS_Shape(BRepBuilderAPI_MakeEdge(gp_Pnt(0, 0, 0), gp_Pnt(10, 0, 0)).Edge())
+             : TopoDS_Shape(BRepBuilderAPI_MakeVertex(gp_Pnt(1, 2, 3)).Vertex());
     const QString path = fixture(name);
     QVERIFY(writeStep(shape, path));
     auto result = readCadFile(path.toStdString(), tolerance(0.05), nullptr, nullptr);

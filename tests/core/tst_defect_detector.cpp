@@ -1,5 +1,5 @@
-// Both detection strategies on generated dark-field images (scratches, pits, dust, vignetting, noise) and on a
-// few BSData photographs.
+// Both detection strategies on generated dark-field images (scratches, pits, dust, vignetting, noise) and on
+// a few BSData photographs.
 #include <QtTest>
 
 #include <fstream>
@@ -12,7 +12,9 @@ using namespace specscan::core;
 
 namespace {
 
-DetectorParams params(DetectorStrategy s) { return detectorPreset(DetectorPreset::kDarkField, s); }
+DetectorParams params(DetectorStrategy s) {
+  return detectorPreset(DetectorPreset::kDarkField, s);
+}
 
 std::vector<Detection> detect(const Image& img, const DetectorParams& p) {
   auto r = detectDefects(img.view(), p);
@@ -103,8 +105,8 @@ class TestDefectDetector : public QObject {
   void defaultIsAtLeastAsGoodAsThePaper() {
     const DetectionCounts paper = syntheticCounts(DetectorStrategy::kPaper, 6);
     const DetectionCounts mine = syntheticCounts(DetectorStrategy::kDefault, 6);
-    qInfo("synthetic set: paper TP %d FP %d FN %d F %.3f; default TP %d FP %d FN %d F %.3f", paper.tp, paper.fp,
-          paper.fn, paper.f1(), mine.tp, mine.fp, mine.fn, mine.f1());
+    qInfo("synthetic set: paper TP %d FP %d FN %d F %.3f; default TP %d FP %d FN %d F %.3f", paper.tp,
+          paper.fp, paper.fn, paper.f1(), mine.tp, mine.fp, mine.fn, mine.f1());
     QVERIFY(mine.f1() >= paper.f1());
     QVERIFY(mine.f1() >= 0.95);
   }
@@ -127,7 +129,8 @@ class TestDefectDetector : public QObject {
     QVERIFY(qAbs(dets[0].box.x + dets[0].box.width / 2.0 - 200) < 2);
     p.polarity = DefectPolarity::kBoth;
     QCOMPARE(static_cast<int>(detect(img, p).size()), 1);
-    QCOMPARE(static_cast<int>(detect(img, params(DetectorStrategy::kPaper)).size()), 1);  // Canny is polarity-blind
+    QCOMPARE(static_cast<int>(detect(img, params(DetectorStrategy::kPaper)).size()),
+             1);  // Canny is polarity-blind
   }
 
   void invalidInputsAreErrors() {
@@ -204,8 +207,8 @@ class TestDefectDetector : public QObject {
       }
     }
     qInfo("BSData (%d images): paper P %.3f R %.3f F %.3f; default P %.3f R %.3f F %.3f", images,
-          counts[0].precision(), counts[0].recall(), counts[0].f1(), counts[1].precision(), counts[1].recall(),
-          counts[1].f1());
+          counts[0].precision(), counts[0].recall(), counts[0].f1(), counts[1].precision(),
+          counts[1].recall(), counts[1].f1());
     QVERIFY(counts[1].tp + counts[1].fn > 0);
   }
 };

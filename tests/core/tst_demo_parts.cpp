@@ -36,9 +36,12 @@ EdgeReport checkEdges(const Mesh& mesh) {
   EdgeReport report;
   for (const auto& [key, uses] : edges) {
     const int total = uses.first + uses.second;
-    if (total == 1) ++report.boundary;
-    else if (total > 2) ++report.nonManifold;
-    else if (uses.first != 1) ++report.inconsistent;
+    if (total == 1)
+      ++report.boundary;
+    else if (total > 2)
+      ++report.nonManifold;
+    else if (uses.first != 1)
+      ++report.inconsistent;
   }
   return report;
 }
@@ -116,8 +119,10 @@ void TstDemoParts::invariants() {
   const Eigen::Vector3d size = box.sizes();
   for (int axis = 0; axis < 3; ++axis) {
     const double rel = std::abs(size[axis] - nominalSize[axis]) / nominalSize[axis];
-    QVERIFY2(rel <= tolerance[axis],
-             qPrintable(QString("axis %1: size %2 m, nominal %3 m").arg(axis).arg(size[axis]).arg(nominalSize[axis])));
+    QVERIFY2(
+        rel <= tolerance[axis],
+        qPrintable(
+            QString("axis %1: size %2 m, nominal %3 m").arg(axis).arg(size[axis]).arg(nominalSize[axis])));
   }
   QVERIFY(std::abs(box.center().x()) < 1e-3);
   QVERIFY(std::abs(box.center().y()) < 1e-3);
@@ -137,7 +142,8 @@ void TstDemoParts::invariants() {
   for (size_t t = 0; t < mesh.triangleCount(); ++t) {
     const auto& tri = mesh.triangles[t];
     for (int k = 0; k < 3; ++k) QVERIFY(tri[k] >= 0 && static_cast<size_t>(tri[k]) < mesh.vertexCount());
-    QVERIFY2(mesh.triangleArea(t) > 1e-12, qPrintable(QString("triangle %1 area %2").arg(t).arg(mesh.triangleArea(t))));
+    QVERIFY2(mesh.triangleArea(t) > 1e-12,
+             qPrintable(QString("triangle %1 area %2").arg(t).arg(mesh.triangleArea(t))));
   }
 
   // Outward orientation and a plausible volume.
@@ -157,7 +163,8 @@ void TstDemoParts::invariants() {
   for (size_t v = 1; v < mesh.vertexCount(); ++v) {
     const Eigen::Vector3d& p = mesh.vertices[v];
     const Eigen::Vector3d& best = mesh.vertices[top];
-    if (p.z() > best.z() + 1e-9 || (p.z() > best.z() - 1e-9 && p.head<2>().norm() < best.head<2>().norm())) top = v;
+    if (p.z() > best.z() + 1e-9 || (p.z() > best.z() - 1e-9 && p.head<2>().norm() < best.head<2>().norm()))
+      top = v;
   }
   QVERIFY(mesh.vertexNormals[top].z() > 0.99);
 }

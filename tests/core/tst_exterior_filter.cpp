@@ -46,7 +46,8 @@ struct LabelledPart {
     const int base = static_cast<int>(mesh.vertices.size());
     for (int i = 0; i < 8; ++i)
       addVertex({(i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z()});
-    const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                             {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
     for (const auto& q : quads) {
       if (outward) {
         addTriangle(base + q[0], base + q[1], base + q[2], surface);
@@ -173,7 +174,8 @@ std::vector<int> bruteForceLineEjection(const SurfaceSamples& s, const ExteriorP
     const double theta = (j + 0.5) * kPi / p.polarSteps;
     for (int k = 0; k < p.azimuthSteps; ++k) {
       const double phi = k * (2.0 * kPi / p.azimuthSteps);
-      const Eigen::Vector3d l(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+      const Eigen::Vector3d l(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                              std::cos(theta));
       const size_t li = static_cast<size_t>(j) * p.azimuthSteps + k;
       for (size_t i = 0; i < s.size(); ++i)
         if (d2[i] > 0.0 && unit[i].dot(l) > cosTol && d2[i] > bestD2[li]) {
@@ -209,7 +211,9 @@ Tally tally(const LabelledPart& part, const SurfaceSamples& s, const std::vector
   return t;
 }
 
-const char* modeName(ExteriorMode m) { return m == ExteriorMode::kRayCast ? "ray-cast" : "line-eject"; }
+const char* modeName(ExteriorMode m) {
+  return m == ExteriorMode::kRayCast ? "ray-cast" : "line-eject";
+}
 
 Tally run(const char* name, const LabelledPart& part, const SurfaceSamples& s, const ExteriorParams& p) {
   QElapsedTimer timer;
@@ -221,9 +225,11 @@ Tally run(const char* name, const LabelledPart& part, const SurfaceSamples& s, c
     return {};
   }
   const Tally t = tally(part, s, *r, ms);
-  qInfo("%-18s %-10s N=%7zu trueExt=%7zu kept=%7zu (%5.1f%%) extDropped=%7zu (%5.1f%%) intLeaked=%6zu  %8.1f ms",
-        name, modeName(p.mode), t.n, t.trueExterior, t.kept, 100.0 * t.kept / t.n, t.exteriorDropped,
-        t.trueExterior ? 100.0 * t.exteriorDropped / t.trueExterior : 0.0, t.interiorLeaked, t.ms);
+  qInfo(
+      "%-18s %-10s N=%7zu trueExt=%7zu kept=%7zu (%5.1f%%) extDropped=%7zu (%5.1f%%) intLeaked=%6zu  %8.1f "
+      "ms",
+      name, modeName(p.mode), t.n, t.trueExterior, t.kept, 100.0 * t.kept / t.n, t.exteriorDropped,
+      t.trueExterior ? 100.0 * t.exteriorDropped / t.trueExterior : 0.0, t.interiorLeaked, t.ms);
   return t;
 }
 
@@ -263,7 +269,8 @@ class TestExteriorFilter : public QObject {
     // Cup: polygonal prisms, outer minus inner.
     const double poly = 0.5 * 96 * std::sin(2.0 * kPi / 96);
     const double cupVolume = poly * (0.04 * 0.04 * 0.1 - 0.034 * 0.034 * 0.092);
-    QVERIFY2(std::abs(volume(cup().mesh) - cupVolume) < 1e-12, qPrintable(QString::number(volume(cup().mesh))));
+    QVERIFY2(std::abs(volume(cup().mesh) - cupVolume) < 1e-12,
+             qPrintable(QString::number(volume(cup().mesh))));
   }
 
   void lineEjectionMatchesBruteForce_data() {
@@ -313,8 +320,9 @@ class TestExteriorFilter : public QObject {
     SurfaceSamples s;
     Rng rng(9);
     for (int i = 0; i < 3000; ++i) {
-      const double theta = (i % 3 == 0) ? 0.02 * rng.uniform() : (i % 3 == 1) ? kPi - 0.02 * rng.uniform()
-                                                                              : kPi * rng.uniform();
+      const double theta = (i % 3 == 0)   ? 0.02 * rng.uniform()
+                           : (i % 3 == 1) ? kPi - 0.02 * rng.uniform()
+                                          : kPi * rng.uniform();
       const double phi = 2.0 * kPi * rng.uniform();
       const double r = 0.5 + rng.uniform();
       s.points.emplace_back(r * std::sin(theta) * std::cos(phi), r * std::sin(theta) * std::sin(phi),
@@ -397,12 +405,10 @@ class TestExteriorFilter : public QObject {
       const char* name;
       LabelledPart part;
     };
-    const std::vector<Named> parts = {{"mirror", allExterior(makeMirrorHousing())},
-                                      {"mouse", allExterior(makeMouseShell())},
-                                      {"bottle", allExterior(makeBottle())},
-                                      {"hollow box", hollowBox()},
-                                      {"housing+insert", housingWithInsert()},
-                                      {"cup", cup()}};
+    const std::vector<Named> parts = {
+        {"mirror", allExterior(makeMirrorHousing())}, {"mouse", allExterior(makeMouseShell())},
+        {"bottle", allExterior(makeBottle())},        {"hollow box", hollowBox()},
+        {"housing+insert", housingWithInsert()},      {"cup", cup()}};
     for (const size_t n : {size_t(10000), size_t(100000)}) {
       for (const auto& np : parts) {
         const SurfaceSamples s = sample(np.part.mesh, n);
@@ -483,7 +489,8 @@ class TestExteriorFilter : public QObject {
     QVERIFY(filterExterior(part.mesh, s, le).ok());
     for (const auto& edit : std::vector<std::function<void(ExteriorParams&)>>{
              [](ExteriorParams& p) { p.polarSteps = 3; }, [](ExteriorParams& p) { p.azimuthSteps = 3; },
-             [](ExteriorParams& p) { p.polarSteps = -10; }, [](ExteriorParams& p) { p.lineToleranceRad = 0.0; },
+             [](ExteriorParams& p) { p.polarSteps = -10; },
+             [](ExteriorParams& p) { p.lineToleranceRad = 0.0; },
              [](ExteriorParams& p) { p.lineToleranceRad = -0.1; },
              [](ExteriorParams& p) { p.lineToleranceRad = kPi / 4; },
              [](ExteriorParams& p) { p.lineToleranceRad = std::nan(""); },

@@ -1,4 +1,5 @@
-// Truth formats parsed from small fixtures written here, malformed ones included, and the shared BSData labels.
+// Truth formats parsed from small fixtures written here, malformed ones included, and the shared BSData
+// labels.
 #include <QtTest>
 
 #include <fstream>
@@ -28,7 +29,7 @@ class TestGroundTruth : public QObject {
       for (int x = 3; x < 9; ++x) m.at8(x, y) = 255;  // region 1: 6x4
     for (int y = 10; y < 15; ++y)
       for (int x = 20; x < 30; ++x) m.at8(x, y) = 100;  // region 2: soft, 39% of full scale
-    m.at8(35, 18) = 255;                               // a single-pixel region
+    m.at8(35, 18) = 255;                                // a single-pixel region
     const std::string path = dir.filePath("m.png").toStdString();
     QVERIFY(saveImage(m.view(), path).ok());
 
@@ -105,15 +106,15 @@ class TestGroundTruth : public QObject {
 
   void pascalVocMalformed() {
     const char* cases[] = {
-        "<annotation><object><bndbox><xmin>1</xmin></bndbox></object>",                   // not closed
-        "<annotation><object><name>a</name></object></annotation>",                        // no bndbox
+        "<annotation><object><bndbox><xmin>1</xmin></bndbox></object>",  // not closed
+        "<annotation><object><name>a</name></object></annotation>",      // no bndbox
         "<annotation><object><bndbox><xmin>a</xmin><ymin>1</ymin><xmax>2</xmax><ymax>2</ymax>"
-        "</bndbox></object></annotation>",                                                 // not a number
+        "</bndbox></object></annotation>",  // not a number
         "<annotation><object><bndbox><xmin>5</xmin><ymin>1</ymin><xmax>2</xmax><ymax>2</ymax>"
-        "</bndbox></object></annotation>",                                                 // inverted
-        "<annotation><a></b></annotation>",                                               // mismatched tags
-        "<notvoc/>",                                                                       // wrong root
-        "",                                                                                // empty
+        "</bndbox></object></annotation>",   // inverted
+        "<annotation><a></b></annotation>",  // mismatched tags
+        "<notvoc/>",                         // wrong root
+        "",                                  // empty
     };
     for (const char* c : cases) {
       auto r = parseVocTruth(c);
@@ -158,11 +159,11 @@ class TestGroundTruth : public QObject {
 
   void labelmeMalformed() {
     const char* cases[] = {
-        "{\"shapes\": [",                                                         // truncated
-        "{\"shapes\": 3}",                                                        // not an array
-        "{\"imageWidth\": 10}",                                                   // no shapes
-        "{\"shapes\": [{\"label\": \"a\", \"points\": [[1, 2], [3]]}]}",           // bad point
-        "{\"shapes\": [{\"label\": \"a\", \"points\": [[1, 2], [3, 4]]}]}",        // polygon of 2 points
+        "{\"shapes\": [",                                                               // truncated
+        "{\"shapes\": 3}",                                                              // not an array
+        "{\"imageWidth\": 10}",                                                         // no shapes
+        "{\"shapes\": [{\"label\": \"a\", \"points\": [[1, 2], [3]]}]}",                // bad point
+        "{\"shapes\": [{\"label\": \"a\", \"points\": [[1, 2], [3, 4]]}]}",             // polygon of 2 points
         "{\"shapes\": [{\"points\": [[1,2],[3,4],[5,6]], \"shape_type\": \"blob\"}]}",  // unknown shape
         "{\"shapes\": []} trailing",
         "[1, 2]",
@@ -206,8 +207,8 @@ class TestGroundTruth : public QObject {
     TruthReadOptions o;
     o.imageWidth = 200;
     o.imageHeight = 100;
-    for (const char* c : {"0 0.1 0.1 0.2", "0 0.1 0.1 0.2 0.1 0.3", "0 0.1 x 0.2 0.1 0.3 0.3", "0 0.1 0.1 1.5 0.1 0.3 0.3",
-                          "0 0.1 0.1 0.2 0.1 0.3 0.3 0.4"}) {
+    for (const char* c : {"0 0.1 0.1 0.2", "0 0.1 0.1 0.2 0.1 0.3", "0 0.1 x 0.2 0.1 0.3 0.3",
+                          "0 0.1 0.1 1.5 0.1 0.3 0.3", "0 0.1 0.1 0.2 0.1 0.3 0.3 0.4"}) {
       auto r = parseYoloTruth(c, o);
       QVERIFY2(!r.ok(), c);
       QCOMPARE(r.error().code, ErrorCode::kCorruptData);

@@ -41,7 +41,10 @@ class TestMeshLoader : public QObject {
     QCOMPARE(s.vertices, size_t(8));
     QVERIFY2(s.watertight, "box must be watertight after joining vertices");
     QVERIFY2((s.bounds.sizes() - sizeM).norm() < 1e-6 * sizeM.norm(),
-             qPrintable(QString("size %1 %2 %3").arg(s.bounds.sizes().x()).arg(s.bounds.sizes().y()).arg(s.bounds.sizes().z())));
+             qPrintable(QString("size %1 %2 %3")
+                            .arg(s.bounds.sizes().x())
+                            .arg(s.bounds.sizes().y())
+                            .arg(s.bounds.sizes().z())));
     QVERIFY(s.volumeM3 > 0.0);  // outward orientation kept
     QVERIFY(std::abs(s.volumeM3 - sizeM.prod()) < 1e-6 * sizeM.prod());
   }
@@ -311,11 +314,13 @@ class TestMeshLoader : public QObject {
   void sharedMeshes() {
     const QString root = SPECSCAN_SHARED_DATA_DIR "/meshes/";
     if (!QFileInfo::exists(root)) QSKIP("shared data not present");
-    for (const char* rel : {"trimesh/featuretype.STL", "trimesh/round.stl", "trimesh/soup.stl", "trimesh/unit_sphere.STL",
-                            "trimesh/fuze.ply", "trimesh/fuze.obj", "trimesh/capsule.obj", "trimesh/cylinder.stl",
-                            "tri_bell_pepper/yellow_bell_pepper_no_stem_low.gltf"}) {
+    for (const char* rel :
+         {"trimesh/featuretype.STL", "trimesh/round.stl", "trimesh/soup.stl", "trimesh/unit_sphere.STL",
+          "trimesh/fuze.ply", "trimesh/fuze.obj", "trimesh/capsule.obj", "trimesh/cylinder.stl",
+          "tri_bell_pepper/yellow_bell_pepper_no_stem_low.gltf"}) {
       auto r = core::loadMesh((root + rel).toStdString());
-      QVERIFY2(r.ok(), qPrintable(QString(rel) + ": " + (r.ok() ? "" : QString::fromStdString(r.error().toString()))));
+      QVERIFY2(r.ok(), qPrintable(QString(rel) + ": " +
+                                  (r.ok() ? "" : QString::fromStdString(r.error().toString()))));
       QVERIFY(r->mesh.triangleCount() > 0);
     }
     core::MeshLoadOptions metres;

@@ -35,7 +35,8 @@ class TestOptics : public QObject {
   }
   void trapezoid() {
     QCOMPARE(trapezoidTime(0.0, 0.05, 0.05), 0.0);
-    // 0.1 m at 0.05 m/s with 0.05 m/s^2: ramps of 1 s each covering 0.025 m each, 0.05 m cruise in 1 s -> 3 s.
+    // 0.1 m at 0.05 m/s with 0.05 m/s^2: ramps of 1 s each covering 0.025 m each, 0.05 m cruise in 1 s -> 3
+    // s.
     QVERIFY(std::abs(trapezoidTime(0.1, 0.05, 0.05) - 3.0) < 1e-12);
     // 0.01 m never reaches cruise: 2 sqrt(d / a) = 2 sqrt(0.2).
     QVERIFY(std::abs(trapezoidTime(0.01, 0.05, 0.05) - 2 * std::sqrt(0.2)) < 1e-12);

@@ -75,7 +75,8 @@ void checkPatches(const std::vector<Patch>& patches, const Cloud& c, const Patch
     const Eigen::Vector3d toFocal = patch.T_part_patch.translation() - patch.T_part_cameraStart.translation();
     QVERIFY(std::abs(toFocal.norm() - w) < 1e-9);
     QVERIFY((toFocal.normalized() - view).norm() < 1e-9);
-    const Eigen::Vector3d travel = patch.T_part_cameraEnd.translation() - patch.T_part_cameraStart.translation();
+    const Eigen::Vector3d travel =
+        patch.T_part_cameraEnd.translation() - patch.T_part_cameraStart.translation();
     QVERIFY(std::abs(travel.norm() - patch.lengthM) < 1e-9);
     if (patch.lengthM > 0) QVERIFY((travel.normalized() - patch.T_part_patch.linear().col(0)).norm() < 1e-9);
     QVERIFY(std::abs(patch.lineRateHz - p.optics.lineRateHz(p.speedMps)) < 1e-9);
@@ -171,7 +172,8 @@ class TestPatchPlanner : public QObject {
     QVERIFY(!planPatches(c.points, c.normals, bad, PatchPlanParams{}).ok());
     JobContext job;
     job.cancel();
-    QCOMPARE(planPatches(c.points, c.normals, s, PatchPlanParams{}, &job).error().code, ErrorCode::kCancelled);
+    QCOMPARE(planPatches(c.points, c.normals, s, PatchPlanParams{}, &job).error().code,
+             ErrorCode::kCancelled);
   }
 };
 

@@ -99,20 +99,24 @@ ScanPlan smallPlan() {
   return plan;
 }
 
-bool near(double a, double b, double tol = 1e-12) { return std::abs(a - b) <= tol * std::max(1.0, std::abs(b)); }
+bool near(double a, double b, double tol = 1e-12) {
+  return std::abs(a - b) <= tol * std::max(1.0, std::abs(b));
+}
 
 double rotationAngleBetween(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return Eigen::AngleAxisd(a.transpose() * b).angle();
 }
 
 bool samePose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double tolM, double tolRad) {
-  return (a.translation() - b.translation()).norm() <= tolM && rotationAngleBetween(a.linear(), b.linear()) <= tolRad;
+  return (a.translation() - b.translation()).norm() <= tolM &&
+         rotationAngleBetween(a.linear(), b.linear()) <= tolRad;
 }
 
 QJsonObject parseJson(const std::string& text) {
   QJsonParseError err;
   const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(text), &err);
-  if (err.error != QJsonParseError::NoError) qWarning("JSON: %s at %d", qPrintable(err.errorString()), err.offset);
+  if (err.error != QJsonParseError::NoError)
+    qWarning("JSON: %s at %d", qPrintable(err.errorString()), err.offset);
   return doc.object();
 }
 
@@ -138,7 +142,8 @@ class TestPlanExport : public QObject {
   void urPoseRoundTrip() {
     std::mt19937 rng(17);
     std::uniform_real_distribution<double> u(-1.0, 1.0), angle(0.0, M_PI);
-    const double specials[] = {0.0, 1e-300, 1e-12, 1e-6, M_PI / 2, M_PI - 1e-6, M_PI - 1e-9, M_PI - 1e-15, M_PI};
+    const double specials[] = {0.0,         1e-300,      1e-12,        1e-6, M_PI / 2,
+                               M_PI - 1e-6, M_PI - 1e-9, M_PI - 1e-15, M_PI};
     double worstMatrix = 0, worstAngle = 0;
     for (int i = 0; i < 10000; ++i) {
       Eigen::Vector3d axis;
@@ -158,8 +163,8 @@ class TestPlanExport : public QObject {
       worstMatrix = std::max(worstMatrix, (back.matrix() - T.matrix()).cwiseAbs().maxCoeff());
       worstAngle = std::max(worstAngle, rotationAngleBetween(back.linear(), T.linear()));
     }
-    qInfo("UR pose round trip over 10000 rotations: worst matrix element %.3g, worst angle %.3g rad", worstMatrix,
-          worstAngle);
+    qInfo("UR pose round trip over 10000 rotations: worst matrix element %.3g, worst angle %.3g rad",
+          worstMatrix, worstAngle);
     QVERIFY(worstMatrix < 1e-12);
     QVERIFY(worstAngle < 1e-12);
 
@@ -200,14 +205,14 @@ class TestPlanExport : public QObject {
     const QJsonObject optics = params["optics"].toObject();
     const CameraOptics& co = plan.params.patches.optics;
     QCOMPARE(optics["pixels"].toInt(), co.pixels);
-    for (auto [key, value] : std::initializer_list<std::pair<const char*, double>>{
-             {"pixel_size_m", co.pixelSizeM},
-             {"focal_length_m", co.focalLengthM},
-             {"f_number", co.fNumber},
-             {"working_distance_m", co.workingDistanceM},
-             {"max_line_rate_hz", co.maxLineRateHz},
-             {"field_of_view_m", co.fieldOfViewM()},
-             {"depth_of_view_m", co.depthOfViewM()}})
+    for (auto [key, value] :
+         std::initializer_list<std::pair<const char*, double>>{{"pixel_size_m", co.pixelSizeM},
+                                                               {"focal_length_m", co.focalLengthM},
+                                                               {"f_number", co.fNumber},
+                                                               {"working_distance_m", co.workingDistanceM},
+                                                               {"max_line_rate_hz", co.maxLineRateHz},
+                                                               {"field_of_view_m", co.fieldOfViewM()},
+                                                               {"depth_of_view_m", co.depthOfViewM()}})
       QVERIFY2(near(optics[key].toDouble(), value), key);
 
     const QJsonObject stats = o["stats"].toObject();
@@ -218,12 +223,17 @@ class TestPlanExport : public QObject {
     QCOMPARE(stats["patches"].toInt(), 3);
     const PlanStats& s = plan.stats;
     for (auto [key, value] : std::initializer_list<std::pair<const char*, double>>{
-             {"coverage", s.coverage},       {"path_length_m", s.pathLengthM},
+             {"coverage", s.coverage},
+             {"path_length_m", s.pathLengthM},
              {"nn_path_length_m", s.nearestNeighbourPathLengthM},
-             {"scan_time_s", s.scanTimeS},   {"sampling_s", s.samplingS},
-             {"exterior_s", s.exteriorS},    {"normals_s", s.normalsS},
-             {"segmentation_s", s.segmentationS}, {"patches_s", s.patchesS},
-             {"tour_s", s.tourS},            {"coverage_s", s.coverageS},
+             {"scan_time_s", s.scanTimeS},
+             {"sampling_s", s.samplingS},
+             {"exterior_s", s.exteriorS},
+             {"normals_s", s.normalsS},
+             {"segmentation_s", s.segmentationS},
+             {"patches_s", s.patchesS},
+             {"tour_s", s.tourS},
+             {"coverage_s", s.coverageS},
              {"total_s", s.totalS}})
       QVERIFY2(stats[key].isDouble() && near(stats[key].toDouble(), value), key);
     QCOMPARE(o["coverage"].toObject()["uncovered_points"].toInt(), 1);
@@ -333,9 +343,10 @@ class TestPlanExport : public QObject {
     const ScanPlan plan = smallPlan();
     const QStringList lines = QString::fromStdString(planToCsv(plan)).split('\n', Qt::SkipEmptyParts);
     QCOMPARE(lines.size(), 1 + 3);
-    QCOMPARE(lines[0], QString("step,patch,region,reversed,start_x,start_y,start_z,start_rx,start_ry,start_rz,"
-                               "end_x,end_y,end_z,end_rx,end_ry,end_rz,length_m,line_rate_hz,roi_offset_px,"
-                               "roi_width_px,lines"));
+    QCOMPARE(lines[0],
+             QString("step,patch,region,reversed,start_x,start_y,start_z,start_rx,start_ry,start_rz,"
+                     "end_x,end_y,end_z,end_rx,end_ry,end_rz,length_m,line_rate_hz,roi_offset_px,"
+                     "roi_width_px,lines"));
     for (int k = 0; k < 3; ++k) {
       const QStringList f = lines[k + 1].split(',');
       QCOMPARE(f.size(), 21);
@@ -448,7 +459,8 @@ class TestPlanExport : public QObject {
     ScanPlan empty = smallPlan();
     empty.tour = Tour{};
     QVERIFY(planToUrScript(empty, I, I).empty());
-    auto r = writePlanUrScript(empty, I, I, QDir::tempPath().toStdString() + "/specscan-never-written.script");
+    auto r =
+        writePlanUrScript(empty, I, I, QDir::tempPath().toStdString() + "/specscan-never-written.script");
     QVERIFY(!r.ok());
     QCOMPARE(r.error().code, ErrorCode::kInvalidArgument);
     QVERIFY(!QFile::exists(QDir::tempPath() + "/specscan-never-written.script"));
@@ -506,7 +518,8 @@ class TestPlanExport : public QObject {
     auto r = writePlanJson(plan, missing);
     QVERIFY(!r.ok());
     QCOMPARE(r.error().code, ErrorCode::kIoError);
-    QVERIFY2(r.error().message.find("No such file or directory") != std::string::npos, r.error().message.c_str());
+    QVERIFY2(r.error().message.find("No such file or directory") != std::string::npos,
+             r.error().message.c_str());
     QVERIFY(!r.error().context.empty());
     QVERIFY(!QFile::exists(QString::fromStdString(missing)));
     QVERIFY(!QDir("/nonexistent-specscan-folder").exists());
@@ -529,8 +542,8 @@ class TestPlanExport : public QObject {
     ScanPlan plan = smallPlan();
     plan.patches.clear();
     for (int i = 0; i < 40; ++i)
-      plan.patches.push_back(makePatch(i % 3, makePose({0.02 * (i % 7), 0.03 * (i / 7), 0.1}, M_PI, {1, 0, 0}),
-                                       0.01 + 0.001 * i));
+      plan.patches.push_back(makePatch(
+          i % 3, makePose({0.02 * (i % 7), 0.03 * (i / 7), 0.1}, M_PI, {1, 0, 0}), 0.01 + 0.001 * i));
     auto tour = planTour(plan.patches);
     QVERIFY(tour.ok());
     plan.tour = *tour;
@@ -538,7 +551,8 @@ class TestPlanExport : public QObject {
     const QJsonObject o = parseJson(planToJson(plan));
     QCOMPARE(o["tour"].toObject()["order"].toArray().size(), 40);
     QCOMPARE(QString::fromStdString(planToCsv(plan)).count('\n'), 41);
-    const std::string script = planToUrScript(plan, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity());
+    const std::string script =
+        planToUrScript(plan, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity());
     QCOMPARE(QString::fromStdString(script).count("  movel("), 4 * 40);
   }
 };

@@ -18,7 +18,8 @@ Mesh makeBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   Mesh m;
   for (int i = 0; i < 8; ++i)
     m.vertices.emplace_back((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z());
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (const auto& q : quads) {
     m.triangles.emplace_back(q[0], q[1], q[2]);
     m.triangles.emplace_back(q[0], q[2], q[3]);
@@ -27,7 +28,9 @@ Mesh makeBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   return m;
 }
 
-Mesh unitBox() { return makeBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()); }
+Mesh unitBox() {
+  return makeBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
+}
 
 bool sameHit(const RayHit& a, const RayHit& b) {
   return a.hit == b.hit && a.distance == b.distance && a.triangle == b.triangle && a.u == b.u && a.v == b.v &&
@@ -146,8 +149,8 @@ class TestRayCaster : public QObject {
     Rng rng(5);
     for (int i = 0; i < kRays; ++i) {
       origins[i] = Eigen::Vector3d(0.5, 0.5, 0.5) + 2.0 * rng.unitVector();
-      dirs[i] = Eigen::Vector3d(rng.uniform(), rng.uniform(), rng.uniform()) - origins[i] +
-                0.3 * rng.unitVector();
+      dirs[i] =
+          Eigen::Vector3d(rng.uniform(), rng.uniform(), rng.uniform()) - origins[i] + 0.3 * rng.unitVector();
     }
     std::vector<RayHit> serial(kRays);
     std::vector<char> serialOcc(kRays);

@@ -1,12 +1,13 @@
-// Region segmentation by normals (paper Sec. III.B): the angle guarantee, determinism, region counts, connected
-// pieces, input validation and cancellation. Normals come from shapes generated here with seeded RNGs.
+// Region segmentation by normals (paper Sec. III.B): the angle guarantee, determinism, region counts,
+// connected pieces, input validation and cancellation. Normals come from shapes generated here with seeded
+// RNGs.
 #include <QElapsedTimer>
 #include <QtTest>
 
 #include <atomic>
 #include <chrono>
-#include <map>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <thread>
 
@@ -20,7 +21,9 @@ Q_DECLARE_METATYPE(SegmentationStrategy)
 
 namespace {
 
-double deg(double d) { return d * M_PI / 180.0; }
+double deg(double d) {
+  return d * M_PI / 180.0;
+}
 
 std::vector<Eigen::Vector3d> sphereNormals(size_t n, uint64_t seed) {
   Rng rng(seed);
@@ -69,7 +72,8 @@ std::vector<Eigen::Vector3d> shapeNormals(const QString& shape, size_t n, uint64
 }
 
 // Points and normals on a demo part: area-uniform samples, each with its triangle's normal.
-void demoCloud(const Mesh& mesh, size_t n, std::vector<Eigen::Vector3d>& points, std::vector<Eigen::Vector3d>& normals) {
+void demoCloud(const Mesh& mesh, size_t n, std::vector<Eigen::Vector3d>& points,
+               std::vector<Eigen::Vector3d>& normals) {
   SamplingParams sp;
   sp.count = n;
   sp.seed = 3;
@@ -77,11 +81,12 @@ void demoCloud(const Mesh& mesh, size_t n, std::vector<Eigen::Vector3d>& points,
   QVERIFY(s.ok());
   points = s->points;
   normals.resize(n);
-  for (size_t i = 0; i < n; ++i) normals[i] = mesh.faceNormals[static_cast<size_t>(s->triangles[i])].normalized();
+  for (size_t i = 0; i < n; ++i)
+    normals[i] = mesh.faceNormals[static_cast<size_t>(s->triangles[i])].normalized();
 }
 
-// Independent check of a segmentation: labels in range, sizes, eq. 4 means recomputed here, and every point's angle
-// to its region's mean below `bound` (strictly). Returns an empty string when everything holds.
+// Independent check of a segmentation: labels in range, sizes, eq. 4 means recomputed here, and every point's
+// angle to its region's mean below `bound` (strictly). Returns an empty string when everything holds.
 QString checkGuarantee(const std::vector<Eigen::Vector3d>& normals, const Segmentation& s, double bound) {
   const size_t k = s.regionCount();
   if (s.labels.size() != normals.size()) return "label count differs from the normal count";
@@ -90,17 +95,20 @@ QString checkGuarantee(const std::vector<Eigen::Vector3d>& normals, const Segmen
   std::vector<int> sizes(k, 0);
   for (size_t i = 0; i < normals.size(); ++i) {
     const int l = s.labels[i];
-    if (l < 0 || static_cast<size_t>(l) >= k) return QString("label %1 of point %2 out of range").arg(l).arg(i);
+    if (l < 0 || static_cast<size_t>(l) >= k)
+      return QString("label %1 of point %2 out of range").arg(l).arg(i);
     sums[static_cast<size_t>(l)] += normals[i].normalized();
     ++sizes[static_cast<size_t>(l)];
   }
-  if (std::accumulate(s.sizes.begin(), s.sizes.end(), size_t{0}) != normals.size()) return "sizes do not sum to N";
+  if (std::accumulate(s.sizes.begin(), s.sizes.end(), size_t{0}) != normals.size())
+    return "sizes do not sum to N";
   std::vector<double> maxAngle(k, 0.0);
   for (size_t j = 0; j < k; ++j) {
     if (sizes[j] != s.sizes[j]) return QString("size of region %1 is wrong").arg(j);
     if (sizes[j] == 0) return QString("region %1 is empty").arg(j);
     const Eigen::Vector3d mean = sums[j].normalized();
-    if ((mean - s.meanNormals[j]).norm() > 1e-9) return QString("mean normal of region %1 is not eq. 4").arg(j);
+    if ((mean - s.meanNormals[j]).norm() > 1e-9)
+      return QString("mean normal of region %1 is not eq. 4").arg(j);
   }
   for (size_t i = 0; i < normals.size(); ++i) {
     const auto j = static_cast<size_t>(s.labels[i]);
@@ -115,12 +123,13 @@ QString checkGuarantee(const std::vector<Eigen::Vector3d>& normals, const Segmen
           .arg(bound * 180 / M_PI, 0, 'f', 6);
   }
   for (size_t j = 0; j < k; ++j)
-    if (std::abs(maxAngle[j] - s.maxAngleRad[j]) > 1e-7) return QString("maxAngleRad of region %1 is wrong").arg(j);
+    if (std::abs(maxAngle[j] - s.maxAngleRad[j]) > 1e-7)
+      return QString("maxAngleRad of region %1 is wrong").arg(j);
   return {};
 }
 
-Result<Segmentation> segment(const std::vector<Eigen::Vector3d>& n, double gamma, SegmentationStrategy strategy,
-                             uint64_t seed = 1, JobContext* job = nullptr) {
+Result<Segmentation> segment(const std::vector<Eigen::Vector3d>& n, double gamma,
+                             SegmentationStrategy strategy, uint64_t seed = 1, JobContext* job = nullptr) {
   SegmentationParams p;
   p.gammaRad = gamma;
   p.strategy = strategy;
@@ -128,10 +137,13 @@ Result<Segmentation> segment(const std::vector<Eigen::Vector3d>& n, double gamma
   return segmentByNormals(n, p, job);
 }
 
-const char* strategyName(SegmentationStrategy s) { return s == SegmentationStrategy::kPaper ? "paper" : "fast"; }
+const char* strategyName(SegmentationStrategy s) {
+  return s == SegmentationStrategy::kPaper ? "paper" : "fast";
+}
 
 // Connected components by brute force (O(n^2)) as a component id per point, to check the split independently.
-std::vector<int> bruteForcePieces(const std::vector<Eigen::Vector3d>& pts, const std::vector<int>& labels, double link) {
+std::vector<int> bruteForcePieces(const std::vector<Eigen::Vector3d>& pts, const std::vector<int>& labels,
+                                  double link) {
   std::vector<int> parent(pts.size());
   std::iota(parent.begin(), parent.end(), 0);
   auto root = [&](int i) {
@@ -150,7 +162,8 @@ std::vector<int> bruteForcePieces(const std::vector<Eigen::Vector3d>& pts, const
 }
 
 // Max angle of each piece (keyed by its root) to the piece's own eq. 4 mean.
-std::map<int, double> pieceMaxAngles(const std::vector<Eigen::Vector3d>& normals, const std::vector<int>& piece) {
+std::map<int, double> pieceMaxAngles(const std::vector<Eigen::Vector3d>& normals,
+                                     const std::vector<int>& piece) {
   std::map<int, Eigen::Vector3d> sums;
   for (size_t i = 0; i < normals.size(); ++i) {
     sums.try_emplace(piece[i], Eigen::Vector3d::Zero()).first->second += normals[i].normalized();
@@ -245,8 +258,8 @@ class TestRegionSegmenter : public QObject {
   }
 
   void smallGammaKeepsGuarantee() {
-    // Many regions, and the fast strategy's sparse (hashed) cell table: the grid is far larger than the cloud.
-    // (The paper strategy needs ~30 s here: ~1,000 regions, K grown one at a time.)
+    // Many regions, and the fast strategy's sparse (hashed) cell table: the grid is far larger than the
+    // cloud. (The paper strategy needs ~30 s here: ~1,000 regions, K grown one at a time.)
     const auto normals = hemisphereNormals(5000, 6);
     for (SegmentationStrategy s : {SegmentationStrategy::kFast}) {
       QElapsedTimer t;
@@ -255,8 +268,8 @@ class TestRegionSegmenter : public QObject {
       QVERIFY(r.ok());
       const QString err = checkGuarantee(normals, *r, deg(4));
       QVERIFY2(err.isEmpty(), qPrintable(err));
-      qInfo("hemisphere 5000, gamma 4, %s: N_R %d in %.1f ms", strategyName(s), static_cast<int>(r->regionCount()),
-            t.nsecsElapsed() * 1e-6);
+      qInfo("hemisphere 5000, gamma 4, %s: N_R %d in %.1f ms", strategyName(s),
+            static_cast<int>(r->regionCount()), t.nsecsElapsed() * 1e-6);
     }
   }
 
@@ -340,16 +353,21 @@ class TestRegionSegmenter : public QObject {
           }
           overBound += runOverBound;
           totalPieces += static_cast<int>(angles.size());
-          qInfo("%s N=%zu gamma %g %s: N_R %d in %.2f ms (%d passes); split -> %d regions (%d connected pieces, "
-                "%d repaired)",
-                part.name, part.n, g, strategyName(s), static_cast<int>(seg->regionCount()), ms, seg->iterations,
-                static_cast<int>(split->regionCount()), static_cast<int>(angles.size()), runOverBound);
+          qInfo(
+              "%s N=%zu gamma %g %s: N_R %d in %.2f ms (%d passes); split -> %d regions (%d connected "
+              "pieces, "
+              "%d repaired)",
+              part.name, part.n, g, strategyName(s), static_cast<int>(seg->regionCount()), ms,
+              seg->iterations, static_cast<int>(split->regionCount()), static_cast<int>(angles.size()),
+              runOverBound);
         }
       }
     }
-    qInfo("split: %d of %d connected pieces exceeded the input's largest max angle and were repaired; %d of them "
-          "exceeded gamma itself",
-          overBound, totalPieces, overGamma);
+    qInfo(
+        "split: %d of %d connected pieces exceeded the input's largest max angle and were repaired; %d of "
+        "them "
+        "exceeded gamma itself",
+        overBound, totalPieces, overGamma);
   }
 
   void badInputs() {
@@ -468,8 +486,8 @@ class TestRegionSegmenter : public QObject {
     auto r = segment(large, deg(20), SegmentationStrategy::kFast);
     const double ms = t.nsecsElapsed() * 1e-6;
     QVERIFY(r.ok());
-    qInfo("sphere 1M normals, gamma 20, fast: N_R %d in %.1f ms (%d passes)", static_cast<int>(r->regionCount()), ms,
-          r->iterations);
+    qInfo("sphere 1M normals, gamma 20, fast: N_R %d in %.1f ms (%d passes)",
+          static_cast<int>(r->regionCount()), ms, r->iterations);
     const QString err = checkGuarantee(large, *r, deg(20));
     QVERIFY2(err.isEmpty(), qPrintable(err));
   }

@@ -37,7 +37,8 @@ void checkInvariants(const ScanPlan& plan) {
     QVERIFY((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() < 1e-9);
     QVERIFY(std::abs(R.determinant() - 1) < 1e-9);
     QVERIFY((R.col(2) + patch.normal).norm() < 1e-9);  // looking at the patch
-    const double dist = (patch.T_part_patch.translation() - patch.T_part_cameraStart.translation()).dot(R.col(2));
+    const double dist =
+        (patch.T_part_patch.translation() - patch.T_part_cameraStart.translation()).dot(R.col(2));
     QVERIFY(std::abs(dist - w) < 1e-9);  // at the working distance from the focal plane
   }
   std::vector<int> seen(plan.patches.size(), 0);
@@ -68,8 +69,8 @@ class TestScanPlan : public QObject {
     QVERIFY2(plan.ok(), plan.ok() ? "" : plan.error().toString().c_str());
     checkInvariants(*plan);
     qInfo("%s: N_E %zu N_R %zu passes %zu coverage %.4f plan %.3f s scan %.0f s", qPrintable(part),
-          plan->stats.exterior, plan->stats.regions, plan->stats.patches, plan->stats.coverage, plan->stats.totalS,
-          plan->stats.scanTimeS);
+          plan->stats.exterior, plan->stats.regions, plan->stats.patches, plan->stats.coverage,
+          plan->stats.totalS, plan->stats.scanTimeS);
     QVERIFY2(plan->stats.coverage >= 0.95, qPrintable(QString::number(plan->stats.coverage)));
   }
   void papersOptics() {
@@ -93,16 +94,18 @@ class TestScanPlan : public QObject {
       const char* file;
       LengthUnit unit;
     };
-    for (const M& m : {M{"trimesh/unit_sphere.STL", LengthUnit::kInch}, M{"trimesh/capsule.obj", LengthUnit::kInch},
-                       M{"trimesh/round.stl", LengthUnit::kMillimetre}, M{"trimesh/fuze.obj", LengthUnit::kMetre},
-                       M{"tri_bell_pepper/yellow_bell_pepper_no_stem_low.gltf", LengthUnit::kMetre}}) {
+    for (const M& m :
+         {M{"trimesh/unit_sphere.STL", LengthUnit::kInch}, M{"trimesh/capsule.obj", LengthUnit::kInch},
+          M{"trimesh/round.stl", LengthUnit::kMillimetre}, M{"trimesh/fuze.obj", LengthUnit::kMetre},
+          M{"tri_bell_pepper/yellow_bell_pepper_no_stem_low.gltf", LengthUnit::kMetre}}) {
       MeshLoadOptions o;
       o.units = m.unit;
       auto mesh = loadMesh((root + m.file).toStdString(), o);
       QVERIFY(mesh.ok());
       JobContext job;
       auto plan = planScan(mesh->mesh, practical(), job);
-      QVERIFY2(plan.ok(), qPrintable(QString(m.file) + ": " + (plan.ok() ? "" : QString::fromStdString(plan.error().toString()))));
+      QVERIFY2(plan.ok(), qPrintable(QString(m.file) + ": " +
+                                     (plan.ok() ? "" : QString::fromStdString(plan.error().toString()))));
       checkInvariants(*plan);
     }
     // An open mesh cannot be planned: the error says why.
@@ -147,7 +150,8 @@ class TestScanPlan : public QObject {
     canceller.join();
     QVERIFY(!plan.ok());
     QCOMPARE(plan.error().code, ErrorCode::kCancelled);
-    QVERIFY2(returned - cancelledAt < 200, qPrintable(QString("returned %1 ms after the cancel").arg(returned - cancelledAt)));
+    QVERIFY2(returned - cancelledAt < 200,
+             qPrintable(QString("returned %1 ms after the cancel").arg(returned - cancelledAt)));
   }
   void badParameters() {
     const Mesh m = makeMouseShell(32);

@@ -12,7 +12,9 @@ using namespace specscan::core;
 
 namespace {
 
-DetectorParams params(DetectorStrategy s) { return detectorPreset(DetectorPreset::kDarkField, s); }
+DetectorParams params(DetectorStrategy s) {
+  return detectorPreset(DetectorPreset::kDarkField, s);
+}
 
 std::vector<Detection> streamed(const Image& img, const DetectorParams& p, int blockRows, StreamingOptions o,
                                 StreamingStats* stats = nullptr) {
@@ -46,8 +48,15 @@ bool sameDetections(const std::vector<Detection>& a, const std::vector<Detection
         std::abs(x.score - y.score) > 1e-12 || x.meanIntensity != y.meanIntensity ||
         x.maxIntensity != y.maxIntensity || !(x.contour == y.contour)) {
       why = QString("detection %1 differs: box (%2,%3 %4x%5) vs (%6,%7 %8x%9)")
-                .arg(i).arg(x.box.x).arg(x.box.y).arg(x.box.width).arg(x.box.height)
-                .arg(y.box.x).arg(y.box.y).arg(y.box.width).arg(y.box.height);
+                .arg(i)
+                .arg(x.box.x)
+                .arg(x.box.y)
+                .arg(x.box.width)
+                .arg(x.box.height)
+                .arg(y.box.x)
+                .arg(y.box.y)
+                .arg(y.box.width)
+                .arg(y.box.height);
       return false;
     }
   }
@@ -180,7 +189,8 @@ class TestStreamingDetector : public QObject {
              ErrorCode::kInvalidArgument);
     DetectorParams bad;
     bad.backgroundCells = 4;
-    QCOMPARE(StreamingDetector::create(64, PixelFormat::kMono8, bad).error().code, ErrorCode::kInvalidArgument);
+    QCOMPARE(StreamingDetector::create(64, PixelFormat::kMono8, bad).error().code,
+             ErrorCode::kInvalidArgument);
     StreamingOptions o;
     o.threads = 0;
     QCOMPARE(StreamingDetector::create(64, PixelFormat::kMono8, DetectorParams{}, o).error().code,

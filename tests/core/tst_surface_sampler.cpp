@@ -12,7 +12,8 @@ Mesh twoSquares() {
   // Two unit squares in z = 0: the second is 3 times larger in area (sqrt(3) side).
   Mesh m;
   const double s = std::sqrt(3.0);
-  m.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {2, 0, 0}, {2 + s, 0, 0}, {2 + s, s, 0}, {2, s, 0}};
+  m.vertices = {{0, 0, 0}, {1, 0, 0},     {1, 1, 0},     {0, 1, 0},
+                {2, 0, 0}, {2 + s, 0, 0}, {2 + s, s, 0}, {2, s, 0}};
   m.triangles = {{0, 1, 2}, {0, 2, 3}, {4, 5, 6}, {4, 6, 7}};
   m.computeNormals();
   return m;

@@ -74,11 +74,12 @@ std::vector<Patch> boxPasses(int k, uint32_t seed) {
     const double sign = face % 2 ? 1.0 : -1.0;
     Eigen::Vector3d n = Eigen::Vector3d::Zero();
     n[axis] = sign;
-    const Eigen::Vector3d u = Eigen::Vector3d::Unit((axis + 1) % 3), v = Eigen::Vector3d::Unit((axis + 2) % 3);
+    const Eigen::Vector3d u = Eigen::Vector3d::Unit((axis + 1) % 3),
+                          v = Eigen::Vector3d::Unit((axis + 2) % 3);
     for (int i = 0; i < k; ++i)
       for (int j = 0; j < k; ++j) {
-        const Eigen::Vector3d c =
-            (h + w) * n + (-h + (i + 0.5) * step + jitter(rng)) * u + (-h + (j + 0.5) * step + jitter(rng)) * v;
+        const Eigen::Vector3d c = (h + w) * n + (-h + (i + 0.5) * step + jitter(rng)) * u +
+                                  (-h + (j + 0.5) * step + jitter(rng)) * v;
         out.push_back(makePass(c - 0.4 * step * u, c + 0.4 * step * u, face, -n));
       }
   }
@@ -212,7 +213,8 @@ class TestTourPlanner : public QObject {
     // Region 0 has passes at x = 0 and x = 0.5, region 1 one pass at x = 0.1, in between. The paper's rule
     // finishes region 0 before going to region 1 (0 -> 1 -> 2, pass 2 entered from its end), although pass 2
     // is nearer to pass 0. That order crosses back; 2-opt fixes it: strictly shorter.
-    const std::vector<Patch> ps{makePass({0, 0, 0.11}, {0.04, 0, 0.1}, 0), makePass({0.5, 0, 0.1}, {0.54, 0, 0.1}, 0),
+    const std::vector<Patch> ps{makePass({0, 0, 0.11}, {0.04, 0, 0.1}, 0),
+                                makePass({0.5, 0, 0.1}, {0.54, 0, 0.1}, 0),
                                 makePass({0.1, 0, 0.1}, {0.14, 0, 0.1}, 1)};
     TourParams nn;
     nn.twoOpt = false;
@@ -234,9 +236,10 @@ class TestTourPlanner : public QObject {
 
   void crossingIsUncrossed() {
     // Four passes in a row with the NN order forced to zig-zag by regions; 2-opt must be strictly shorter.
-    std::vector<Patch> ps{makePass({0, 0, 0.2}, {0.01, 0, 0.2}, 0), makePass({0.3, 0, 0.2}, {0.31, 0, 0.2}, 0),
-                          makePass({0.1, 0, 0.2}, {0.11, 0, 0.2}, 1), makePass({0.4, 0, 0.2}, {0.41, 0, 0.2}, 1),
-                          makePass({0.2, 0, 0.2}, {0.21, 0, 0.2}, 2)};
+    std::vector<Patch> ps{
+        makePass({0, 0, 0.2}, {0.01, 0, 0.2}, 0), makePass({0.3, 0, 0.2}, {0.31, 0, 0.2}, 0),
+        makePass({0.1, 0, 0.2}, {0.11, 0, 0.2}, 1), makePass({0.4, 0, 0.2}, {0.41, 0, 0.2}, 1),
+        makePass({0.2, 0, 0.2}, {0.21, 0, 0.2}, 2)};
     auto r = planTour(ps);
     QVERIFY(r.ok());
     QVERIFY(isPermutation(*r, ps.size()));
@@ -337,8 +340,8 @@ class TestTourPlanner : public QObject {
     QVERIFY(r.ok());
     QVERIFY(isPermutation(*r, ps.size()));
     QVERIFY(r->transferM <= r->nearestNeighbourTransferM);
-    qInfo("box, %zu passes: NN %.4f m, 2-opt %.4f m (%.1f %% shorter, %d moves), scan %.4f m, %lld ms", ps.size(),
-          r->nearestNeighbourTransferM, r->transferM,
+    qInfo("box, %zu passes: NN %.4f m, 2-opt %.4f m (%.1f %% shorter, %d moves), scan %.4f m, %lld ms",
+          ps.size(), r->nearestNeighbourTransferM, r->transferM,
           100.0 * (1.0 - r->transferM / r->nearestNeighbourTransferM), r->twoOptMoves, r->scanM, ms);
   }
 
@@ -352,8 +355,8 @@ class TestTourPlanner : public QObject {
     QVERIFY(isPermutation(*r, ps.size()));
     QVERIFY(r->transferM < r->nearestNeighbourTransferM);
     qInfo("random, 2000 passes in 20 regions: NN %.4f m, 2-opt %.4f m (%.1f %% shorter, %d moves), %lld ms",
-          r->nearestNeighbourTransferM, r->transferM, 100.0 * (1.0 - r->transferM / r->nearestNeighbourTransferM),
-          r->twoOptMoves, ms);
+          r->nearestNeighbourTransferM, r->transferM,
+          100.0 * (1.0 - r->transferM / r->nearestNeighbourTransferM), r->twoOptMoves, ms);
 #ifdef NDEBUG
     QVERIFY2(ms < 1000, "2,000 passes must be ordered well under a second");
 #endif
@@ -369,8 +372,8 @@ class TestTourPlanner : public QObject {
     QVERIFY(isPermutation(*r, ps.size()));
     QVERIFY(r->transferM < r->nearestNeighbourTransferM);
     qInfo("random, 10000 passes in 50 regions: NN %.4f m, 2-opt %.4f m (%.1f %% shorter, %d moves), %lld ms",
-          r->nearestNeighbourTransferM, r->transferM, 100.0 * (1.0 - r->transferM / r->nearestNeighbourTransferM),
-          r->twoOptMoves, ms);
+          r->nearestNeighbourTransferM, r->transferM,
+          100.0 * (1.0 - r->transferM / r->nearestNeighbourTransferM), r->twoOptMoves, ms);
   }
 };
 

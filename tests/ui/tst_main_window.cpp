@@ -1,5 +1,5 @@
-// The first window as a user meets it: open a demo part, see it rendered, survive a bad file, switch language,
-// keep the dock layout. Needs an X display with OpenGL (run under xvfb-run).
+// The first window as a user meets it: open a demo part, see it rendered, survive a bad file, switch
+// language, keep the dock layout. Needs an X display with OpenGL (run under xvfb-run).
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
@@ -29,7 +29,9 @@ using specscan::ui::MainWindow;
 
 // VTK needs its OpenGL format as the default before QApplication exists; QTEST_MAIN creates the application,
 // so this runs as a static constructor before main().
-static void setVtkSurfaceFormat() { QSurfaceFormat::setDefaultFormat(specscan::ui::PartView::defaultSurfaceFormat()); }
+static void setVtkSurfaceFormat() {
+  QSurfaceFormat::setDefaultFormat(specscan::ui::PartView::defaultSurfaceFormat());
+}
 Q_CONSTRUCTOR_FUNCTION(setVtkSurfaceFormat)
 
 namespace {
@@ -55,12 +57,14 @@ ImageCheck analyse(const QImage& input) {
       const QRgb p = row[x];
       colours.insert(p);
       if (std::abs(qRed(p) - qRed(background)) + std::abs(qGreen(p) - qGreen(background)) +
-              std::abs(qBlue(p) - qBlue(background)) > 24) {
+              std::abs(qBlue(p) - qBlue(background)) >
+          24) {
         ++differing;
       }
     }
   }
-  check.differingFraction = static_cast<double>(differing) / std::max<qint64>(1, qint64(image.width()) * image.height());
+  check.differingFraction =
+      static_cast<double>(differing) / std::max<qint64>(1, qint64(image.width()) * image.height());
   check.distinctColours = colours.size();
   return check;
 }
@@ -138,7 +142,8 @@ void TestMainWindow::opensDemoMirrorAndRendersIt() {
   QVERIFY(dock->valueOf(QStringLiteral("Size")).endsWith(QLatin1String(" mm")));
 
   // The core's log records reach the dock through the queued sink.
-  QTRY_VERIFY_WITH_TIMEOUT(window_->logDock()->plainText().contains(QLatin1String("loaded demo:mirror: ")), 5000);
+  QTRY_VERIFY_WITH_TIMEOUT(window_->logDock()->plainText().contains(QLatin1String("loaded demo:mirror: ")),
+                           5000);
 
   QTest::qWait(100);
   const QImage frame = window_->partView()->grabFramebuffer();
@@ -276,7 +281,9 @@ void TestMainWindow::docksHaveNamesAndLayoutRoundTrips() {
   second.close();
 }
 
-void TestMainWindow::cleanupTestCase() { window_.reset(); }
+void TestMainWindow::cleanupTestCase() {
+  window_.reset();
+}
 
 QTEST_MAIN(TestMainWindow)
 #include "tst_main_window.moc"

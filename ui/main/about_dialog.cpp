@@ -1,5 +1,6 @@
 #include "ui/main/about_dialog.h"
 
+#include <vtkVersion.h>
 #include <QApplication>
 #include <QClipboard>
 #include <QDialogButtonBox>
@@ -10,7 +11,6 @@
 #include <QTextBrowser>
 #include <QTextDocument>
 #include <QVBoxLayout>
-#include <vtkVersion.h>
 
 #include "core/version.h"
 
@@ -30,8 +30,9 @@ AboutDialog::AboutDialog(QWidget* parent) : QDialog(parent) {
   for (const QString& line : QString::fromUtf8(core::coreLibraryVersions()).split(QLatin1Char('\n'))) {
     if (!line.trimmed().isEmpty()) libraries << line.trimmed().toHtmlEscaped();
   }
-  libraries << QStringLiteral("Qt %1 (%2)").arg(QString::fromLatin1(qVersion()), QStringLiteral(QT_VERSION_STR))
-            << QStringLiteral("VTK %1").arg(QString::fromLatin1(vtkVersion::GetVTKVersion()));
+  libraries
+      << QStringLiteral("Qt %1 (%2)").arg(QString::fromLatin1(qVersion()), QStringLiteral(QT_VERSION_STR))
+      << QStringLiteral("VTK %1").arg(QString::fromLatin1(vtkVersion::GetVTKVersion()));
 
   const QString html =
       QStringLiteral("<h2>SpecScan %1</h2>").arg(QString::fromLatin1(core::versionString())) +
@@ -40,8 +41,8 @@ AboutDialog::AboutDialog(QWidget* parent) : QDialog(parent) {
           .arg(tr("Build:"), QString::fromUtf8(core::buildDescription()).toHtmlEscaped()) +
       QStringLiteral("<p><b>%1</b><br>%2</p>").arg(tr("Libraries:"), libraries.join(QStringLiteral("<br>"))) +
       QStringLiteral("<p><b>%1</b> %2</p>")
-          .arg(tr("License:"),
-               tr("Copyright 2026 the SpecScan developers. Proprietary software, all rights reserved (see LICENSE); the libraries above keep their own licenses.")) +
+          .arg(tr("License:"), tr("Copyright 2026 the SpecScan developers. Proprietary software, all rights "
+                                  "reserved (see LICENSE); the libraries above keep their own licenses.")) +
       QStringLiteral("<p><b>%1</b><br>%2</p>")
           .arg(tr("Data credits:"),
                tr("YCB mustard bottle (demo:ycb-bottle) from the YCB Object and Model Set, CC BY 4.0"));

@@ -74,8 +74,8 @@ bool installTranslations(QCoreApplication& app, const QLocale& locale) {
 }
 
 void removeInstalledTranslations(QCoreApplication& app) {
-  const auto translators = app.findChildren<QTranslator*>(QString::fromLatin1(kTranslatorObjectName),
-                                                          Qt::FindDirectChildrenOnly);
+  const auto translators =
+      app.findChildren<QTranslator*>(QString::fromLatin1(kTranslatorObjectName), Qt::FindDirectChildrenOnly);
   for (QTranslator* t : translators) {
     QCoreApplication::removeTranslator(t);
     delete t;

@@ -18,15 +18,18 @@ QString errorCodeText(core::ErrorCode code) {
     case ErrorCode::kUnsupportedFormat:
       return QCoreApplication::translate("specscan::ui::Error", "SpecScan cannot read this file type.");
     case ErrorCode::kCorruptData:
-      return QCoreApplication::translate("specscan::ui::Error", "The file is damaged or not what its name says.");
+      return QCoreApplication::translate("specscan::ui::Error",
+                                         "The file is damaged or not what its name says.");
     case ErrorCode::kEmpty:
       return QCoreApplication::translate("specscan::ui::Error", "The file contains no usable geometry.");
     case ErrorCode::kLimitExceeded:
-      return QCoreApplication::translate("specscan::ui::Error", "The part is larger than the configured limit.");
+      return QCoreApplication::translate("specscan::ui::Error",
+                                         "The part is larger than the configured limit.");
     case ErrorCode::kCancelled:
       return QCoreApplication::translate("specscan::ui::Error", "Cancelled.");
     case ErrorCode::kIoError:
-      return QCoreApplication::translate("specscan::ui::Error", "Reading or writing failed at the system level.");
+      return QCoreApplication::translate("specscan::ui::Error",
+                                         "Reading or writing failed at the system level.");
     case ErrorCode::kDeviceError:
       return QCoreApplication::translate("specscan::ui::Error", "A device reported a fault.");
     case ErrorCode::kTimeout:
@@ -37,7 +40,9 @@ QString errorCodeText(core::ErrorCode code) {
   return QCoreApplication::translate("specscan::ui::Error", "An internal error occurred.");
 }
 
-QString errorDetails(const core::Error& error) { return QString::fromStdString(error.toString()); }
+QString errorDetails(const core::Error& error) {
+  return QString::fromStdString(error.toString());
+}
 
 }  // namespace ui
 }  // namespace specscan

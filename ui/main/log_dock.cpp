@@ -36,9 +36,13 @@ LogDock::LogDock(QWidget* parent) : QDockWidget(parent) {
   });
 }
 
-LogDock::~LogDock() { core::removeLogSink(sinkId_); }
+LogDock::~LogDock() {
+  core::removeLogSink(sinkId_);
+}
 
-QString LogDock::plainText() const { return view_->toPlainText(); }
+QString LogDock::plainText() const {
+  return view_->toPlainText();
+}
 
 void LogDock::appendRecord(int level, const QString& message, const QDateTime& time) {
   const auto logLevel = static_cast<core::LogLevel>(level);
@@ -46,15 +50,21 @@ void LogDock::appendRecord(int level, const QString& message, const QDateTime& t
   if (logLevel == core::LogLevel::kWarning) colour = QStringLiteral("#a86400");
   if (logLevel == core::LogLevel::kError) colour = QStringLiteral("#c0262d");
   if (logLevel == core::LogLevel::kDebug) colour = QStringLiteral("#7a8087");
-  const QString line = QStringLiteral("<span style=\"color:#7a8087\">%1</span> "
-                                      "<span style=\"color:%2\">%3&nbsp;%4</span>")
+  const QString line = QStringLiteral(
+                           "<span style=\"color:#7a8087\">%1</span> "
+                           "<span style=\"color:%2\">%3&nbsp;%4</span>")
                            .arg(time.toString(QStringLiteral("HH:mm:ss.zzz")), colour,
-                                QString::fromLatin1(core::logLevelName(logLevel)).toUpper().leftJustified(7, QLatin1Char(' ')).replace(QLatin1Char(' '), QStringLiteral("&nbsp;")),
+                                QString::fromLatin1(core::logLevelName(logLevel))
+                                    .toUpper()
+                                    .leftJustified(7, QLatin1Char(' '))
+                                    .replace(QLatin1Char(' '), QStringLiteral("&nbsp;")),
                                 message.toHtmlEscaped());
   view_->appendHtml(line);
 }
 
-void LogDock::retranslate() { setWindowTitle(tr("Log")); }
+void LogDock::retranslate() {
+  setWindowTitle(tr("Log"));
+}
 
 void LogDock::changeEvent(QEvent* event) {
   if (event->type() == QEvent::LanguageChange) retranslate();

@@ -1,7 +1,6 @@
 #include "ui/main/main_window.h"
 
 #include <QAction>
-#include <algorithm>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDir>
@@ -24,6 +23,7 @@
 #include <QToolBar>
 #include <QToolButton>
 #include <QUrl>
+#include <algorithm>
 
 #include "core/common/log.h"
 #include "core/mesh/mesh_loader.h"
@@ -37,7 +37,9 @@
 #include "ui/views/part_view.h"
 
 // Resources compiled into this static library must be registered explicitly, from the global namespace.
-static void initSpecScanResources() { Q_INIT_RESOURCE(resources); }
+static void initSpecScanResources() {
+  Q_INIT_RESOURCE(resources);
+}
 
 // Nested form on purpose: Qt 5 lupdate does not understand "namespace a::b {" and would lose tr() contexts.
 namespace specscan {
@@ -60,7 +62,9 @@ constexpr DemoPart kDemoParts[] = {
     {"demo:ycb-bottle", QT_TRANSLATE_NOOP("specscan::ui::MainWindow", "&YCB Mustard Bottle (scanned)")},
 };
 
-bool noModalDialogsFromEnvironment() { return qEnvironmentVariable("SPECSCAN_NO_MODAL_DIALOGS") == QLatin1String("1"); }
+bool noModalDialogsFromEnvironment() {
+  return qEnvironmentVariable("SPECSCAN_NO_MODAL_DIALOGS") == QLatin1String("1");
+}
 
 QStringList supportedExtensions() {
   QStringList list;
@@ -239,7 +243,8 @@ void MainWindow::createStatusBar() {
 void MainWindow::retranslateUi() {
   fileMenu_->setTitle(tr("&File"));
   openAction_->setText(tr("&Open..."));
-  openAction_->setToolTip(tr("Open a mesh or CAD file (%1)").arg(openAction_->shortcut().toString(QKeySequence::NativeText)));
+  openAction_->setToolTip(
+      tr("Open a mesh or CAD file (%1)").arg(openAction_->shortcut().toString(QKeySequence::NativeText)));
   demoMenu_->setTitle(tr("Open &Demo Part"));
   for (int i = 0; i < demoActions_.size(); ++i) {
     demoActions_[i]->setText(tr(kDemoParts[i].label));
@@ -286,7 +291,8 @@ void MainWindow::restoreLayout() {
 void MainWindow::saveLayout() const {
   QSettings settings;
   settings.setValue(QLatin1String(settings_keys::kMainWindowGeometry), saveGeometry());
-  settings.setValue(QLatin1String(settings_keys::kMainWindowState), saveState(settings_keys::kMainWindowStateVersion));
+  settings.setValue(QLatin1String(settings_keys::kMainWindowState),
+                    saveState(settings_keys::kMainWindowStateVersion));
 }
 
 void MainWindow::resetLayout() {
@@ -330,7 +336,9 @@ void MainWindow::cancelLoad() {
   job_->cancel();
 }
 
-bool MainWindow::isLoading() const { return job_->isRunning(); }
+bool MainWindow::isLoading() const {
+  return job_->isRunning();
+}
 
 void MainWindow::setCellFile(const QString& path) {
   if (!path.isEmpty() && path != cellFile_) {
@@ -345,9 +353,13 @@ void MainWindow::setCellFile(const QString& path) {
   updateTitle();
 }
 
-QString MainWindow::currentSource() const { return part_ ? part_->source : QString(); }
+QString MainWindow::currentSource() const {
+  return part_ ? part_->source : QString();
+}
 
-QString MainWindow::partStatusText() const { return partLabel_->text(); }
+QString MainWindow::partStatusText() const {
+  return partLabel_->text();
+}
 
 void MainWindow::updatePartLabel() {
   if (!part_) {
@@ -358,16 +370,16 @@ void MainWindow::updatePartLabel() {
   Eigen::Vector3d size = Eigen::Vector3d::Zero();
   if (!part_->stats.bounds.isEmpty()) size = part_->stats.bounds.sizes() * kMmPerMetre;
   partLabel_->setText(tr("%1 — %2 × %3 × %4 mm, %5 triangles")
-                          .arg(part_->source, locale.toString(size.x(), 'f', 1), locale.toString(size.y(), 'f', 1),
-                               locale.toString(size.z(), 'f', 1),
+                          .arg(part_->source, locale.toString(size.x(), 'f', 1),
+                               locale.toString(size.y(), 'f', 1), locale.toString(size.z(), 'f', 1),
                                locale.toString(static_cast<qulonglong>(part_->stats.triangles))));
 }
 
 void MainWindow::updateTitle() {
-  const QString part = part_ ? (part_->source.startsWith(QLatin1String("demo:"))
-                                    ? part_->source
-                                    : QFileInfo(part_->source).fileName())
-                             : QString();
+  const QString part =
+      part_ ? (part_->source.startsWith(QLatin1String("demo:")) ? part_->source
+                                                                : QFileInfo(part_->source).fileName())
+            : QString();
   const QString cell = cellFile_.isEmpty() ? QString() : QFileInfo(cellFile_).fileName();
   if (part.isEmpty() && cell.isEmpty()) {
     setWindowTitle(tr("SpecScan"));
@@ -389,9 +401,10 @@ void MainWindow::setLoadingUi(bool loading) {
 
 void MainWindow::openFileDialog() {
   QStringList patterns;
-  for (const QString& e : supportedExtensions()) patterns << QStringLiteral("*.") + e << QStringLiteral("*.") + e.toUpper();
-  const QString filter = tr("Meshes and CAD files (%1)").arg(patterns.join(QLatin1Char(' '))) + QStringLiteral(";;") +
-                         tr("All files (*)");
+  for (const QString& e : supportedExtensions())
+    patterns << QStringLiteral("*.") + e << QStringLiteral("*.") + e.toUpper();
+  const QString filter = tr("Meshes and CAD files (%1)").arg(patterns.join(QLatin1Char(' '))) +
+                         QStringLiteral(";;") + tr("All files (*)");
   QSettings settings;
   const QString dir = settings.value(QLatin1String(settings_keys::kLastOpenDir), QDir::homePath()).toString();
   const QString path = QFileDialog::getOpenFileName(this, tr("Open Part"), dir, filter);
@@ -430,8 +443,9 @@ void MainWindow::onLoadFinished(std::shared_ptr<const LoadedPart> part) {
   recent_->add(part_->source);
   statusBar()->showMessage(tr("Loaded %1").arg(part_->source), 5000);
   // Logs stay English and locale-independent (they end up in bug reports); the status bar is translated.
-  const Eigen::Vector3d sizeMm =
-      part_->stats.bounds.isEmpty() ? Eigen::Vector3d::Zero().eval() : (part_->stats.bounds.sizes() * kMmPerMetre).eval();
+  const Eigen::Vector3d sizeMm = part_->stats.bounds.isEmpty()
+                                     ? Eigen::Vector3d::Zero().eval()
+                                     : (part_->stats.bounds.sizes() * kMmPerMetre).eval();
   const QLocale c = QLocale::c();
   core::logInfo(QStringLiteral("loaded %1: %2 x %3 x %4 mm, %5 triangles (%6)")
                     .arg(part_->source, c.toString(sizeMm.x(), 'f', 1), c.toString(sizeMm.y(), 'f', 1),
@@ -450,8 +464,8 @@ void MainWindow::onLoadFailed(const QString& source, const core::Error& error) {
   emit loadFailed(details);
   if (!modalDialogs_) return;
   // Window-modal and non-blocking: no nested event loop inside this slot.
-  auto* box = new QMessageBox(QMessageBox::Critical, tr("Cannot Open Part"), tr("Could not open %1.").arg(source),
-                              QMessageBox::Ok, this);
+  auto* box = new QMessageBox(QMessageBox::Critical, tr("Cannot Open Part"),
+                              tr("Could not open %1.").arg(source), QMessageBox::Ok, this);
   box->setObjectName(QStringLiteral("loadErrorBox"));
   box->setInformativeText(errorCodeText(error.code) + QStringLiteral("\n\n") + details);
   box->setAttribute(Qt::WA_DeleteOnClose);

@@ -54,7 +54,8 @@ class MainWindow : public QMainWindow {
 
   /// Source of the part currently shown; empty when none.
   QString currentSource() const;
-  /// Text of the status bar's part label, "<source> — W × D × H mm, N triangles" (translated, QLocale numbers).
+  /// Text of the status bar's part label, "<source> — W × D × H mm, N triangles" (translated, QLocale
+  /// numbers).
   QString partStatusText() const;
   std::shared_ptr<const LoadedPart> currentPart() const { return part_; }
 

@@ -23,8 +23,8 @@ struct MeshLoadJob::Channel {
     std::lock_guard<std::mutex> lock(mutex);
     if (!receiver) return;
     MeshLoadJob* target = receiver;
-    QMetaObject::invokeMethod(target, [target, fn = std::move(fn)]() mutable { fn(target); },
-                              Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        target, [target, fn = std::move(fn)]() mutable { fn(target); }, Qt::QueuedConnection);
   }
 };
 
@@ -56,7 +56,8 @@ void MeshLoadJob::start(const QString& source, const core::MeshLoadOptions& opti
     core::JobContext job(
         [channel, id](double fraction, const std::string& stage) {
           const QString stageText = QString::fromStdString(stage);
-          channel->post([id, fraction, stageText](MeshLoadJob* j) { j->deliverProgress(id, fraction, stageText); });
+          channel->post(
+              [id, fraction, stageText](MeshLoadJob* j) { j->deliverProgress(id, fraction, stageText); });
         },
         token);
     try {

@@ -16,10 +16,10 @@ namespace ui {
 
 /// Everything the window shows about a loaded part, all computed on the worker thread.
 struct LoadedPart {
-  QString source;                                   ///< as given to start()
-  core::LoadedMesh loaded;                          ///< mesh (metres) and import report
-  core::MeshStats stats;                            ///< topology and bounds of loaded.mesh
-  std::shared_ptr<const PartView::Prepared> view;   ///< render-ready geometry for PartView
+  QString source;                                  ///< as given to start()
+  core::LoadedMesh loaded;                         ///< mesh (metres) and import report
+  core::MeshStats stats;                           ///< topology and bounds of loaded.mesh
+  std::shared_ptr<const PartView::Prepared> view;  ///< render-ready geometry for PartView
 };
 
 /// One load at a time: start() cancels a running load (its result, if it still arrives, is dropped).

@@ -66,9 +66,9 @@ void PartInfoDock::rebuild() {
   addRow(tr("Source"), part_->source);
   addRow(tr("Format"), QString::fromStdString(report.format));
   const QString unit = QString::fromLatin1(core::lengthUnitName(report.units));
-  QTreeWidgetItem* units = addRow(tr("Units"), report.unitsFromFile ? tr("%1 (from the file)").arg(unit)
-                                                                    : tr("%1 (assumed)").arg(unit),
-                                  !report.unitsFromFile);
+  QTreeWidgetItem* units = addRow(
+      tr("Units"), report.unitsFromFile ? tr("%1 (from the file)").arg(unit) : tr("%1 (assumed)").arg(unit),
+      !report.unitsFromFile);
   if (!report.unitsFromFile) {
     units->setToolTip(1, tr("The file does not declare its unit; check the size below."));
   }

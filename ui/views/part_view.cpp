@@ -1,9 +1,5 @@
 #include "ui/views/part_view.h"
 
-#include <QEvent>
-#include <QGridLayout>
-#include <QLabel>
-#include <QLocale>
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkActor.h>
 #include <vtkActor2D.h>
@@ -30,6 +26,10 @@
 #include <vtkSmartPointer.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <QEvent>
+#include <QGridLayout>
+#include <QLabel>
+#include <QLocale>
 
 #include <algorithm>
 #include <cmath>
@@ -90,11 +90,11 @@ struct PartView::Impl {
     if (!visible) return;
     vtkCamera* camera = renderer->GetActiveCamera();
     const double height = size[1];
-    const double mmPerPixel =
-        camera->GetParallelProjection()
-            ? 2.0 * camera->GetParallelScale() / height
-            : 2.0 * camera->GetDistance() * std::tan(vtkMath::RadiansFromDegrees(camera->GetViewAngle()) / 2.0) /
-                  height;
+    const double mmPerPixel = camera->GetParallelProjection()
+                                  ? 2.0 * camera->GetParallelScale() / height
+                                  : 2.0 * camera->GetDistance() *
+                                        std::tan(vtkMath::RadiansFromDegrees(camera->GetViewAngle()) / 2.0) /
+                                        height;
     if (!(mmPerPixel > 0.0) || !std::isfinite(mmPerPixel)) {
       scaleBar->SetVisibility(false);
       scaleText->SetVisibility(false);
@@ -131,7 +131,8 @@ struct PartView::Impl {
     const QString text = PartView::tr("%1 mm").arg(locale.toString(nice, 'f', decimals));
     scaleText->SetInput(text.toUtf8().constData());
     scaleText->GetTextProperty()->SetFontSize(static_cast<int>(13 * dpr));
-    scaleText->SetDisplayPosition(static_cast<int>((left + right) / 2.0), static_cast<int>(y + tick + 3 * dpr));
+    scaleText->SetDisplayPosition(static_cast<int>((left + right) / 2.0),
+                                  static_cast<int>(y + tick + 3 * dpr));
   }
 
   void render() {
@@ -174,7 +175,9 @@ std::shared_ptr<const PartView::Prepared> PartView::prepare(const core::Mesh& me
   return prepared;
 }
 
-QSurfaceFormat PartView::defaultSurfaceFormat() { return QVTKOpenGLNativeWidget::defaultFormat(); }
+QSurfaceFormat PartView::defaultSurfaceFormat() {
+  return QVTKOpenGLNativeWidget::defaultFormat();
+}
 
 PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>()) {
   setObjectName(QStringLiteral("partView"));
@@ -193,10 +196,12 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
   d_->placeholder->setWordWrap(true);
   d_->placeholder->setMinimumWidth(520);  // without it the grid cell squeezes the text into a narrow column
   d_->placeholder->setAttribute(Qt::WA_TransparentForMouseEvents);
-  d_->placeholder->setStyleSheet(QStringLiteral("QLabel { color: #f2f3f5; font-size: 12pt; background: transparent; }"));
+  d_->placeholder->setStyleSheet(
+      QStringLiteral("QLabel { color: #f2f3f5; font-size: 12pt; background: transparent; }"));
   layout->addWidget(d_->placeholder, 0, 0, Qt::AlignCenter);
-  setPlaceholderText(tr("No part loaded.\nOpen a mesh or CAD file with File \u25B8 Open\u2026, pick a demo part, "
-                        "or drop a file here."));
+  setPlaceholderText(
+      tr("No part loaded.\nOpen a mesh or CAD file with File \u25B8 Open\u2026, pick a demo part, "
+         "or drop a file here."));
 
   vtkRenderer* r = d_->renderer;
   r->GradientBackgroundOn();
@@ -271,17 +276,24 @@ void PartView::showPart(std::shared_ptr<const Prepared> part, const QString& lab
   resetCamera();
 }
 
-void PartView::clearPart() { showPart(nullptr, QString()); }
+void PartView::clearPart() {
+  showPart(nullptr, QString());
+}
 
-bool PartView::hasPart() const { return d_->part != nullptr; }
+bool PartView::hasPart() const {
+  return d_->part != nullptr;
+}
 
-QString PartView::partLabel() const { return d_->label; }
+QString PartView::partLabel() const {
+  return d_->label;
+}
 
 void PartView::resetCamera() {
   vtkCamera* camera = d_->renderer->GetActiveCamera();
   double bounds[6] = {-50, 50, -50, 50, -50, 50};
   if (d_->part && d_->part->polyData->GetNumberOfPoints() > 0) d_->part->polyData->GetBounds(bounds);
-  const double center[3] = {(bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2, (bounds[4] + bounds[5]) / 2};
+  const double center[3] = {(bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2,
+                            (bounds[4] + bounds[5]) / 2};
   // Front-right-top isometric view with z up: how a part usually sits on the fixture.
   const double direction[3] = {0.55, -1.0, 0.75};
   camera->SetFocalPoint(center);
@@ -294,16 +306,23 @@ void PartView::resetCamera() {
   d_->widget->update();
 }
 
-void PartView::setPlaceholderText(const QString& text) { d_->placeholder->setText(text); }
+void PartView::setPlaceholderText(const QString& text) {
+  d_->placeholder->setText(text);
+}
 
-QImage PartView::grabFramebuffer() { return d_->widget->grabFramebuffer(); }
+QImage PartView::grabFramebuffer() {
+  return d_->widget->grabFramebuffer();
+}
 
-QWidget* PartView::renderWidget() const { return d_->widget; }
+QWidget* PartView::renderWidget() const {
+  return d_->widget;
+}
 
 void PartView::changeEvent(QEvent* event) {
   if (event->type() == QEvent::LanguageChange) {
-    setPlaceholderText(tr("No part loaded.\nOpen a mesh or CAD file with File \u25B8 Open\u2026, pick a demo part, "
-                          "or drop a file here."));
+    setPlaceholderText(
+        tr("No part loaded.\nOpen a mesh or CAD file with File \u25B8 Open\u2026, pick a demo part, "
+           "or drop a file here."));
     d_->widget->update();
   }
   QWidget::changeEvent(event);

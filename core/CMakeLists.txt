@@ -28,7 +28,10 @@ add_library(specscan_core STATIC
   inspection/streaming_detector.h inspection/streaming_detector.cpp
   inspection/ground_truth.h inspection/ground_truth.cpp
   inspection/evaluation.h inspection/evaluation.cpp
+  inspection/defect_mapping.h inspection/defect_mapping.cpp
   kinematics/ur_kinematics.h kinematics/ur_kinematics.cpp
+  cell/cell_description.h cell/cell_description.cpp
+  simulation/part_defects.h simulation/part_defects.cpp
   version.h ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
 )
 configure_file(version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
@@ -37,7 +40,7 @@ target_include_directories(specscan_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(specscan_core SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR} ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(specscan_core
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE assimp::assimp embree ${PCL_LIBRARIES} ${OpenCV_LIBS} TKernel TKMath TKBRep TKG3d TKMesh TKTopAlgo TKXSBase TKSTEP TKIGES TKShHealing)
+  PRIVATE assimp::assimp embree ${PCL_LIBRARIES} ${OpenCV_LIBS} nlohmann_json::nlohmann_json TKernel TKMath TKBRep TKG3d TKMesh TKTopAlgo TKXSBase TKSTEP TKIGES TKShHealing)
 target_compile_definitions(specscan_core PRIVATE
   SPECSCAN_SOURCE_DATA_DIR="${SPECSCAN_SOURCE_DATA_DIR}"
   SPECSCAN_INSTALL_DATA_DIR="${SPECSCAN_INSTALL_DATA_DIR}")

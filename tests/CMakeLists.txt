@@ -23,7 +23,16 @@ specscan_add_test(NAME core.DefectDetector SOURCES core/tst_defect_detector.cpp 
 specscan_add_test(NAME core.StreamingDetector SOURCES core/tst_streaming_detector.cpp LIBS specscan_core LABELS core)
 specscan_add_test(NAME core.GroundTruth SOURCES core/tst_ground_truth.cpp LIBS specscan_core LABELS core)
 specscan_add_test(NAME core.Evaluation SOURCES core/tst_evaluation.cpp LIBS specscan_core LABELS core)
+specscan_add_test(NAME core.DefectMapping SOURCES core/tst_defect_mapping.cpp LIBS specscan_core LABELS core)
 specscan_add_test(NAME core.UrKinematics SOURCES core/tst_ur_kinematics.cpp LIBS specscan_core LABELS core)
+specscan_add_test(NAME core.CellDescription SOURCES core/tst_cell_description.cpp LIBS specscan_core nlohmann_json::nlohmann_json
+                  LABELS core)
+specscan_add_test(NAME core.PartDefects SOURCES core/tst_part_defects.cpp LIBS specscan_core LABELS core)
+specscan_add_test(NAME devices.SimRobot SOURCES devices/tst_sim_robot.cpp LIBS specscan_devices LABELS devices)
+specscan_add_test(NAME devices.SimLineCamera SOURCES devices/tst_sim_line_camera.cpp LIBS specscan_devices
+                  LABELS devices TIMEOUT 300)
+specscan_add_test(NAME devices.SimDepthCamera SOURCES devices/tst_sim_depth_camera.cpp LIBS specscan_devices
+                  LABELS devices)
 
 # The command-line tool as a user runs it: exit codes and output.
 specscan_add_test(NAME app.CliInfo SOURCES app/tst_cli_info.cpp
@@ -35,6 +44,10 @@ add_dependencies(tst_app_CliInfo specscan-cli)
 specscan_add_test(NAME app.CliPlan SOURCES app/tst_cli_plan.cpp LIBS specscan_core LABELS app TIMEOUT 900)
 target_compile_definitions(tst_app_CliPlan PRIVATE SPECSCAN_CLI_PATH="$<TARGET_FILE:specscan-cli>")
 add_dependencies(tst_app_CliPlan specscan-cli)
+
+specscan_add_test(NAME app.CliDetect SOURCES app/tst_cli_detect.cpp LIBS specscan_core Qt5::Gui LABELS app TIMEOUT 300)
+target_compile_definitions(tst_app_CliDetect PRIVATE SPECSCAN_CLI_PATH="$<TARGET_FILE:specscan-cli>")
+add_dependencies(tst_app_CliDetect specscan-cli)
 
 if(SPECSCAN_BUILD_UI)
   specscan_add_test(NAME ui.MainWindow SOURCES ui/tst_main_window.cpp LIBS specscan_ui specscan_core LABELS ui

@@ -5,6 +5,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "cli_runner.h"
+
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <IGESControl_Controller.hxx>
 #include <IGESControl_Writer.hxx>
@@ -13,16 +15,8 @@
 class TestCliInfo : public QObject {
   Q_OBJECT
 
-  struct Run {
-    int exitCode;
-    QByteArray out, err;
-  };
-  static Run run(const QStringList& args) {
-    QProcess p;
-    p.start(SPECSCAN_CLI_PATH, args);
-    if (!p.waitForFinished(120000)) return {-1, {}, "timeout"};
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2, p.readAllStandardOutput(),
-            p.readAllStandardError()};
+  static specscan::tests::CliRun run(const QStringList& args, int timeoutMs = 240000) {
+    return specscan::tests::runCli(args, timeoutMs);
   }
 
  private slots:

@@ -5,19 +5,13 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "cli_runner.h"
+
 class TestCliPlan : public QObject {
   Q_OBJECT
 
-  struct Run {
-    int exitCode;
-    QByteArray out, err;
-  };
-  static Run run(const QStringList& args, int timeoutMs = 240000) {
-    QProcess p;
-    p.start(SPECSCAN_CLI_PATH, args);
-    if (!p.waitForFinished(timeoutMs)) return {-1, {}, "timeout"};
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2, p.readAllStandardOutput(),
-            p.readAllStandardError()};
+  static specscan::tests::CliRun run(const QStringList& args, int timeoutMs = 240000) {
+    return specscan::tests::runCli(args, timeoutMs);
   }
 
  private slots:

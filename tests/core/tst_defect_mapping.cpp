@@ -1,0 +1,130 @@
+// Pixel -> 3D mapping: exact ray casting against the CAD and the paper's eq. 18, and merging across passes.
+#include <QtTest>
+#include <cmath>
+
+#include "core/inspection/defect_mapping.h"
+#include "core/mesh/demo_parts.h"
+
+using namespace specscan::core;
+
+namespace {
+
+Mesh plate(double half) {
+  Mesh m;
+  m.vertices = {{-half, -half, 0}, {half, -half, 0}, {half, half, 0}, {-half, half, 0}};
+  m.triangles = {{0, 1, 2}, {0, 2, 3}};
+  m.computeNormals();
+  return m;
+}
+
+// Camera at the working distance above z = 0 looking down (-z), travelling along +x, line along -y... as a
+// plan makes it: camera x = travel, z = view.
+Eigen::Isometry3d lookingDown(const CameraOptics& o, const Eigen::Vector3d& over) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  Eigen::Matrix3d R;
+  R.col(0) = Eigen::Vector3d::UnitX();
+  R.col(2) = -Eigen::Vector3d::UnitZ();
+  R.col(1) = R.col(2).cross(R.col(0));
+  T.linear() = R;
+  T.translation() = over + o.workingDistanceM * Eigen::Vector3d::UnitZ();
+  return T;
+}
+
+}  // namespace
+
+class TestDefectMapping : public QObject {
+  Q_OBJECT
+ private slots:
+  // On a flat surface at the working distance the two mappings agree: eq. 18 is exact there.
+  void flatSurfaceExactEqualsPaper() {
+    const Mesh m = plate(0.1);
+    auto caster = RayCaster::build(m);
+    QVERIFY(caster.ok());
+    PassGeometry pass;
+    pass.T_part_camera =
+        constantSpeedPass(lookingDown(pass.optics, {0, 0, 0}), 0.05, pass.optics.lineRateHz(0.05));
+    for (double column : {0.0, 100.0, 1023.5, 2047.0})
+      for (double line : {0.0, 10.0, 5000.0}) {
+        auto exact = mapPixelExact(pass, *caster, m, column, line);
+        QVERIFY(exact.ok());
+        QVERIFY(std::abs(exact->position.z()) < 1e-7);  // Embree works in single precision: 0.1 um
+        const Eigen::Vector3d paper = mapPixelPaper(pass, column, line);
+        QVERIFY2((exact->position - paper).norm() < 1e-7,
+                 qPrintable(QString("%1 um").arg((exact->position - paper).norm() * 1e6)));
+        QVERIFY((exact->normal - Eigen::Vector3d::UnitZ()).norm() < 1e-12);
+      }
+    // One line moves the camera by v / phi = V_F / n: square pixels.
+    const auto a = mapPixelExact(pass, *caster, m, 1000, 0), b = mapPixelExact(pass, *caster, m, 1000, 1);
+    QVERIFY(std::abs((b->position - a->position).norm() - pass.optics.pixelFootprintM()) < 1e-7);
+  }
+  // On a curved part the exact mapping lands on the surface; eq. 18 does not.
+  void curvedSurface() {
+    const Mesh bottle = makeBottle(96);
+    auto caster = RayCaster::build(bottle);
+    QVERIFY(caster.ok());
+    PassGeometry pass;
+    // Looking at the bottle's side (radius 35 mm) from +x at the working distance, travelling up +z.
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    Eigen::Matrix3d R;
+    R.col(0) = Eigen::Vector3d::UnitZ();
+    R.col(2) = -Eigen::Vector3d::UnitX();
+    R.col(1) = R.col(2).cross(R.col(0));
+    T.linear() = R;
+    T.translation() = Eigen::Vector3d(0.035 + pass.optics.workingDistanceM, 0, 0.08);
+    pass.T_part_camera = constantSpeedPass(T, 0.05, pass.optics.lineRateHz(0.05));
+    double worstPaper = 0;
+    for (double column : {0.0, 512.0, 1024.0, 1536.0, 2047.0}) {
+      auto exact = mapPixelExact(pass, *caster, bottle, column, 100);
+      QVERIFY(exact.ok());
+      const double radius = std::hypot(exact->position.x(), exact->position.y());
+      QVERIFY2(std::abs(radius - 0.035) < 2e-4, qPrintable(QString::number(radius)));  // on the faceted body
+      worstPaper = std::max(worstPaper, (mapPixelPaper(pass, column, 100) - exact->position).norm());
+    }
+    qInfo("eq. 18 is off by up to %.3f mm at the edge of the line on a 35 mm radius", worstPaper * 1e3);
+    QVERIFY(worstPaper > 1e-4);
+  }
+  void missReported() {
+    const Mesh m = plate(0.001);
+    auto caster = RayCaster::build(m);
+    PassGeometry pass;
+    pass.T_part_camera = constantSpeedPass(lookingDown(pass.optics, {0, 0, 0}), 0.05, 7000);
+    auto r = mapPixelExact(pass, *caster, m, 0, 0);  // the line's end looks 7 mm sideways: off the 2 mm plate
+    QVERIFY(!r.ok());
+    QCOMPARE(r.error().code, ErrorCode::kNotFound);
+  }
+  void detectionSizeAndMerge() {
+    const Mesh m = plate(0.1);
+    auto caster = RayCaster::build(m);
+    PassGeometry pass;
+    pass.T_part_camera =
+        constantSpeedPass(lookingDown(pass.optics, {0, 0, 0}), 0.05, pass.optics.lineRateHz(0.05));
+    Detection d;
+    d.box = PixelBox{1000, 200, 11, 11};
+    d.score = 0.8;
+    d.defectClass = DefectClass::kPit;
+    auto mapped = mapDetection(pass, *caster, m, d, 3, 0);
+    QVERIFY(mapped.ok());
+    QVERIFY(std::abs(mapped->sizeM - std::sqrt(2.0) * 10 * pass.optics.pixelFootprintM()) < 1e-7);
+    QCOMPARE(mapped->passes, std::vector<int>{3});
+
+    MappedDefect a = *mapped, b = *mapped, c = *mapped;
+    b.position += Eigen::Vector3d(0.0003, 0, 0);  // the same pit seen again from the next pass
+    b.passes = {4};
+    b.detections = {1};
+    b.score = 0.9;
+    b.defectClass = DefectClass::kScratch;
+    c.position += Eigen::Vector3d(0.01, 0, 0);  // another defect 10 mm away
+    c.detections = {2};
+    const auto merged = mergeDefects({a, b, c}, 0.001);
+    QCOMPARE(merged.size(), size_t(2));
+    QCOMPARE(merged[0].passes, (std::vector<int>{3, 4}));
+    QCOMPARE(merged[0].detections, (std::vector<int>{0, 1}));
+    QCOMPARE(merged[0].score, 0.9);
+    QCOMPARE(merged[0].defectClass, DefectClass::kScratch);
+    QVERIFY((merged[0].position - (0.8 * a.position + 0.9 * b.position) / 1.7).norm() < 1e-12);
+    QCOMPARE(merged[1].detections, std::vector<int>{2});
+  }
+};
+
+QTEST_GUILESS_MAIN(TestDefectMapping)
+#include "tst_defect_mapping.moc"

@@ -33,6 +33,10 @@ specscan_add_test(NAME devices.SimLineCamera SOURCES devices/tst_sim_line_camera
                   LABELS devices TIMEOUT 300)
 specscan_add_test(NAME devices.SimDepthCamera SOURCES devices/tst_sim_depth_camera.cpp LIBS specscan_devices
                   LABELS devices)
+specscan_add_test(NAME devices.GardasoftStrobe SOURCES devices/tst_gardasoft_strobe.cpp devices/fake_gardasoft.h
+                  devices/fake_gardasoft.cpp LIBS specscan_devices LABELS devices)
+specscan_add_test(NAME devices.DashboardClient SOURCES devices/tst_dashboard_client.cpp devices/fake_dashboard.h
+                  devices/fake_dashboard.cpp LIBS specscan_devices LABELS devices)
 
 # The command-line tool as a user runs it: exit codes and output.
 specscan_add_test(NAME app.CliInfo SOURCES app/tst_cli_info.cpp

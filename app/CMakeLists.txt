@@ -7,6 +7,7 @@ add_executable(specscan-cli
   cli/cli_bench.h cli/cli_bench.cpp
   cli/cli_detect.h cli/cli_detect.cpp
   cli/cli_bench_detection.h cli/cli_bench_detection.cpp
+  cli/cli_bench_sim.h cli/cli_bench_sim.cpp
 )
 specscan_target_defaults(specscan-cli)
 target_link_libraries(specscan-cli PRIVATE specscan_core specscan_devices Qt5::Core)

@@ -13,6 +13,7 @@
 #include <cstdio>
 
 #include "app/cli/cli_bench_detection.h"
+#include "app/cli/cli_bench_sim.h"
 #include "app/cli/cli_common.h"
 #include "core/mesh/mesh_loader.h"
 #include "core/planning/exterior_filter.h"
@@ -163,10 +164,11 @@ int scalingCase(const QString& part, size_t points) {
 
 int runBench(const QStringList& arguments) {
   if (!arguments.isEmpty() && arguments.front() == "detection") return runDetectionBench(arguments.mid(1));
+  if (!arguments.isEmpty() && arguments.front() == "sim") return runSimBench(arguments.mid(1));
   QCommandLineParser parser;
   parser.setApplicationDescription("Benchmarks; each prints one JSON object per line.");
   parser.addHelpOption();
-  parser.addPositionalArgument("suite", "planning or detection");
+  parser.addPositionalArgument("suite", "planning, detection or sim");
   parser.addOption({"json", "JSON lines (the only output format; accepted for symmetry)."});
   parser.addOption({"quick", "Fewer and smaller cases (for smoke tests)."});
   parser.addOption({"case-part", "Internal: run one scaling case on this part.", "part"});
@@ -178,9 +180,9 @@ int runBench(const QStringList& arguments) {
     return kExitOk;
   }
   const QStringList pos = parser.positionalArguments();
-  if (pos.size() != 1) return reportUsageError("bench takes one suite name: planning or detection");
+  if (pos.size() != 1) return reportUsageError("bench takes one suite name: planning, detection or sim");
   if (pos.front() != "planning")
-    return reportUsageError("unknown benchmark suite '" + pos.front() + "' (planning, detection)");
+    return reportUsageError("unknown benchmark suite '" + pos.front() + "' (planning, detection, sim)");
   if (parser.isSet("case-part"))
     return scalingCase(parser.value("case-part"), parser.value("case-points").toULongLong());
 

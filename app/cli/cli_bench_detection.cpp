@@ -8,16 +8,29 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
 
+#include "app/cli/cli_bench_sim.h"
 #include "app/cli/cli_common.h"
 #include "core/common/paths.h"
+#include "core/geometry/ray_caster.h"
 #include "core/inspection/defect_detector.h"
+#include "core/inspection/defect_mapping.h"
 #include "core/inspection/evaluation.h"
 #include "core/inspection/ground_truth.h"
 #include "core/inspection/image.h"
 #include "core/inspection/streaming_detector.h"
+#include "core/mesh/mesh_loader.h"
+#include "core/planning/scan_plan.h"
+#include "core/simulation/part_defects.h"
+#include "devices/sim/sim_strobe.h"
 
 namespace specscan::app {
 namespace {
@@ -190,21 +203,325 @@ int bsdata(const QCommandLineParser& p) {
   return kExitOk;
 }
 
+// ---- simulated scans: detection quality per plan region, and pixel -> 3D mapping error ----------------
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5))];
+}
+
+// Distance (m) of a mapped point to where the defect truly is: a scratch's centre line (a pass sees only part
+// of a long scratch, so its midpoint is not the target), a dent's or a dust particle's centre.
+double truthDistance(const core::PartDefect& d, const Eigen::Vector3d& p) {
+  if (d.type != core::DefectType::kScratch || d.points.size() < 2) return (p - d.centre).norm();
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t s = 1; s < d.points.size(); ++s) {
+    const Eigen::Vector3d ab = d.points[s] - d.points[s - 1];
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0.0 ? std::clamp((p - d.points[s - 1]).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (p - (d.points[s - 1] + t * ab)).norm());
+  }
+  return best;
+}
+
+struct SimOptions {
+  bool quick = false;
+  bool printSimulated = true;
+  bool printMapping = true;
+};
+
+// One image of a pass (a long pass is cut into frames of at most kSimFrameLines lines).
+constexpr int kSimFrameLines = 16384;
+// Every this-many-th pass of the tour is rendered even when no defect lies near it: defect-free surface,
+// where every detection is a false positive.
+constexpr size_t kCleanPassStride = 50;
+
+int simulatedScans(const SimOptions& opt) {
+  const char* parts[] = {"demo:mirror", "demo:mouse", "demo:bottle"};
+  const core::DetectorStrategy strategies[] = {core::DetectorStrategy::kPaper,
+                                               core::DetectorStrategy::kDefault};
+  std::vector<double> allExact, allPaper;
+  for (const char* part : parts) {
+    const auto t0 = Clock::now();
+    auto loaded = core::loadMesh(part);
+    if (!loaded) return reportError(loaded.error());
+    const core::Mesh& mesh = loaded->mesh;
+    core::PlanParams pp;
+    pp.coverageRounds = 1;
+    core::JobContext job;
+    auto plan = core::planScan(mesh, pp, job);
+    if (!plan) return reportError(plan.error());
+    core::DefectCounts counts;
+    counts.scratches = 12;
+    counts.dents = 8;
+    counts.dust = 20;
+    auto defects = core::generateRandomDefects(mesh, counts, core::DefectSizeRanges{}, 7);
+    if (!defects) return reportError(defects.error());
+    auto caster = core::RayCaster::build(mesh);
+    if (!caster) return reportError(caster.error());
+    auto strobe = std::make_shared<devices::SimStrobe>();
+    if (auto r = strobe->connect(); !r) return reportError(r.error());
+    if (auto r = strobe->setEnabled(true); !r) return reportError(r.error());
+    devices::SimLineCameraParams cp;
+    cp.optics = pp.patches.optics;
+    cp.limits.sensorWidthPx = cp.optics.pixels;
+    cp.seed = 7;
+    cp.threads = kThreads;
+    cp.truthPoints = false;  // scoring needs the defect ids only
+    auto camera = devices::SimLineCamera::create("line camera", mesh, *defects, cp, strobe);
+    if (!camera) return reportError(camera.error());
+    devices::SimLineCamera& cam = **camera;
+
+    // Passes to render: those whose scan box (generously: +-5 mm in depth, the defect's size around it) holds
+    // a defect, and every kCleanPassStride-th pass.
+    const std::vector<core::Patch>& patches = plan->patches;
+    const core::Tour& tour = plan->tour;
+    const double halfField = 0.5 * cp.optics.fieldOfViewM();
+    std::vector<size_t> selected;
+    for (size_t k = 0; k < tour.order.size(); ++k) {
+      const core::Patch& p = patches[tour.order[k]];
+      bool near = k % kCleanPassStride == 0;
+      for (const core::PartDefect& d : defects->defects) {
+        if (near) break;
+        const Eigen::Vector3d q = p.T_part_patch.inverse() * d.boundingCentre();
+        const double r = d.boundingRadius();
+        near = q.x() >= -r && q.x() <= p.lengthM + r && std::abs(q.y()) <= halfField + r &&
+               std::abs(q.z()) <= 5e-3;
+      }
+      if (near) selected.push_back(k);
+    }
+    if (opt.quick && selected.size() > 20) selected.resize(20);
+
+    std::map<std::pair<int, int>, core::DetectionCounts> byRegion;  // (strategy, region)
+    std::map<int, core::DetectionCounts> total;                     // strategy
+    std::map<int, int> dustDetections;
+    // Diagnostics: false positives centred on a true defect (fragments, second detections) and misses whose
+    // peak is less than the default strategy's minimum contrast above the frame's background.
+    std::map<int, int> fpOnDefect, fnFaint;
+    std::vector<double> exactErr, paperErr;
+    std::map<core::DefectType, std::vector<double>> exactByType;
+    int exactMisses = 0;
+    double mpx = 0.0;
+    std::vector<double> times;
+    const double speed = pp.patches.speedMps;
+    const core::MatchOptions match;
+    for (size_t k : selected) {
+      const core::Patch& p = patches[tour.order[k]];
+      if (p.lines <= 0) continue;
+      devices::LineCameraConfig cfg = simPassCameraConfig(p, cp.limits);
+      cfg.linesPerFrame = std::min(p.lines, kSimFrameLines);
+      if (auto r = cam.configure(cfg); !r) return reportError(r.error());
+      const Eigen::Isometry3d T0 = core::tourStartPose(patches, tour, k);
+      cam.setPoseSource(simPassPose(T0, speed, cfg.exposureS));
+      core::PassGeometry geometry{cp.optics, cfg.offsetXPx, core::constantSpeedPass(T0, speed, p.lineRateHz)};
+      for (int j0 = 0; j0 < p.lines; j0 += kSimFrameLines) {
+        const int n = std::min(kSimFrameLines, p.lines - j0);
+        times.resize(static_cast<size_t>(n));
+        for (int j = 0; j < n; ++j) times[j] = (j0 + j) / p.lineRateHz;
+        auto frame = cam.renderFrameAt(times, k);
+        if (!frame) return reportError(frame.error());
+        const int W = frame->width, L = frame->lines;
+        mpx += 1e-6 * W * L;
+        core::Image image(W, L);
+        for (int y = 0; y < L; ++y) {
+          std::uint8_t* row = image.row(y);
+          const uint16_t* src = frame->data.data() + static_cast<size_t>(y) * W;
+          for (int x = 0; x < W; ++x) row[x] = static_cast<std::uint8_t>(std::min<uint16_t>(255, src[x]));
+        }
+        // Truth: one mask region per scratch or dent the frame sees with at least the detector's minimum
+        // area; dust is no defect (a detection on it is a false positive); slivers below the minimum area
+        // are "don't care" (a detection centred on one is neither counted nor missed).
+        struct Box {
+          int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1;
+          long long n = 0;
+        };
+        std::map<int, Box> boxes;
+        for (int y = 0; y < L; ++y)
+          for (int x = 0; x < W; ++x) {
+            const int id = frame->truthDefectId[static_cast<size_t>(y) * W + x];
+            if (id < 0) continue;
+            Box& b = boxes[id];
+            b.x0 = std::min(b.x0, x);
+            b.y0 = std::min(b.y0, y);
+            b.x1 = std::max(b.x1, x);
+            b.y1 = std::max(b.y1, y);
+            ++b.n;
+          }
+        const double minArea =
+            core::detectorPreset(core::DetectorPreset::kDarkField, core::DetectorStrategy::kDefault)
+                .minAreaPx;
+        double bgSum = 0.0;
+        long long bgN = 0;
+        for (size_t i = 0; i < frame->data.size(); i += 7)
+          if (frame->truthDefectId[i] < 0) {
+            bgSum += std::min<uint16_t>(255, frame->data[i]);
+            ++bgN;
+          }
+        const double background = bgN ? bgSum / bgN : 0.0;
+        std::vector<int> regionPeak;
+        core::GroundTruth truth;
+        truth.width = W;
+        truth.height = L;
+        std::vector<int> regionDefect;
+        for (const auto& [id, b] : boxes) {
+          const core::PartDefect& d = defects->defects[id];
+          if (d.type == core::DefectType::kDust || static_cast<double>(b.n) < minArea) continue;
+          core::Image mask(b.x1 - b.x0 + 1, b.y1 - b.y0 + 1);
+          int peak = 0;
+          for (int y = b.y0; y <= b.y1; ++y) {
+            std::uint8_t* mrow = mask.row(y - b.y0);
+            for (int x = b.x0; x <= b.x1; ++x) {
+              const bool in = frame->truthDefectId[static_cast<size_t>(y) * W + x] == id;
+              mrow[x - b.x0] = in ? 255 : 0;
+              if (in) peak = std::max(peak, int(image.row(y)[x]));
+            }
+          }
+          regionPeak.push_back(peak);
+          truth.regions.push_back(
+              core::TruthRegion::fromMask(std::move(mask), b.x0, b.y0, core::defectTypeName(d.type)));
+          regionDefect.push_back(id);
+        }
+        auto idAt = [&](const core::Detection& det) {
+          const int cx = std::clamp(det.box.x + det.box.width / 2, 0, W - 1);
+          const int cy = std::clamp(det.box.y + det.box.height / 2, 0, L - 1);
+          return frame->truthDefectId[static_cast<size_t>(cy) * W + cx];
+        };
+        for (auto s : strategies) {
+          auto dets =
+              core::detectDefects(image.view(), core::detectorPreset(core::DetectorPreset::kDarkField, s));
+          if (!dets) return reportError(dets.error());
+          std::vector<core::Detection> kept;
+          for (const core::Detection& det : *dets) {
+            const int id = idAt(det);
+            const bool dontCare =
+                id >= 0 && defects->defects[id].type != core::DefectType::kDust &&
+                std::find(regionDefect.begin(), regionDefect.end(), id) == regionDefect.end();
+            if (dontCare) continue;
+            if (id >= 0 && defects->defects[id].type == core::DefectType::kDust) ++dustDetections[int(s)];
+            kept.push_back(det);
+          }
+          const core::ImageEvaluation ev = core::evaluateImage(kept, truth, match);
+          for (size_t i = 0; i < kept.size(); ++i) {
+            const int id = idAt(kept[i]);
+            if (ev.truthOfDetection[i] < 0 && id >= 0 &&
+                std::find(regionDefect.begin(), regionDefect.end(), id) != regionDefect.end())
+              ++fpOnDefect[int(s)];
+          }
+          for (size_t r = 0; r < truth.regions.size(); ++r)
+            if (ev.detectionOfTruth[r] < 0 && regionPeak[r] < background + 12.0) ++fnFaint[int(s)];
+          byRegion[{int(s), p.region}] += ev.counts;
+          total[int(s)] += ev.counts;
+          if (s != core::DetectorStrategy::kDefault) continue;
+          for (size_t i = 0; i < kept.size(); ++i) {
+            const int r = ev.truthOfDetection[i];
+            if (r < 0) continue;
+            const core::PartDefect& d = defects->defects[regionDefect[r]];
+            // Box centre in continuous pixel coordinates -> the mapping's pixel index coordinates.
+            const double col = kept[i].box.x + 0.5 * kept[i].box.width - 0.5;
+            const double line = j0 + kept[i].box.y + 0.5 * kept[i].box.height - 0.5;
+            auto exact = core::mapPixelExact(geometry, *caster, mesh, col, line);
+            if (exact) {
+              exactErr.push_back(truthDistance(d, exact->position));
+              exactByType[d.type].push_back(exactErr.back());
+            } else
+              ++exactMisses;
+            paperErr.push_back(truthDistance(d, core::mapPixelPaper(geometry, col, line)));
+          }
+        }
+        cam.recycleFrame(std::move(*frame));
+      }
+    }
+    const double seconds = since(t0);
+    if (opt.printSimulated) {
+      for (auto s : strategies) {
+        for (const auto& [key, c] : byRegion) {
+          if (key.first != int(s) || c.tp + c.fp + c.fn == 0) continue;
+          emitLine(QJsonObject{{"case", "simulated"},
+                               {"part", part},
+                               {"region", key.second},
+                               {"strategy", core::strategyName(s)},
+                               {"tp", c.tp},
+                               {"fp", c.fp},
+                               {"fn", c.fn},
+                               {"precision", c.precision()},
+                               {"recall", c.recall()},
+                               {"f1", c.f1()}});
+        }
+        const core::DetectionCounts& c = total[int(s)];
+        emitLine(QJsonObject{{"case", "simulated"},
+                             {"part", part},
+                             {"region", "all"},
+                             {"strategy", core::strategyName(s)},
+                             {"tp", c.tp},
+                             {"fp", c.fp},
+                             {"fn", c.fn},
+                             {"precision", c.precision()},
+                             {"recall", c.recall()},
+                             {"f1", c.f1()},
+                             {"dust_detections", dustDetections[int(s)]},
+                             {"fp_on_defect", fpOnDefect[int(s)]},
+                             {"fn_faint", fnFaint[int(s)]},
+                             {"defects", static_cast<int>(defects->size())},
+                             {"passes_rendered", static_cast<int>(selected.size())},
+                             {"passes", static_cast<int>(tour.order.size())},
+                             {"megapixels", mpx},
+                             {"seconds", seconds}});
+      }
+    }
+    if (opt.printMapping) {
+      emitLine(QJsonObject{{"case", "mapping"},
+                           {"part", part},
+                           {"strategy", "default"},
+                           {"detections", static_cast<int>(paperErr.size())},
+                           {"exact_misses", exactMisses},
+                           {"median_error_mm", median(exactErr) * 1e3},
+                           {"p90_error_mm", percentile(exactErr, 0.9) * 1e3},
+                           {"paper_median_error_mm", median(paperErr) * 1e3},
+                           {"paper_p90_error_mm", percentile(paperErr, 0.9) * 1e3},
+                           {"scratches", static_cast<int>(exactByType[core::DefectType::kScratch].size())},
+                           {"scratch_median_error_mm", median(exactByType[core::DefectType::kScratch]) * 1e3},
+                           {"dents", static_cast<int>(exactByType[core::DefectType::kDent].size())},
+                           {"dent_median_error_mm", median(exactByType[core::DefectType::kDent]) * 1e3},
+                           {"truth", "scratch centre line, dent centre"}});
+    }
+    allExact.insert(allExact.end(), exactErr.begin(), exactErr.end());
+    allPaper.insert(allPaper.end(), paperErr.begin(), paperErr.end());
+    if (opt.quick) break;
+  }
+  if (opt.printMapping)
+    emitLine(QJsonObject{{"case", "mapping"},
+                         {"part", "all"},
+                         {"strategy", "default"},
+                         {"detections", static_cast<int>(allPaper.size())},
+                         {"median_error_mm", median(allExact) * 1e3},
+                         {"paper_median_error_mm", median(allPaper) * 1e3}});
+  return kExitOk;
+}
+
 }  // namespace
 
 int runDetectionBench(const QStringList& arguments) {
   QCommandLineParser parser;
   parser.setApplicationDescription(
       "Detection benchmarks, one JSON object per line: throughput (streaming detector vs the paper's bare "
-      "OpenCV "
-      "pipeline on 2048-px Mono8 frames) and bsdata (precision/recall/F of both strategies on BSData "
-      "pitting).");
+      "OpenCV pipeline on 2048-px Mono8 frames), simulated (precision/recall/F of both strategies per plan "
+      "region on simulated scans of the demo parts), mapping (pixel -> 3D error on those scans) and bsdata "
+      "(precision/recall/F of both strategies on BSData pitting).");
   parser.addHelpOption();
   parser.addOption({"json", "JSON lines (the only output format; accepted for symmetry)."});
-  parser.addOption({"case", "Run only this case: throughput or bsdata.", "NAME"});
+  parser.addOption({"case", "Run only this case: throughput, simulated, bsdata or mapping.", "NAME"});
   parser.addOption({"frames", "Throughput: frames to stream (default 6).", "N"});
   parser.addOption({"frame-height", "Throughput: lines per frame (default 16384).", "N"});
-  parser.addOption({"quick", "Throughput: 2 frames of 8192 lines."});
+  parser.addOption(
+      {"quick", "Throughput: 2 frames of 8192 lines; simulated / mapping: one part, 20 passes."});
   parser.addOption({"bsdata", "Folder of BSData pitting (label/ and data/).", "DIR"});
   if (!parser.parse(QStringList{"specscan-cli bench detection"} + arguments))
     return reportUsageError(parser.errorText());
@@ -226,10 +543,18 @@ int runDetectionBench(const QStringList& arguments) {
       return reportUsageError("--frame-height must be in [512, 1048576]");
   }
   const QString only = parser.value("case");
-  if (!only.isEmpty() && only != "throughput" && only != "bsdata")
-    return reportUsageError("--case must be throughput or bsdata (simulated and mapping need the simulator)");
+  if (!only.isEmpty() && only != "throughput" && only != "bsdata" && only != "simulated" && only != "mapping")
+    return reportUsageError("--case must be throughput, simulated, bsdata or mapping");
   if (only.isEmpty() || only == "throughput") {
     if (int rc = throughput(frames, height); rc != kExitOk) return rc;
+  }
+  if (only.isEmpty() || only == "simulated" || only == "mapping") {
+    // One set of rendered scans serves both cases.
+    SimOptions so;
+    so.quick = parser.isSet("quick");
+    so.printSimulated = only.isEmpty() || only == "simulated";
+    so.printMapping = only.isEmpty() || only == "mapping";
+    if (int rc = simulatedScans(so); rc != kExitOk) return rc;
   }
   if (only.isEmpty() || only == "bsdata") {
     if (int rc = bsdata(parser); rc != kExitOk) return rc;

@@ -21,7 +21,7 @@ constexpr const char* kUsage =
     "  info MESH     size, topology and import report of a mesh or CAD file (or demo:NAME)\n"
     "  plan MESH     plan the scan: regions, passes, poses, tour; JSON / CSV / URScript export\n"
     "  detect IMG... defect detection on images or folders, scored against ground truth\n"
-    "  bench SUITE   benchmarks printing JSON lines (planning, detection)\n"
+    "  bench SUITE   benchmarks printing JSON lines (planning, detection, sim)\n"
     "\n"
     "Options:\n"
     "  -h, --help     this text; `specscan-cli <command> --help` for a command's options\n"

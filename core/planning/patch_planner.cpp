@@ -222,8 +222,10 @@ class Planner {
     // increment).
     int roi = static_cast<int>(std::ceil(p.widthM / kappa)) + 2;
     roi = std::min(n, ((roi + 7) / 8) * 8);
+    // The offset must be a multiple of 8 too: a centred ROI whose offset falls on 4 px grows by 8 px.
+    if (((n - roi) / 2) % 8 != 0) roi = std::min(n, roi + 8);
     p.roiWidthPx = roi;
-    p.roiOffsetPx = (n - roi) / 2;
+    p.roiOffsetPx = ((n - roi) / 2) / 8 * 8;
     p.lines = std::max(1, static_cast<int>(std::ceil(p.lengthM / kappa)));
     return out;
   }

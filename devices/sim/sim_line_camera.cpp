@@ -268,7 +268,12 @@ core::Result<LineFrame> SimLineCamera::renderWith(const LineCameraConfig& cfg,
   const double f = op.focalLengthM;
   const int fullScale = linePixelFormatMax(cfg.pixelFormat);
 
-  LineFrame frame;
+  const size_t N = static_cast<size_t>(W) * L;
+  const bool truth = params_.groundTruth;
+  const bool points = truth && params_.truthPoints;
+  // Every entry of the buffers is written by the render workers (lost lines included), in parallel, so a
+  // recycled frame's old contents need no clearing.
+  LineFrame frame = takeFrame(N, truth, points);
   frame.id = frameId;
   frame.startTime = lineTimes.front();
   frame.lineRateHz = L > 1 ? (L - 1) / std::max(1e-12, lineTimes.back() - lineTimes.front()) : cfg.lineRateHz;
@@ -277,14 +282,8 @@ core::Result<LineFrame> SimLineCamera::renderWith(const LineCameraConfig& cfg,
   frame.lines = L;
   frame.pixelFormat = cfg.pixelFormat;
   frame.simulated = true;
-  const size_t N = static_cast<size_t>(W) * L;
-  frame.data.assign(N, 0);
-  const bool truth = params_.groundTruth;
-  if (truth) {
-    // Zero-filled (memset) here; every entry is written by the render workers, in parallel.
-    frame.truthDefectId.resize(N);
-    frame.truthPoints.resize(3 * N);
-  }
+  frame.missingLines = 0;
+  frame.incomplete = false;
   const float kNaN = std::numeric_limits<float>::quiet_NaN();
 
   // Poses, light and packet fate per line, on this thread: the callbacks need not be thread-safe.
@@ -333,13 +332,12 @@ core::Result<LineFrame> SimLineCamera::renderWith(const LineCameraConfig& cfg,
     uint16_t* out = frame.data.data() + static_cast<size_t>(j) * W;
     const uint64_t lineKey = splitmix64(frameKey + static_cast<uint64_t>(j) * 0xd1b54a32d192ed03ULL);
 
-    float* tp = truth ? frame.truthPoints.data() + 3 * static_cast<size_t>(j) * W : nullptr;
+    float* tp = points ? frame.truthPoints.data() + 3 * static_cast<size_t>(j) * W : nullptr;
     int32_t* tid = truth ? frame.truthDefectId.data() + static_cast<size_t>(j) * W : nullptr;
     if (lost[j]) {  // delivered as zeros, no truth (nothing arrived)
-      if (truth) {
-        std::fill(tid, tid + W, -1);
-        std::fill(tp, tp + 3 * W, kNaN);
-      }
+      std::fill(out, out + W, uint16_t{0});
+      if (tid) std::fill(tid, tid + W, -1);
+      if (tp) std::fill(tp, tp + 3 * W, kNaN);
       return;
     }
 
@@ -364,16 +362,27 @@ core::Result<LineFrame> SimLineCamera::renderWith(const LineCameraConfig& cfg,
       if (!rh.hit) return PixelHit{};
       return planeHit(i, rh.triangle);
     };
+    // A block whose ends hit different triangles is bisected rather than cast pixel by pixel: on a finely
+    // tessellated part most blocks cross an edge or two, and the halves mostly end on one triangle again.
+    // Each pixel is still cast at most once, and a cast pixel's point is the same plane intersection, so the
+    // result equals casting every pixel of the block wherever the wedge assumption above holds.
+    auto fill = [&](auto& self, int i0, int i1) -> void {
+      if (i1 - i0 < 2) return;
+      const int ta = hits[i0].tri;
+      if (ta >= 0 && ta == hits[i1].tri) {
+        for (int i = i0 + 1; i < i1; ++i) hits[i] = planeHit(i, ta);
+        return;
+      }
+      const int m = i0 + (i1 - i0) / 2;
+      hits[m] = cast(m);
+      self(self, i0, m);
+      self(self, m, i1);
+    };
     hits[0] = cast(0);
     for (int i0 = 0; i0 < W - 1;) {
       const int i1 = std::min(i0 + block, W - 1);
       hits[i1] = cast(i1);
-      const int ta = hits[i0].tri, tb = hits[i1].tri;
-      if (ta >= 0 && ta == tb) {
-        for (int i = i0 + 1; i < i1; ++i) hits[i] = planeHit(i, ta);
-      } else {
-        for (int i = i0 + 1; i < i1; ++i) hits[i] = cast(i);
-      }
+      fill(fill, i0, i1);
       i0 = i1;
     }
 
@@ -508,6 +517,36 @@ core::Result<LineFrame> SimLineCamera::renderWith(const LineCameraConfig& cfg,
   return frame;
 }
 
+LineFrame SimLineCamera::takeFrame(size_t n, bool truth, bool points) const {
+  LineFrame frame;
+  {
+    std::lock_guard<std::mutex> lock(poolMutex_);
+    if (!pool_.empty()) {
+      // The one with the most room, so that a mix of frame sizes does not keep reallocating.
+      auto best = std::max_element(pool_.begin(), pool_.end(), [](const LineFrame& a, const LineFrame& b) {
+        return a.data.capacity() < b.data.capacity();
+      });
+      frame = std::move(*best);
+      pool_.erase(best);
+    }
+  }
+  // resize() keeps what fits (no writes when shrinking) and only value-initialises growth.
+  frame.data.resize(n);
+  frame.truthDefectId.resize(truth ? n : 0);
+  frame.truthPoints.resize(points ? 3 * n : 0);
+  return frame;
+}
+
+void SimLineCamera::recycleFrame(LineFrame&& frame) const {
+  if (frame.data.capacity() == 0 && frame.truthDefectId.capacity() == 0) return;
+  LineFrame buffers;
+  buffers.data = std::move(frame.data);
+  buffers.truthDefectId = std::move(frame.truthDefectId);
+  buffers.truthPoints = std::move(frame.truthPoints);
+  std::lock_guard<std::mutex> lock(poolMutex_);
+  if (pool_.size() < kFramePoolSize) pool_.push_back(std::move(buffers));
+}
+
 core::Result<void> SimLineCamera::start() {
   const std::string stage = "starting " + name_;
   {
@@ -588,6 +627,7 @@ void SimLineCamera::acquisitionLoop() {
       stats_.missingPackets += static_cast<uint64_t>(frame->missingLines);
       if (queue_.size() >= params_.queueCapacity) {
         ++stats_.droppedFrames;
+        recycleFrame(std::move(*frame));
       } else {
         ++stats_.frames;
         if (frame->incomplete) ++stats_.incompleteFrames;

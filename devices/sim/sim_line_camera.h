@@ -51,7 +51,11 @@ struct SimLineCameraParams {
   uint64_t seed = 1;         ///< noise and packet loss; same seed -> identical frames
   int threads = 2;           ///< render threads per frame (>= 1)
   size_t queueCapacity = 8;  ///< frames the acquisition queue holds before it drops new ones
-  bool groundTruth = true;   ///< fill LineFrame::truthDefectId / truthPoints
+  bool groundTruth = true;   ///< fill LineFrame::truthDefectId (and truthPoints, see below)
+  /// With groundTruth: also fill the dense point plane LineFrame::truthPoints (12 bytes a pixel, three times
+  /// the defect-id plane). false leaves truthPoints empty and the defect ids as they are: enough to score
+  /// detections, and much less memory traffic per frame.
+  bool truthPoints = true;
   /// Transport faults, per line (one line = one GigE packet here): the probability that a line's packet is
   /// lost, and the probability that a lost packet is recovered by a resend. Unrecovered lines are delivered
   /// as zeros.
@@ -128,6 +132,13 @@ class SimLineCamera : public LineScanCamera {
   /// Same, with explicit line times (s, one per line).
   core::Result<LineFrame> renderFrameAt(const std::vector<double>& lineTimes, uint64_t frameId = 0) const;
 
+  /// Hands a frame's buffers (data and truth planes) back for reuse by later renders, so that long runs do
+  /// not allocate and first-touch new frames each time (up to kFramePoolSize frames are kept, more are
+  /// freed). Optional: frames not given back cost only speed. The frame's contents do not affect later
+  /// frames. Thread-safe.
+  void recycleFrame(LineFrame&& frame) const;
+  static constexpr size_t kFramePoolSize = 4;  ///< recycled frames kept at most (per camera)
+
   const core::PartDefects& defects() const { return defects_; }
   const SimLineCameraParams& params() const { return params_; }
 
@@ -140,6 +151,8 @@ class SimLineCamera : public LineScanCamera {
   core::Result<LineFrame> renderWith(const LineCameraConfig& cfg, const std::vector<double>& lineTimes,
                                      const PoseFn& pose, uint64_t frameId, double lossP, double resendP,
                                      uint64_t* resent) const;
+  /// A frame whose buffers hold n pixels (contents unspecified), from the pool when it has one.
+  LineFrame takeFrame(size_t n, bool truth, bool points) const;
 
   std::string name_;
   core::PartDefects defects_;
@@ -164,6 +177,9 @@ class SimLineCamera : public LineScanCamera {
   std::condition_variable queueCv_;
   std::deque<LineFrame> queue_;
   LineCameraStats stats_;  ///< guarded by queueMutex_
+
+  mutable std::mutex poolMutex_;
+  mutable std::vector<LineFrame> pool_;  ///< recycled frames (buffers only), guarded by poolMutex_
 };
 
 }  // namespace specscan::devices

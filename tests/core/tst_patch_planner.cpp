@@ -82,6 +82,7 @@ void checkPatches(const std::vector<Patch>& patches, const Cloud& c, const Patch
     QVERIFY(std::abs(patch.lineRateHz - p.optics.lineRateHz(p.speedMps)) < 1e-9);
     QVERIFY(patch.roiWidthPx > 0 && patch.roiWidthPx <= p.optics.pixels && patch.roiWidthPx % 8 == 0);
     QVERIFY(patch.roiOffsetPx >= 0 && patch.roiOffsetPx + patch.roiWidthPx <= p.optics.pixels);
+    QCOMPARE(patch.roiOffsetPx % 8, 0);  // GigE cameras take offsets in steps of 8 px
     QVERIFY(patch.roiWidthPx * p.optics.pixelFootprintM() >= patch.widthM);
     for (int i : patch.points) ++seen[i];
   }

@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <set>
 #include <thread>
@@ -452,6 +453,62 @@ class TestSimLineCamera : public QObject {
     QVERIFY(g.ok() && !g->hasTruth());
     qInfo("render speed without ground truth: %.1f Mpx/s (%.1fx real time)", 2048.0 * lines / s1 / 1e6,
           2048.0 * lines / s1 / 1e6 / realMpx);
+    // Steady state of a long run: frames handed back for reuse (no allocation, no first touch), with and
+    // without the dense truth point plane.
+    auto recycledMpx = [&](Rig& r, double& best) {
+      auto w = r.camera->renderFrame(0.0, lines);
+      QVERIFY(w.ok());
+      r.camera->recycleFrame(std::move(*w));
+      best = 0.0;
+      for (int k = 0; k < 2; ++k) {
+        const auto t = std::chrono::steady_clock::now();
+        auto h = r.camera->renderFrame(0.0, lines);
+        const double sk = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+        QVERIFY(h.ok());
+        r.camera->recycleFrame(std::move(*h));
+        best = std::max(best, 2048.0 * lines / sk / 1e6);
+      }
+    };
+    double mpxRecycled = 0.0, mpxIds = 0.0, mpxBare = 0.0;
+    recycledMpx(rig, mpxRecycled);
+    SimLineCameraParams idsOnly;
+    idsOnly.truthPoints = false;
+    Rig ids = makeRig(scene_, idsOnly);
+    recycledMpx(ids, mpxIds);
+    recycledMpx(bare, mpxBare);
+    qInfo(
+        "recycled frames: %.1f Mpx/s with ground truth, %.1f Mpx/s with defect ids only, %.1f Mpx/s "
+        "without ground truth",
+        mpxRecycled, mpxIds, mpxBare);
+  }
+
+  void recycledFramesAreIdentical() {
+    // Reused buffers must not leak old contents: render, recycle, render other sizes and lost lines, and
+    // compare with fresh frames from a camera that never recycles.
+    SimLineCameraParams p;
+    Rig a = makeRig(scene_, p), b = makeRig(scene_, p);
+    a.camera->setPacketLoss(0.1, 0.5);
+    b.camera->setPacketLoss(0.1, 0.5);
+    for (int lines : {400, 300, 500}) {
+      auto fa = a.camera->renderFrame(0.0, lines, 7), fb = b.camera->renderFrame(0.0, lines, 7);
+      QVERIFY(fa.ok() && fb.ok());
+      QVERIFY(fa->missingLines > 0);
+      QVERIFY(fa->data == fb->data);
+      QVERIFY(fa->truthDefectId == fb->truthDefectId);
+      QCOMPARE(fa->truthPoints.size(), fb->truthPoints.size());
+      QVERIFY(std::memcmp(fa->truthPoints.data(), fb->truthPoints.data(),
+                          fa->truthPoints.size() * sizeof(float)) == 0);  // NaN-safe
+      a.camera->recycleFrame(std::move(*fa));
+    }
+    // Without the point plane: the same defect ids, no points.
+    p.truthPoints = false;
+    Rig c = makeRig(scene_, p);
+    c.camera->setPacketLoss(0.1, 0.5);
+    auto fc = c.camera->renderFrame(0.0, 300, 7), fb = b.camera->renderFrame(0.0, 300, 7);
+    QVERIFY(fc.ok() && fb.ok());
+    QVERIFY(fc->hasTruth() && fc->truthPoints.empty());
+    QVERIFY(fc->data == fb->data);
+    QVERIFY(fc->truthDefectId == fb->truthDefectId);
   }
 };
 

@@ -62,4 +62,12 @@ class Strobe : public Device {
   virtual double lightFraction(double startS, double exposureS) const = 0;
 };
 
+/// The light model every Strobe reports through lightFraction(), for a connected, enabled, healthy
+/// controller: the fraction of full light that falls in the exposure [startS, startS + exposureS).
+/// Continuous: the brightness; pulse on each camera line: brightness * min(pulse, exposure) / exposure;
+/// software-triggered: the overlap of the pulses starting at `softwareTriggers` (sorted ascending) with the
+/// exposure; external triggers: 0 (unknown to the host). Pure function.
+double strobeLightFraction(const StrobeConfig& config, const std::vector<double>& softwareTriggers,
+                           double startS, double exposureS);
+
 }  // namespace specscan::devices

@@ -28,15 +28,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr double kDeg = M_PI / 180.0;
 
-double since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
-
-void printJsonLine(const QJsonObject& o) {
-  std::printf("%s\n", QJsonDocument(o).toJson(QJsonDocument::Compact).constData());
-  std::fflush(stdout);
-}
-
 double peakRssMb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -94,7 +85,7 @@ int table1(bool quick) {
         for (int r = 0; r < repeats; ++r) {
           const auto t = Clock::now();
           seg = core::segmentByNormals(*normals, sp);
-          times.push_back(since(t));
+          times.push_back(secondsSince(t));
           if (!seg) return reportError(seg.error());
         }
         std::sort(times.begin(), times.end());
@@ -131,7 +122,7 @@ int scalingCase(const QString& part, size_t points) {
   core::JobContext job;
   const auto t = Clock::now();
   auto plan = core::planScan(loaded->mesh, params, job);
-  const double planS = since(t);
+  const double planS = secondsSince(t);
   if (!plan) return reportError(plan.error());
   double pclNormalsS = 0, pclRegionS = 0;
   auto clusters = core::pclNormalsAndRegionGrowing(plan->points, 20, 20.0 * kDeg, &pclNormalsS, &pclRegionS);

@@ -37,15 +37,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
-
-void emitLine(const QJsonObject& o) {
-  std::printf("%s\n", QJsonDocument(o).toJson(QJsonDocument::Compact).constData());
-  std::fflush(stdout);
-}
-
 constexpr int kWidth = 2048;     // the raL2048-48gm's line
 constexpr int kBlockRows = 512;  // lines per block from the camera driver
 constexpr int kThreads = 2;
@@ -78,10 +69,10 @@ core::Result<StreamRun> streamFrames(const core::Image& frame, int frames,
     const auto tLast = Clock::now();
     auto dets = (*sd)->finish();
     if (!dets) return dets.error();
-    run.worstLatency = std::max(run.worstLatency, since(tLast));
+    run.worstLatency = std::max(run.worstLatency, secondsSince(tLast));
     run.detections = static_cast<int>(dets->size());
   }
-  run.seconds = since(t0);
+  run.seconds = secondsSince(t0);
   return run;
 }
 
@@ -107,7 +98,7 @@ int throughput(int frames, int height) {
     auto n = core::runPaperBaseline(scene.image.view(), paper);
     if (!n) return reportError(n.error());
   }
-  const double baseline = since(t0);
+  const double baseline = secondsSince(t0);
 
   // The streaming detector: its own 2 workers, OpenCV single-threaded inside each to avoid oversubscription.
   core::setImageProcessingThreads(1);
@@ -126,21 +117,21 @@ int throughput(int frames, int height) {
 
   const double mpxS = mpx / streamedDefault->seconds;
   const double baseS = mpx / baseline;
-  emitLine(QJsonObject{{"case", "throughput"},
-                       {"strategy", "default"},
-                       {"mpx_s", mpxS},
-                       {"paper_streaming_mpx_s", mpx / streamedPaper->seconds},
-                       {"baseline_mpx_s", baseS},
-                       {"ratio_to_baseline", mpxS / baseS},
-                       {"threads", kThreads},
-                       {"frame_width", kWidth},
-                       {"frame_height", height},
-                       {"block_rows", kBlockRows},
-                       {"frames", frames},
-                       {"megapixels", mpx},
-                       {"finish_latency_ms", streamedDefault->worstLatency * 1e3},
-                       {"detections_per_frame", streamedDefault->detections},
-                       {"synthetic_f1", c.f1()}});
+  printJsonLine(QJsonObject{{"case", "throughput"},
+                            {"strategy", "default"},
+                            {"mpx_s", mpxS},
+                            {"paper_streaming_mpx_s", mpx / streamedPaper->seconds},
+                            {"baseline_mpx_s", baseS},
+                            {"ratio_to_baseline", mpxS / baseS},
+                            {"threads", kThreads},
+                            {"frame_width", kWidth},
+                            {"frame_height", height},
+                            {"block_rows", kBlockRows},
+                            {"frames", frames},
+                            {"megapixels", mpx},
+                            {"finish_latency_ms", streamedDefault->worstLatency * 1e3},
+                            {"detections_per_frame", streamedDefault->detections},
+                            {"synthetic_f1", c.f1()}});
   return kExitOk;
 }
 
@@ -188,17 +179,17 @@ int bsdata(const QCommandLineParser& p) {
       if (!dets) return reportError(dets.error());
       c += core::evaluateImage(*dets, it.truth).counts;
     }
-    emitLine(QJsonObject{{"case", "bsdata"},
-                         {"strategy", core::strategyName(s)},
-                         {"preset", "pitting"},
-                         {"images", static_cast<int>(items.size())},
-                         {"tp", c.tp},
-                         {"fp", c.fp},
-                         {"fn", c.fn},
-                         {"precision", c.precision()},
-                         {"recall", c.recall()},
-                         {"f1", c.f1()},
-                         {"mpx_s", mpx / since(t0)}});
+    printJsonLine(QJsonObject{{"case", "bsdata"},
+                              {"strategy", core::strategyName(s)},
+                              {"preset", "pitting"},
+                              {"images", static_cast<int>(items.size())},
+                              {"tp", c.tp},
+                              {"fp", c.fp},
+                              {"fn", c.fn},
+                              {"precision", c.precision()},
+                              {"recall", c.recall()},
+                              {"f1", c.f1()},
+                              {"mpx_s", mpx / secondsSince(t0)}});
   }
   return kExitOk;
 }
@@ -439,70 +430,71 @@ int simulatedScans(const SimOptions& opt) {
         cam.recycleFrame(std::move(*frame));
       }
     }
-    const double seconds = since(t0);
+    const double seconds = secondsSince(t0);
     if (opt.printSimulated) {
       for (auto s : strategies) {
         for (const auto& [key, c] : byRegion) {
           if (key.first != int(s) || c.tp + c.fp + c.fn == 0) continue;
-          emitLine(QJsonObject{{"case", "simulated"},
-                               {"part", part},
-                               {"region", key.second},
-                               {"strategy", core::strategyName(s)},
-                               {"tp", c.tp},
-                               {"fp", c.fp},
-                               {"fn", c.fn},
-                               {"precision", c.precision()},
-                               {"recall", c.recall()},
-                               {"f1", c.f1()}});
+          printJsonLine(QJsonObject{{"case", "simulated"},
+                                    {"part", part},
+                                    {"region", key.second},
+                                    {"strategy", core::strategyName(s)},
+                                    {"tp", c.tp},
+                                    {"fp", c.fp},
+                                    {"fn", c.fn},
+                                    {"precision", c.precision()},
+                                    {"recall", c.recall()},
+                                    {"f1", c.f1()}});
         }
         const core::DetectionCounts& c = total[int(s)];
-        emitLine(QJsonObject{{"case", "simulated"},
-                             {"part", part},
-                             {"region", "all"},
-                             {"strategy", core::strategyName(s)},
-                             {"tp", c.tp},
-                             {"fp", c.fp},
-                             {"fn", c.fn},
-                             {"precision", c.precision()},
-                             {"recall", c.recall()},
-                             {"f1", c.f1()},
-                             {"dust_detections", dustDetections[int(s)]},
-                             {"fp_on_defect", fpOnDefect[int(s)]},
-                             {"fn_faint", fnFaint[int(s)]},
-                             {"defects", static_cast<int>(defects->size())},
-                             {"passes_rendered", static_cast<int>(selected.size())},
-                             {"passes", static_cast<int>(tour.order.size())},
-                             {"megapixels", mpx},
-                             {"seconds", seconds}});
+        printJsonLine(QJsonObject{{"case", "simulated"},
+                                  {"part", part},
+                                  {"region", "all"},
+                                  {"strategy", core::strategyName(s)},
+                                  {"tp", c.tp},
+                                  {"fp", c.fp},
+                                  {"fn", c.fn},
+                                  {"precision", c.precision()},
+                                  {"recall", c.recall()},
+                                  {"f1", c.f1()},
+                                  {"dust_detections", dustDetections[int(s)]},
+                                  {"fp_on_defect", fpOnDefect[int(s)]},
+                                  {"fn_faint", fnFaint[int(s)]},
+                                  {"defects", static_cast<int>(defects->size())},
+                                  {"passes_rendered", static_cast<int>(selected.size())},
+                                  {"passes", static_cast<int>(tour.order.size())},
+                                  {"megapixels", mpx},
+                                  {"seconds", seconds}});
       }
     }
     if (opt.printMapping) {
-      emitLine(QJsonObject{{"case", "mapping"},
-                           {"part", part},
-                           {"strategy", "default"},
-                           {"detections", static_cast<int>(paperErr.size())},
-                           {"exact_misses", exactMisses},
-                           {"median_error_mm", median(exactErr) * 1e3},
-                           {"p90_error_mm", percentile(exactErr, 0.9) * 1e3},
-                           {"paper_median_error_mm", median(paperErr) * 1e3},
-                           {"paper_p90_error_mm", percentile(paperErr, 0.9) * 1e3},
-                           {"scratches", static_cast<int>(exactByType[core::DefectType::kScratch].size())},
-                           {"scratch_median_error_mm", median(exactByType[core::DefectType::kScratch]) * 1e3},
-                           {"dents", static_cast<int>(exactByType[core::DefectType::kDent].size())},
-                           {"dent_median_error_mm", median(exactByType[core::DefectType::kDent]) * 1e3},
-                           {"truth", "scratch centre line, dent centre"}});
+      printJsonLine(
+          QJsonObject{{"case", "mapping"},
+                      {"part", part},
+                      {"strategy", "default"},
+                      {"detections", static_cast<int>(paperErr.size())},
+                      {"exact_misses", exactMisses},
+                      {"median_error_mm", median(exactErr) * 1e3},
+                      {"p90_error_mm", percentile(exactErr, 0.9) * 1e3},
+                      {"paper_median_error_mm", median(paperErr) * 1e3},
+                      {"paper_p90_error_mm", percentile(paperErr, 0.9) * 1e3},
+                      {"scratches", static_cast<int>(exactByType[core::DefectType::kScratch].size())},
+                      {"scratch_median_error_mm", median(exactByType[core::DefectType::kScratch]) * 1e3},
+                      {"dents", static_cast<int>(exactByType[core::DefectType::kDent].size())},
+                      {"dent_median_error_mm", median(exactByType[core::DefectType::kDent]) * 1e3},
+                      {"truth", "scratch centre line, dent centre"}});
     }
     allExact.insert(allExact.end(), exactErr.begin(), exactErr.end());
     allPaper.insert(allPaper.end(), paperErr.begin(), paperErr.end());
     if (opt.quick) break;
   }
   if (opt.printMapping)
-    emitLine(QJsonObject{{"case", "mapping"},
-                         {"part", "all"},
-                         {"strategy", "default"},
-                         {"detections", static_cast<int>(allPaper.size())},
-                         {"median_error_mm", median(allExact) * 1e3},
-                         {"paper_median_error_mm", median(allPaper) * 1e3}});
+    printJsonLine(QJsonObject{{"case", "mapping"},
+                              {"part", "all"},
+                              {"strategy", "default"},
+                              {"detections", static_cast<int>(allPaper.size())},
+                              {"median_error_mm", median(allExact) * 1e3},
+                              {"paper_median_error_mm", median(allPaper) * 1e3}});
   return kExitOk;
 }
 

@@ -25,15 +25,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
-
-void emitLine(const QJsonObject& o) {
-  std::printf("%s\n", QJsonDocument(o).toJson(QJsonDocument::Compact).constData());
-  std::fflush(stdout);
-}
-
 // Frames are rendered in chunks of this many lines (a pass can be longer than the camera's frame limit) and
 // handed back to the camera for reuse.
 constexpr int kChunkLines = 4096;
@@ -55,7 +46,7 @@ int runCase(const std::string& part, bool quick, const std::string& truthMode) {
   core::JobContext job;
   auto plan = core::planScan(loaded->mesh, params, job);
   if (!plan) return reportError(plan.error());
-  const double planS = since(tLoad);
+  const double planS = secondsSince(tLoad);
   auto defects =
       core::generateRandomDefects(loaded->mesh, core::DefectCounts{}, core::DefectSizeRanges{}, kSeed);
   if (!defects) return reportError(defects.error());
@@ -114,7 +105,7 @@ int runCase(const std::string& part, bool quick, const std::string& truthMode) {
       for (int j = 0; j < n; ++j) times[j] = (j0 + j) / p.lineRateHz;
       const auto t0 = Clock::now();
       auto frame = cam.renderFrameAt(times, frameId++);
-      renderS += since(t0);
+      renderS += secondsSince(t0);
       if (!frame) return reportError(frame.error());
       for (int32_t id : frame->truthDefectId) truthPixels += id >= 0;
       cam.recycleFrame(std::move(*frame));
@@ -145,7 +136,7 @@ int runCase(const std::string& part, bool quick, const std::string& truthMode) {
   o["defects"] = static_cast<double>(defects->size());
   o["truth_defect_pixels"] = static_cast<double>(truthPixels);
   o["plan_s"] = planS;
-  emitLine(o);
+  printJsonLine(o);
   return kExitOk;
 }
 

@@ -1,8 +1,18 @@
 #include "app/cli/cli_common.h"
 
+#include <QJsonDocument>
 #include <cstdio>
 
 namespace specscan::app {
+
+void printJsonLine(const QJsonObject& object) {
+  std::printf("%s\n", QJsonDocument(object).toJson(QJsonDocument::Compact).constData());
+  std::fflush(stdout);
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 int reportError(const core::Error& error) {
   std::fprintf(stderr, "specscan-cli: error: %s\n", error.toString().c_str());

@@ -8,9 +8,6 @@ namespace {
 // Enough software pulses for a long pass at full line rate; the oldest are forgotten first.
 constexpr size_t kMaxSoftwareTriggers = 1u << 20;
 
-double overlap(double a0, double a1, double b0, double b1) {
-  return std::max(0.0, std::min(a1, b1) - std::max(a0, b0));
-}
 }  // namespace
 
 SimStrobe::SimStrobe(std::string name) : name_(std::move(name)) {}
@@ -103,24 +100,7 @@ StrobeHealth SimStrobe::health() const {
 double SimStrobe::lightFraction(double startS, double exposureS) const {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!connected_ || !enabled_ || !faults_.empty() || !(exposureS > 0.0)) return 0.0;
-  const double b = config_.brightnessPercent / 100.0;
-  if (config_.mode == StrobeMode::kContinuous) return b;
-  const double pw = config_.pulseWidthS;
-  switch (config_.triggerSource) {
-    case StrobeTriggerSource::kCameraLine:
-      return b * std::min(pw, exposureS) / exposureS;
-    case StrobeTriggerSource::kSoftware: {
-      double lit = 0.0;
-      // Pulses that start up to one pulse width before the exposure can still overlap it.
-      auto it = std::lower_bound(softwareTriggers_.begin(), softwareTriggers_.end(), startS - pw);
-      for (; it != softwareTriggers_.end() && *it < startS + exposureS; ++it)
-        lit += overlap(*it, *it + pw, startS, startS + exposureS);
-      return b * std::min(1.0, lit / exposureS);
-    }
-    case StrobeTriggerSource::kExternal:
-      return 0.0;
-  }
-  return 0.0;
+  return strobeLightFraction(config_, softwareTriggers_, startS, exposureS);
 }
 
 void SimStrobe::injectFault(const std::string& message) {

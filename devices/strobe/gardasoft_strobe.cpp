@@ -45,10 +45,6 @@ void addUnique(std::vector<std::string>& list, const std::string& text) {
   if (std::find(list.begin(), list.end(), text) == list.end()) list.push_back(text);
 }
 
-double overlap(double a0, double a1, double b0, double b1) {
-  return std::max(0.0, std::min(a1, b1) - std::max(a0, b0));
-}
-
 }  // namespace
 
 std::unique_ptr<GardasoftTransport> makeGardasoftTcpTransport(const std::string& host, int port) {
@@ -344,23 +340,7 @@ double GardasoftStrobe::lightFraction(double startS, double exposureS) const {
   std::lock_guard<std::mutex> lock(stateMutex_);
   if (status_.state != ConnectionState::kConnected || !enabled_ || !errors_.empty() || !(exposureS > 0.0))
     return 0.0;
-  const double b = config_.brightnessPercent / 100.0;
-  if (config_.mode == StrobeMode::kContinuous) return b;
-  const double pw = config_.pulseWidthS;
-  switch (config_.triggerSource) {
-    case StrobeTriggerSource::kCameraLine:
-      return b * std::min(pw, exposureS) / exposureS;
-    case StrobeTriggerSource::kSoftware: {
-      double lit = 0.0;
-      auto it = std::lower_bound(softwareTriggers_.begin(), softwareTriggers_.end(), startS - pw);
-      for (; it != softwareTriggers_.end() && *it < startS + exposureS; ++it)
-        lit += overlap(*it, *it + pw, startS, startS + exposureS);
-      return b * std::min(1.0, lit / exposureS);
-    }
-    case StrobeTriggerSource::kExternal:
-      return 0.0;  // unknown to the host
-  }
-  return 0.0;
+  return strobeLightFraction(config_, softwareTriggers_, startS, exposureS);
 }
 
 core::Result<gs::ChannelStatus> GardasoftStrobe::pollStatus() {

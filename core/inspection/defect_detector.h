@@ -99,7 +99,7 @@ struct DetectorParams {
   double noiseK = 6.0;             ///< threshold = background + max(minContrast, noiseK * local noise sigma)
   double minContrast = 12.0;       ///< grey levels
   int closingRadius = 1;           ///< px; 0 = no closing (joins broken scratch edges)
-  double mergeDistancePx = 8.0;    ///< regions whose boxes come closer than this are one defect; < 0: off
+  double mergeDistancePx = 32.0;   ///< regions whose boxes come closer than this are one defect; < 0: off
   double scratchElongation = 4.0;  ///< elongation at or above which a region is a scratch
   double pitSolidity = 0.7;        ///< solidity at or above which a compact region is a pit / dent
   bool reportDust = false;         ///< also report regions in [dustMinAreaPx, minAreaPx) as kDust

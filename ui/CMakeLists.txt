@@ -31,3 +31,4 @@ install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/specscan.svg
         DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/specscan_48.png
         DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/48x48/apps RENAME specscan.png)
+install(FILES ${PROJECT_SOURCE_DIR}/resources/specscan.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)

@@ -3,6 +3,8 @@ add_library(specscan_core STATIC
   common/result.h common/result.cpp
   common/job_context.h common/job_context.cpp
   common/log.h common/log.cpp
+  common/motion_profile.h
+  geometry/voxel_key.h
   common/paths.h common/paths.cpp
   mesh/mesh.h mesh/mesh.cpp
   mesh/mesh_stats.h mesh/mesh_stats.cpp

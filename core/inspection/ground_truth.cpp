@@ -1,5 +1,7 @@
 #include "core/inspection/ground_truth.h"
 
+#include <nlohmann/json.hpp>
+
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -148,286 +150,6 @@ Result<std::string> readText(const std::string& path, bool* missing = nullptr) {
   if (in.bad()) return Error(ErrorCode::kIoError, "read error on truth file: " + path);
   return text;
 }
-
-// ---- minimal JSON reader (RFC 8259 subset: everything labelme writes)
-// -----------------------------------------
-
-struct Json {
-  enum class Type { kNull, kBool, kNumber, kString, kArray, kObject };
-  Type type = Type::kNull;
-  bool boolean = false;
-  double number = 0.0;
-  std::string string;
-  std::vector<Json> array;
-  std::vector<std::pair<std::string, Json>> object;
-
-  const Json* find(const std::string& key) const {
-    if (type != Type::kObject) return nullptr;
-    for (const auto& kv : object)
-      if (kv.first == key) return &kv.second;
-    return nullptr;
-  }
-};
-
-class JsonParser {
- public:
-  explicit JsonParser(const std::string& text) : s_(text) {}
-
-  Result<Json> parse() {
-    Json v;
-    if (!value(v, 0)) return fail();
-    skipWs();
-    if (pos_ != s_.size()) {
-      err_ = "unexpected text after the JSON value";
-      return fail();
-    }
-    return v;
-  }
-
- private:
-  Error fail() const {
-    // Line numbers make a hand-edited file fixable.
-    int line = 1;
-    for (size_t i = 0; i < std::min(pos_, s_.size()); ++i)
-      if (s_[i] == '\n') ++line;
-    return Error(ErrorCode::kCorruptData, "invalid JSON at line " + std::to_string(line) + ": " + err_);
-  }
-  void skipWs() {
-    while (pos_ < s_.size() && (s_[pos_] == ' ' || s_[pos_] == '\t' || s_[pos_] == '\n' || s_[pos_] == '\r'))
-      ++pos_;
-  }
-  bool literal(const char* word) {
-    const size_t n = std::strlen(word);
-    if (s_.compare(pos_, n, word) != 0) {
-      err_ = "unknown literal";
-      return false;
-    }
-    pos_ += n;
-    return true;
-  }
-  bool value(Json& v, int depth) {
-    if (depth > 200) {
-      err_ = "nesting too deep";
-      return false;
-    }
-    skipWs();
-    if (pos_ >= s_.size()) {
-      err_ = "unexpected end of input";
-      return false;
-    }
-    const char c = s_[pos_];
-    if (c == '{') return object(v, depth);
-    if (c == '[') return array(v, depth);
-    if (c == '"') {
-      v.type = Json::Type::kString;
-      return string(v.string);
-    }
-    if (c == 't') {
-      v.type = Json::Type::kBool;
-      v.boolean = true;
-      return literal("true");
-    }
-    if (c == 'f') {
-      v.type = Json::Type::kBool;
-      return literal("false");
-    }
-    if (c == 'n') return literal("null");
-    if (c == '-' || (c >= '0' && c <= '9')) return number(v);
-    err_ = std::string("unexpected character '") + c + "'";
-    return false;
-  }
-  bool number(Json& v) {
-    const size_t start = pos_;
-    if (s_[pos_] == '-') ++pos_;
-    while (pos_ < s_.size() && (std::isdigit(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '.' ||
-                                s_[pos_] == 'e' || s_[pos_] == 'E' || s_[pos_] == '+' || s_[pos_] == '-'))
-      ++pos_;
-    v.type = Json::Type::kNumber;
-    if (!parseDouble(s_.substr(start, pos_ - start), v.number)) {
-      err_ = "bad number '" + s_.substr(start, pos_ - start) + "'";
-      return false;
-    }
-    return true;
-  }
-  static void utf8(unsigned cp, std::string& out) {
-    if (cp < 0x80) {
-      out += static_cast<char>(cp);
-    } else if (cp < 0x800) {
-      out += static_cast<char>(0xC0 | (cp >> 6));
-      out += static_cast<char>(0x80 | (cp & 0x3F));
-    } else if (cp < 0x10000) {
-      out += static_cast<char>(0xE0 | (cp >> 12));
-      out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-      out += static_cast<char>(0x80 | (cp & 0x3F));
-    } else {
-      out += static_cast<char>(0xF0 | (cp >> 18));
-      out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-      out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-      out += static_cast<char>(0x80 | (cp & 0x3F));
-    }
-  }
-  bool hex4(unsigned& cp) {
-    if (pos_ + 4 > s_.size()) return false;
-    cp = 0;
-    for (int i = 0; i < 4; ++i) {
-      const char h = s_[pos_++];
-      cp <<= 4;
-      if (h >= '0' && h <= '9')
-        cp |= static_cast<unsigned>(h - '0');
-      else if (h >= 'a' && h <= 'f')
-        cp |= static_cast<unsigned>(h - 'a' + 10);
-      else if (h >= 'A' && h <= 'F')
-        cp |= static_cast<unsigned>(h - 'A' + 10);
-      else
-        return false;
-    }
-    return true;
-  }
-  bool string(std::string& out) {
-    ++pos_;  // opening quote
-    for (;;) {
-      // Copy unescaped runs in one go: labelme embeds ~100 kB of base64 image data.
-      const size_t run = s_.find_first_of("\"\\", pos_);
-      if (run == std::string::npos) {
-        pos_ = s_.size();
-        err_ = "unterminated string";
-        return false;
-      }
-      out.append(s_, pos_, run - pos_);
-      pos_ = run;
-      if (s_[pos_] == '"') {
-        ++pos_;
-        return true;
-      }
-      if (++pos_ >= s_.size()) {
-        err_ = "unterminated string";
-        return false;
-      }
-      const char e = s_[pos_++];
-      switch (e) {
-        case '"':
-          out += '"';
-          break;
-        case '\\':
-          out += '\\';
-          break;
-        case '/':
-          out += '/';
-          break;
-        case 'b':
-          out += '\b';
-          break;
-        case 'f':
-          out += '\f';
-          break;
-        case 'n':
-          out += '\n';
-          break;
-        case 'r':
-          out += '\r';
-          break;
-        case 't':
-          out += '\t';
-          break;
-        case 'u': {
-          unsigned cp = 0;
-          if (!hex4(cp)) {
-            err_ = "bad \\u escape";
-            return false;
-          }
-          if (cp >= 0xD800 && cp < 0xDC00 && s_.compare(pos_, 2, "\\u") == 0) {
-            pos_ += 2;
-            unsigned lo = 0;
-            if (!hex4(lo)) {
-              err_ = "bad \\u escape";
-              return false;
-            }
-            cp = 0x10000 + ((cp - 0xD800) << 10) + (lo - 0xDC00);
-          }
-          utf8(cp, out);
-          break;
-        }
-        default:
-          err_ = "bad escape in string";
-          return false;
-      }
-    }
-  }
-  bool array(Json& v, int depth) {
-    v.type = Json::Type::kArray;
-    ++pos_;
-    skipWs();
-    if (pos_ < s_.size() && s_[pos_] == ']') {
-      ++pos_;
-      return true;
-    }
-    for (;;) {
-      v.array.emplace_back();
-      if (!value(v.array.back(), depth + 1)) return false;
-      skipWs();
-      if (pos_ >= s_.size()) {
-        err_ = "unterminated array";
-        return false;
-      }
-      if (s_[pos_] == ',') {
-        ++pos_;
-        continue;
-      }
-      if (s_[pos_] == ']') {
-        ++pos_;
-        return true;
-      }
-      err_ = "expected ',' or ']' in array";
-      return false;
-    }
-  }
-  bool object(Json& v, int depth) {
-    v.type = Json::Type::kObject;
-    ++pos_;
-    skipWs();
-    if (pos_ < s_.size() && s_[pos_] == '}') {
-      ++pos_;
-      return true;
-    }
-    for (;;) {
-      skipWs();
-      if (pos_ >= s_.size() || s_[pos_] != '"') {
-        err_ = "expected a quoted key in object";
-        return false;
-      }
-      std::string key;
-      if (!string(key)) return false;
-      skipWs();
-      if (pos_ >= s_.size() || s_[pos_] != ':') {
-        err_ = "expected ':' after key";
-        return false;
-      }
-      ++pos_;
-      Json child;
-      if (!value(child, depth + 1)) return false;
-      v.object.emplace_back(std::move(key), std::move(child));
-      skipWs();
-      if (pos_ >= s_.size()) {
-        err_ = "unterminated object";
-        return false;
-      }
-      if (s_[pos_] == ',') {
-        ++pos_;
-        continue;
-      }
-      if (s_[pos_] == '}') {
-        ++pos_;
-        return true;
-      }
-      err_ = "expected ',' or '}' in object";
-      return false;
-    }
-  }
-
-  const std::string& s_;
-  size_t pos_ = 0;
-  std::string err_;
-};
 
 // ---- minimal XML reader (elements and text; attributes, comments, prolog and CDATA are understood)
 // -----------
@@ -746,36 +468,38 @@ Result<GroundTruth> loadVocTruth(const std::string& path, const TruthReadOptions
 // ---- labelme ----------------------------------------------------------------------------------------------
 
 Result<GroundTruth> parseLabelmeTruth(const std::string& json, const TruthReadOptions& o) {
-  auto doc = JsonParser(json).parse();
-  if (!doc) return doc.error();
-  if (doc->type != Json::Type::kObject)
-    return Error(ErrorCode::kCorruptData, "labelme file is not a JSON object");
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(json);
+  } catch (const nlohmann::json::parse_error& e) {
+    // The library's message names the line and column ("parse error at line 3, column 3: ...").
+    return Error(ErrorCode::kCorruptData, std::string("labelme file is not valid JSON: ") + e.what());
+  }
+  if (!doc.is_object()) return Error(ErrorCode::kCorruptData, "labelme file is not a JSON object");
   GroundTruth gt;
-  if (const Json* w = doc->find("imageWidth"); w && w->type == Json::Type::kNumber)
-    gt.width = static_cast<int>(w->number);
-  if (const Json* h = doc->find("imageHeight"); h && h->type == Json::Type::kNumber)
-    gt.height = static_cast<int>(h->number);
-  const Json* shapes = doc->find("shapes");
-  if (!shapes || shapes->type != Json::Type::kArray)
+  if (const auto w = doc.find("imageWidth"); w != doc.end() && w->is_number()) gt.width = w->get<int>();
+  if (const auto h = doc.find("imageHeight"); h != doc.end() && h->is_number()) gt.height = h->get<int>();
+  const auto shapes = doc.find("shapes");
+  if (shapes == doc.end() || !shapes->is_array())
     return Error(ErrorCode::kCorruptData, "labelme file has no \"shapes\" array");
   int index = 0;
-  for (const Json& s : shapes->array) {
+  for (const auto& s : *shapes) {
     ++index;
     const std::string where = "shape " + std::to_string(index);
-    if (s.type != Json::Type::kObject) return Error(ErrorCode::kCorruptData, where + " is not an object");
-    const Json* label = s.find("label");
-    const std::string name = label && label->type == Json::Type::kString ? label->string : std::string();
-    const Json* type = s.find("shape_type");
-    const std::string shapeType = type && type->type == Json::Type::kString ? type->string : "polygon";
-    const Json* points = s.find("points");
-    if (!points || points->type != Json::Type::kArray)
+    if (!s.is_object()) return Error(ErrorCode::kCorruptData, where + " is not an object");
+    const auto label = s.find("label");
+    const std::string name =
+        label != s.end() && label->is_string() ? label->get<std::string>() : std::string();
+    const auto type = s.find("shape_type");
+    const std::string shapeType = type != s.end() && type->is_string() ? type->get<std::string>() : "polygon";
+    const auto points = s.find("points");
+    if (points == s.end() || !points->is_array())
       return Error(ErrorCode::kCorruptData, where + " has no \"points\" array");
     std::vector<PointF> pts;
-    for (const Json& p : points->array) {
-      if (p.type != Json::Type::kArray || p.array.size() != 2 || p.array[0].type != Json::Type::kNumber ||
-          p.array[1].type != Json::Type::kNumber)
+    for (const auto& p : *points) {
+      if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
         return Error(ErrorCode::kCorruptData, where + ": a point is not [x, y]");
-      pts.push_back(PointF{p.array[0].number, p.array[1].number});
+      pts.push_back(PointF{p[0].get<double>(), p[1].get<double>()});
     }
     if (shapeType == "line" || shapeType == "linestrip" || shapeType == "point" || shapeType == "points")
       continue;

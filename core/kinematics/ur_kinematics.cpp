@@ -1,5 +1,7 @@
 #include "core/kinematics/ur_kinematics.h"
 
+#include "core/common/motion_profile.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -57,13 +59,6 @@ Eigen::Isometry3d dhTransform(double ct, double st, double d, double a, double s
 
 Eigen::Isometry3d dhTransform(double theta, double d, double a, double sinAlpha, double cosAlpha) {
   return dhTransform(std::cos(theta), std::sin(theta), d, a, sinAlpha, cosAlpha);
-}
-
-// Trapezoid (or triangle) over a distance with cruise v and acceleration a, starting and ending at rest.
-double trapezoidTimeS(double distance, double v, double a) {
-  if (distance <= 0) return 0;
-  if (distance >= v * v / a) return distance / v + v / a;
-  return 2 * std::sqrt(distance / a);
 }
 
 std::string fmt(const char* format, double x) {
@@ -193,7 +188,7 @@ double moveJDurationS(const JointVector& from, const JointVector& to, const Join
 double moveLDurationS(const Eigen::Isometry3d& T_base_from, const Eigen::Isometry3d& T_base_to, double v,
                       double a) {
   assert(v > 0 && a > 0);
-  return trapezoidTimeS((T_base_to.translation() - T_base_from.translation()).norm(), v, a);
+  return trapezoidTime((T_base_to.translation() - T_base_from.translation()).norm(), v, a);
 }
 
 const char* linearMoveFaultName(LinearMoveFault fault) {

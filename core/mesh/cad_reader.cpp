@@ -1,5 +1,8 @@
 #include "core/mesh/cad_reader.h"
 
+#include "core/common/paths.h"
+#include "core/geometry/voxel_key.h"
+
 #include <BRepBuilderAPI_MakeSolid.hxx>
 #include <BRepBuilderAPI_Sewing.hxx>
 #include <BRepLib.hxx>
@@ -84,14 +87,6 @@ void silenceOpenCascadeMessages() {
 
 enum class CadFormat { kStep, kIges, kUnknown };
 
-std::string lowerExtensionOf(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  if (!ext.empty() && ext.front() == '.') ext.erase(0, 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
 CadFormat formatOf(const std::string& lowerExt) {
   if (lowerExt == "step" || lowerExt == "stp") return CadFormat::kStep;
   if (lowerExt == "iges" || lowerExt == "igs") return CadFormat::kIges;
@@ -158,18 +153,6 @@ class DisjointSets {
 
  private:
   std::vector<size_t> parent_;
-};
-
-struct GridKey {
-  std::int64_t x, y, z;
-  bool operator==(const GridKey& o) const { return x == o.x && y == o.y && z == o.z; }
-};
-
-struct GridKeyHash {
-  size_t operator()(const GridKey& k) const {
-    // Large odd multipliers spread neighbouring cells; collisions only cost a comparison.
-    return static_cast<size_t>(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
-  }
 };
 
 Result<TopoDS_Shape> readStep(const std::string& path, JobContext* job) {
@@ -310,13 +293,13 @@ Mesh weld(const RawMesh& raw) {
   DisjointSets sets(raw.nodes.size());
   for (const auto& [a, b] : raw.joins) sets.unite(a, b);
 
-  std::unordered_map<GridKey, size_t, GridKeyHash> grid;
+  std::unordered_map<VoxelKey, size_t, VoxelKeyHash> grid;
   grid.reserve(raw.nodes.size());
   for (size_t i = 0; i < raw.nodes.size(); ++i) {
     const Eigen::Vector3d& p = raw.nodes[i];
-    const GridKey key{static_cast<std::int64_t>(std::llround(p.x() / kWeldGridM)),
-                      static_cast<std::int64_t>(std::llround(p.y() / kWeldGridM)),
-                      static_cast<std::int64_t>(std::llround(p.z() / kWeldGridM))};
+    const VoxelKey key{static_cast<std::int64_t>(std::llround(p.x() / kWeldGridM)),
+                       static_cast<std::int64_t>(std::llround(p.y() / kWeldGridM)),
+                       static_cast<std::int64_t>(std::llround(p.z() / kWeldGridM))};
     const auto [it, inserted] = grid.emplace(key, i);
     if (!inserted) sets.unite(it->second, i);
   }
@@ -364,7 +347,7 @@ Result<Mesh> readCadFileImpl(const std::string& path, const CadTessellation& tes
   if (!(tessellation.angularToleranceDeg > 0.0 && tessellation.angularToleranceDeg < 90.0))
     return makeError(ErrorCode::kInvalidArgument, "the angular tolerance must lie between 0 and 90 degrees");
 
-  const CadFormat format = formatOf(lowerExtensionOf(path));
+  const CadFormat format = formatOf(lowerExtension(path));
   if (format == CadFormat::kUnknown)
     return makeError(ErrorCode::kUnsupportedFormat, "only .step, .stp, .iges and .igs are CAD files");
   std::error_code fsError;

@@ -4,22 +4,10 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "core/geometry/voxel_key.h"
 #include "core/planning/scan_plan.h"
 
 namespace specscan::core {
-namespace {
-
-struct CellKey {
-  int64_t x, y, z;
-  bool operator==(const CellKey& o) const { return x == o.x && y == o.y && z == o.z; }
-};
-struct CellHash {
-  size_t operator()(const CellKey& k) const {
-    return static_cast<size_t>(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
-  }
-};
-
-}  // namespace
 
 Result<Coverage> measureCoverage(const std::vector<Eigen::Vector3d>& points,
                                  const std::vector<Eigen::Vector3d>& normals,
@@ -38,12 +26,8 @@ Result<Coverage> measureCoverage(const std::vector<Eigen::Vector3d>& points,
   // tests the passes near it.
   double cell = params.optics.fieldOfViewM();
   for (const auto& p : patches) cell = std::max(cell, std::min(p.lengthM, params.maxScanLengthM) * 0.25);
-  std::unordered_map<CellKey, std::vector<int>, CellHash> grid;
-  auto key = [&](const Eigen::Vector3d& q) {
-    return CellKey{static_cast<int64_t>(std::floor(q.x() / cell)),
-                   static_cast<int64_t>(std::floor(q.y() / cell)),
-                   static_cast<int64_t>(std::floor(q.z() / cell))};
-  };
+  std::unordered_map<VoxelKey, std::vector<int>, VoxelKeyHash> grid;
+  auto key = [&](const Eigen::Vector3d& q) { return voxelOf(q, cell); };
   for (size_t k = 0; k < patches.size(); ++k) {
     const Patch& p = patches[k];
     const double halfWidth = 0.5 * p.roiWidthPx * kappa;
@@ -51,7 +35,7 @@ Result<Coverage> measureCoverage(const std::vector<Eigen::Vector3d>& points,
     for (double a : {0.0, p.lengthM})
       for (double b : {-halfWidth, halfWidth})
         for (double c : {-halfDepth, halfDepth}) box.extend(p.T_part_patch * Eigen::Vector3d(a, b, c));
-    const CellKey lo = key(box.min()), hi = key(box.max());
+    const VoxelKey lo = key(box.min()), hi = key(box.max());
     for (int64_t x = lo.x; x <= hi.x; ++x)
       for (int64_t y = lo.y; y <= hi.y; ++y)
         for (int64_t z = lo.z; z <= hi.z; ++z) grid[{x, y, z}].push_back(static_cast<int>(k));

@@ -42,11 +42,4 @@ Result<void> CameraOptics::validate() const {
   return {};
 }
 
-double trapezoidTime(double distance, double v, double a) {
-  if (!(distance > 0.0)) return 0.0;
-  const double rampDistance = v * v / a;  // accelerate to v and brake from v
-  if (distance >= rampDistance) return distance / v + v / a;
-  return 2.0 * std::sqrt(distance / a);  // never reaches cruise speed
-}
-
 }  // namespace specscan::core

@@ -1,6 +1,7 @@
 // Line-scan camera optics and timing of the paper's §IV.B (eqs. 16-17).
 #pragma once
 
+#include "core/common/motion_profile.h"  // trapezoidTime
 #include "core/common/result.h"
 
 namespace specscan::core {
@@ -36,9 +37,5 @@ struct CameraOptics {
   /// kInvalidArgument naming the first non-positive or non-finite value.
   Result<void> validate() const;
 };
-
-/// Time to travel `distance` with a trapezoidal (or triangular, if too short) velocity profile that starts
-/// and ends at rest, with cruise speed v and acceleration a. Inputs in m, m/s, m/s^2; returns s.
-double trapezoidTime(double distance, double v, double a);
 
 }  // namespace specscan::core

@@ -538,6 +538,17 @@ struct Partition {
   std::vector<Eigen::Vector3d> sums;
 };
 
+// Keeps the regions whose `alive` flag is set, in order.
+void dropDead(Partition& part, const std::vector<char>& alive) {
+  Partition next;
+  for (size_t c = 0; c < part.members.size(); ++c) {
+    if (!alive[c]) continue;
+    next.members.push_back(std::move(part.members[c]));
+    next.sums.push_back(part.sums[c]);
+  }
+  part = std::move(next);
+}
+
 // Splits one cluster in two by 2-means seeded at its worst item and the item farthest from it. Both halves
 // are non-empty: the seeds differ in direction (a cluster of one direction always satisfies gamma).
 std::pair<std::vector<int>, std::vector<int>> bisect(const Items& it, const std::vector<int>& members,
@@ -663,13 +674,7 @@ bool mergeRegions(const Items& it, const UnitView& n, Partition& part, double ga
       alive[b] = 0;
       merged = true;
     }
-    Partition next;
-    for (size_t c = 0; c < k; ++c) {
-      if (!alive[c]) continue;
-      next.members.push_back(std::move(part.members[c]));
-      next.sums.push_back(part.sums[c]);
-    }
-    part = std::move(next);
+    dropDead(part, alive);
     if (!merged) break;
   }
   return true;
@@ -750,13 +755,7 @@ bool dissolveRegions(const Items& it, const UnitView& n, Partition& part, double
       }
       for (int d : touched) incoming[static_cast<size_t>(d)].clear();
     }
-    Partition next;
-    for (size_t c = 0; c < k; ++c) {
-      if (!alive[c]) continue;
-      next.members.push_back(std::move(part.members[c]));
-      next.sums.push_back(part.sums[c]);
-    }
-    part = std::move(next);
+    dropDead(part, alive);
     if (!removed) break;
   }
   return true;

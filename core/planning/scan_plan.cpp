@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "core/common/log.h"
+#include "core/geometry/voxel_key.h"
 #include "core/mesh/mesh_stats.h"
 #include "core/planning/coverage.h"
 #include "core/planning/normal_estimator.h"
@@ -62,21 +63,8 @@ size_t addUncovered(const std::vector<Eigen::Vector3d>& points, const std::vecto
   if (coverage.uncoveredIndices.empty() || !(spacing > 0.0)) return 0;
   // Nearest planning point through a hash grid of cell = spacing (search the 27 neighbouring cells, then
   // wider).
-  struct Key {
-    int64_t x, y, z;
-    bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
-  };
-  struct Hash {
-    size_t operator()(const Key& k) const {
-      return static_cast<size_t>(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
-    }
-  };
-  auto key = [&](const Eigen::Vector3d& q) {
-    return Key{static_cast<int64_t>(std::floor(q.x() / spacing)),
-               static_cast<int64_t>(std::floor(q.y() / spacing)),
-               static_cast<int64_t>(std::floor(q.z() / spacing))};
-  };
-  std::unordered_map<Key, std::vector<int>, Hash> grid;
+  auto key = [&](const Eigen::Vector3d& q) { return voxelOf(q, spacing); };
+  std::unordered_map<VoxelKey, std::vector<int>, VoxelKeyHash> grid;
   for (size_t i = 0; i < plan.points.size(); ++i) grid[key(plan.points[i])].push_back(static_cast<int>(i));
   const double cosGamma = std::cos(gamma);
   Segmentation& seg = plan.regions;
@@ -85,7 +73,7 @@ size_t addUncovered(const std::vector<Eigen::Vector3d>& points, const std::vecto
   size_t added = 0;
   for (int u : coverage.uncoveredIndices) {
     const Eigen::Vector3d& q = points[u];
-    const Key k = key(q);
+    const VoxelKey k = key(q);
     int best = -1;
     double bestD = 1e300;
     for (int r = 1; r <= 3 && best < 0; ++r)

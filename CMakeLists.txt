@@ -26,12 +26,15 @@ find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(assimp REQUIRED)
 find_package(embree 3 REQUIRED)
-find_package(PCL 1.13 REQUIRED COMPONENTS common search kdtree features segmentation)
-find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(PCL 1.13 REQUIRED COMPONENTS common search kdtree features segmentation sample_consensus filters
+             registration surface io)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco)
+find_package(PkgConfig REQUIRED)
+find_package(SQLite3 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(OpenCASCADE REQUIRED COMPONENTS FoundationClasses ModelingData ModelingAlgorithms
              Visualization ApplicationFramework DataExchange)
-find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Concurrent Test)
+find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Concurrent Test SerialPort)
 if(SPECSCAN_BUILD_UI)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Gui Widgets LinguistTools)
   find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore FiltersSources RenderingCore

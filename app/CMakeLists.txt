@@ -9,6 +9,9 @@ add_executable(specscan-cli
   cli/cli_bench_detection.h cli/cli_bench_detection.cpp
   cli/cli_bench_sim.h cli/cli_bench_sim.cpp
 )
+foreach(command localise calibrate scan devices export)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/cli/${command}.cmake)
+endforeach()
 specscan_target_defaults(specscan-cli)
 target_link_libraries(specscan-cli PRIVATE specscan_core specscan_devices Qt5::Core)
 install(TARGETS specscan-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -17,6 +20,7 @@ if(SPECSCAN_BUILD_UI)
   # --- GUI executable (owned by the UI work; keep edits inside this block) ---
   add_executable(specscan
     gui/specscan_main.cpp
+    gui/sim_cell.h gui/sim_cell.cpp
   )
   specscan_target_defaults(specscan)
   set_target_properties(specscan PROPERTIES AUTOMOC ON AUTORCC ON)

@@ -36,6 +36,10 @@ add_library(specscan_core STATIC
   simulation/part_defects.h simulation/part_defects.cpp
   version.h ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
 )
+# Modules whose source lists live beside them (one owner each).
+foreach(module registration calibration records kinematics users)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${module}/${module}.cmake)
+endforeach()
 configure_file(version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 specscan_target_defaults(specscan_core)
 target_include_directories(specscan_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -17,3 +17,7 @@ add_library(specscan_devices STATIC
 )
 specscan_target_defaults(specscan_devices)
 target_link_libraries(specscan_devices PUBLIC specscan_core PRIVATE nlohmann_json::nlohmann_json)
+# Drivers and the scan run, whose source lists live beside them (one owner each).
+foreach(module ur linescan depth run)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${module}/${module}.cmake)
+endforeach()

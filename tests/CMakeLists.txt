@@ -54,9 +54,13 @@ target_compile_definitions(tst_app_CliDetect PRIVATE SPECSCAN_CLI_PATH="$<TARGET
 add_dependencies(tst_app_CliDetect specscan-cli)
 
 if(SPECSCAN_BUILD_UI)
-  specscan_add_test(NAME ui.MainWindow SOURCES ui/tst_main_window.cpp LIBS specscan_ui specscan_core LABELS ui
-                    TIMEOUT 180 XVFB)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/ui.cmake)
 endif()
+
+# Areas whose test lists live in their own file (one owner each).
+foreach(area registration calibration records run ur linescan depth reachability fuzz users)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
+endforeach()
 
 # Layering: a module must not include a layer above it (house style).
 add_test(NAME meta.Layering

@@ -10,16 +10,31 @@ add_library(specscan_ui STATIC
   main/mesh_load_job.h main/mesh_load_job.cpp
   main/error_text.h main/error_text.cpp
   views/part_view.h views/part_view.cpp
+  cell/cell_status.h cell/cell_status.cpp
+  cell/cell_header.h cell/cell_header.cpp
+  cell/devices_dock.h cell/devices_dock.cpp
+  plan/plan_job.h plan/plan_job.cpp
+  plan/plan_dock.h plan/plan_dock.cpp
+  plan/path_preview.h plan/path_preview.cpp
+  common/post_channel.h
+  localise/localise_job.h localise/localise_job.cpp
+  localise/localise_dock.h localise/localise_dock.cpp
+  scan/tapped_line_camera.h scan/tapped_line_camera.cpp
+  scan/scan_controller.h scan/scan_controller.cpp
+  scan/line_image_view.h scan/line_image_view.cpp
+  scan/scan_dock.h scan/scan_dock.cpp
   ${PROJECT_SOURCE_DIR}/resources/resources.qrc
 )
 specscan_target_defaults(specscan_ui)
 set_target_properties(specscan_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(specscan_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(specscan_ui
-  PUBLIC specscan_core Qt5::Core Qt5::Gui Qt5::Widgets
+  PUBLIC specscan_core specscan_devices Qt5::Core Qt5::Gui Qt5::Widgets
   PRIVATE Qt5::Concurrent ${VTK_LIBRARIES})
 # Registers the OpenGL2 / FreeType object factories for the VTK modules this library uses.
 vtk_module_autoinit(TARGETS specscan_ui MODULES ${VTK_LIBRARIES})
+# Areas whose source lists live beside them (one owner each).
+include(${CMAKE_CURRENT_SOURCE_DIR}/reports/reports.cmake)
 # Where the translations target writes its .qm files, searched before the installed location.
 target_compile_definitions(specscan_ui PRIVATE
   SPECSCAN_BUILD_TRANSLATIONS_DIR="${PROJECT_BINARY_DIR}/translations"

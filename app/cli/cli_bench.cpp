@@ -13,6 +13,7 @@
 #include <cstdio>
 
 #include "app/cli/cli_bench_detection.h"
+#include "app/cli/cli_bench_registration.h"
 #include "app/cli/cli_bench_sim.h"
 #include "app/cli/cli_common.h"
 #include "core/mesh/mesh_loader.h"
@@ -156,10 +157,12 @@ int scalingCase(const QString& part, size_t points) {
 int runBench(const QStringList& arguments) {
   if (!arguments.isEmpty() && arguments.front() == "detection") return runDetectionBench(arguments.mid(1));
   if (!arguments.isEmpty() && arguments.front() == "sim") return runSimBench(arguments.mid(1));
+  if (!arguments.isEmpty() && arguments.front() == "registration")
+    return runRegistrationBench(arguments.mid(1));
   QCommandLineParser parser;
   parser.setApplicationDescription("Benchmarks; each prints one JSON object per line.");
   parser.addHelpOption();
-  parser.addPositionalArgument("suite", "planning, detection or sim");
+  parser.addPositionalArgument("suite", "planning, detection, sim or registration");
   parser.addOption({"json", "JSON lines (the only output format; accepted for symmetry)."});
   parser.addOption({"quick", "Fewer and smaller cases (for smoke tests)."});
   parser.addOption({"case-part", "Internal: run one scaling case on this part.", "part"});
@@ -171,9 +174,11 @@ int runBench(const QStringList& arguments) {
     return kExitOk;
   }
   const QStringList pos = parser.positionalArguments();
-  if (pos.size() != 1) return reportUsageError("bench takes one suite name: planning, detection or sim");
+  if (pos.size() != 1)
+    return reportUsageError("bench takes one suite name: planning, detection, sim or registration");
   if (pos.front() != "planning")
-    return reportUsageError("unknown benchmark suite '" + pos.front() + "' (planning, detection, sim)");
+    return reportUsageError("unknown benchmark suite '" + pos.front() +
+                            "' (planning, detection, sim, registration)");
   if (parser.isSet("case-part"))
     return scalingCase(parser.value("case-part"), parser.value("case-points").toULongLong());
 

@@ -227,6 +227,7 @@ struct SimOptions {
   bool quick = false;
   bool printSimulated = true;
   bool printMapping = true;
+  bool diagnose = false;  ///< one line per false positive / false negative of the default strategy
 };
 
 // One image of a pass (a long pass is cut into frames of at most kSimFrameLines lines).
@@ -297,6 +298,7 @@ int simulatedScans(const SimOptions& opt) {
     // Diagnostics: false positives centred on a true defect (fragments, second detections) and misses whose
     // peak is less than the default strategy's minimum contrast above the frame's background.
     std::map<int, int> fpOnDefect, fnFaint;
+    int truthInvisible = 0;
     std::vector<double> exactErr, paperErr;
     std::map<core::DefectType, std::vector<double>> exactByType;
     int exactMisses = 0;
@@ -362,9 +364,36 @@ int simulatedScans(const SimOptions& opt) {
         truth.width = W;
         truth.height = L;
         std::vector<int> regionDefect;
+        const double minContrast =
+            core::detectorPreset(core::DetectorPreset::kDarkField, core::DetectorStrategy::kDefault)
+                .minContrast;
+        int invisible = 0;
         for (const auto& [id, b] : boxes) {
           const core::PartDefect& d = defects->defects[id];
           if (d.type == core::DefectType::kDust || static_cast<double>(b.n) < minArea) continue;
+          // A defect the light does not reach in this frame (outside the lit line, or a face turned away:
+          // n.l ~ 0) scatters nothing into the lens: its pixels are no brighter than the surface around
+          // them, and no detector can find it here (another pass sees it lit). Such regions are "don't
+          // care" like slivers: the brightest of its pixels must rise minContrast above the mean of the
+          // defect-free pixels within 16 px of its box.
+          {
+            double sum = 0.0;
+            long long cnt = 0;
+            int pk = 0;
+            for (int y = std::max(0, b.y0 - 16); y <= std::min(L - 1, b.y1 + 16); ++y)
+              for (int x = std::max(0, b.x0 - 16); x <= std::min(W - 1, b.x1 + 16); ++x) {
+                const int tid = frame->truthDefectId[static_cast<size_t>(y) * W + x];
+                if (tid == id) pk = std::max(pk, int(image.row(y)[x]));
+                if (tid >= 0) continue;
+                sum += image.row(y)[x];
+                ++cnt;
+              }
+            const double localBg = cnt ? sum / cnt : background;
+            if (pk < localBg + minContrast) {
+              ++invisible;
+              continue;
+            }
+          }
           core::Image mask(b.x1 - b.x0 + 1, b.y1 - b.y0 + 1);
           int peak = 0;
           for (int y = b.y0; y <= b.y1; ++y) {
@@ -380,6 +409,7 @@ int simulatedScans(const SimOptions& opt) {
               core::TruthRegion::fromMask(std::move(mask), b.x0, b.y0, core::defectTypeName(d.type)));
           regionDefect.push_back(id);
         }
+        truthInvisible += invisible;
         auto idAt = [&](const core::Detection& det) {
           const int cx = std::clamp(det.box.x + det.box.width / 2, 0, W - 1);
           const int cy = std::clamp(det.box.y + det.box.height / 2, 0, L - 1);
@@ -408,6 +438,51 @@ int simulatedScans(const SimOptions& opt) {
           }
           for (size_t r = 0; r < truth.regions.size(); ++r)
             if (ev.detectionOfTruth[r] < 0 && regionPeak[r] < background + 12.0) ++fnFaint[int(s)];
+          if (opt.diagnose && s == core::DetectorStrategy::kDefault) {
+            for (size_t i = 0; i < kept.size(); ++i) {
+              if (ev.truthOfDetection[i] >= 0) continue;
+              const core::Detection& det = kept[i];
+              const int id = idAt(det);
+              // Which truth region the box overlaps, if any (a second fragment or a split detection).
+              int overlapped = -1;
+              for (size_t r = 0; r < truth.regions.size(); ++r)
+                if (core::boxIou(det.box, truth.regions[r].box) > 0.0) overlapped = regionDefect[r];
+              printJsonLine(QJsonObject{
+                  {"case", "diag"},
+                  {"part", part},
+                  {"pass", static_cast<int>(k)},
+                  {"kind", "fp"},
+                  {"centre_id", id},
+                  {"centre_type", id >= 0 ? core::defectTypeName(defects->defects[id].type) : "none"},
+                  {"overlaps_defect", overlapped},
+                  {"class", core::defectClassName(det.defectClass)},
+                  {"x", det.box.x},
+                  {"y", det.box.y},
+                  {"w", det.box.width},
+                  {"h", det.box.height},
+                  {"area", det.areaPx},
+                  {"contrast", det.contrast}});
+            }
+            for (size_t r = 0; r < truth.regions.size(); ++r) {
+              if (ev.detectionOfTruth[r] >= 0) continue;
+              const core::BoxF& b = truth.regions[r].box;
+              int overlapping = 0;
+              for (const core::Detection& det : kept)
+                if (core::boxIou(det.box, b) > 0.0) ++overlapping;
+              printJsonLine(QJsonObject{{"case", "diag"},
+                                        {"part", part},
+                                        {"pass", static_cast<int>(k)},
+                                        {"kind", "fn"},
+                                        {"id", regionDefect[r]},
+                                        {"type", truth.regions[r].label.c_str()},
+                                        {"x", b.x0},
+                                        {"y", b.y0},
+                                        {"w", b.x1 - b.x0},
+                                        {"h", b.y1 - b.y0},
+                                        {"peak_above_bg", regionPeak[r] - background},
+                                        {"dets_overlapping", overlapping}});
+            }
+          }
           byRegion[{int(s), p.region}] += ev.counts;
           total[int(s)] += ev.counts;
           if (s != core::DetectorStrategy::kDefault) continue;
@@ -460,6 +535,7 @@ int simulatedScans(const SimOptions& opt) {
                                   {"dust_detections", dustDetections[int(s)]},
                                   {"fp_on_defect", fpOnDefect[int(s)]},
                                   {"fn_faint", fnFaint[int(s)]},
+                                  {"truth_unlit", truthInvisible},
                                   {"defects", static_cast<int>(defects->size())},
                                   {"passes_rendered", static_cast<int>(selected.size())},
                                   {"passes", static_cast<int>(tour.order.size())},
@@ -514,6 +590,7 @@ int runDetectionBench(const QStringList& arguments) {
   parser.addOption({"frame-height", "Throughput: lines per frame (default 16384).", "N"});
   parser.addOption(
       {"quick", "Throughput: 2 frames of 8192 lines; simulated / mapping: one part, 20 passes."});
+  parser.addOption({"diagnose", "Simulated: also one line per false positive / negative of the default."});
   parser.addOption({"bsdata", "Folder of BSData pitting (label/ and data/).", "DIR"});
   if (!parser.parse(QStringList{"specscan-cli bench detection"} + arguments))
     return reportUsageError(parser.errorText());
@@ -544,6 +621,7 @@ int runDetectionBench(const QStringList& arguments) {
     // One set of rendered scans serves both cases.
     SimOptions so;
     so.quick = parser.isSet("quick");
+    so.diagnose = parser.isSet("diagnose");
     so.printSimulated = only.isEmpty() || only == "simulated";
     so.printMapping = only.isEmpty() || only == "mapping";
     if (int rc = simulatedScans(so); rc != kExitOk) return rc;

@@ -3,10 +3,15 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLocale>
+#include <QStringList>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "app/cli/cli_common.h"
+#include "core/cell/cell_description.h"
+#include "core/kinematics/reachability.h"
 #include "core/mesh/mesh_loader.h"
 #include "core/planning/plan_export.h"
 #include "core/planning/scan_plan.h"
@@ -172,6 +177,74 @@ QJsonObject summaryJson(const core::ScanPlan& plan) {
   return j;
 }
 
+const std::vector<core::ReachFault> kReachFaults = {
+    core::ReachFault::kNoIk,           core::ReachFault::kJointLimit,    core::ReachFault::kSingularity,
+    core::ReachFault::kTableCollision, core::ReachFault::kSelfCollision, core::ReachFault::kJointFlip};
+
+size_t faultCount(const core::ReachabilityReport& r, core::ReachFault f) {
+  switch (f) {
+    case core::ReachFault::kNoIk:
+      return r.noIk;
+    case core::ReachFault::kJointLimit:
+      return r.jointLimit;
+    case core::ReachFault::kSingularity:
+      return r.singularity;
+    case core::ReachFault::kTableCollision:
+      return r.tableCollision;
+    case core::ReachFault::kSelfCollision:
+      return r.selfCollision;
+    case core::ReachFault::kJointFlip:
+      return r.jointFlip;
+    case core::ReachFault::kNone:
+      break;
+  }
+  return 0;
+}
+
+void addReachabilityJson(QJsonObject& j, const core::ReachabilityReport& r) {
+  j["reachable_patches"] = static_cast<double>(r.reachable);
+  j["unreachable_patches"] = static_cast<double>(r.unreachable);
+  QJsonObject reasons;
+  for (core::ReachFault f : kReachFaults)
+    reasons[core::reachFaultName(f)] = static_cast<double>(faultCount(r, f));
+  j["unreachable_reasons"] = reasons;
+  j["reachable_fraction"] = r.reachableFraction();
+  j["joint_space_scan_time_s"] = r.jointSpaceScanTimeS;
+  j["joint_space_transfer_time_s"] = r.transferTimeS;
+  j["reachability_s"] = r.checkS;
+}
+
+void printReachability(const core::ReachabilityReport& r, const std::string& cellName) {
+  const QLocale c = QLocale::c();
+  QString out;
+  out += QString("  reachability     %1 of %2 passes reachable (%3 %) in %4\n")
+             .arg(r.reachable)
+             .arg(r.patches.size())
+             .arg(c.toString(r.reachableFraction() * 100.0, 'f', 1), QString::fromStdString(cellName));
+  if (r.unreachable > 0) {
+    QStringList reasons;
+    for (core::ReachFault f : kReachFaults)
+      if (faultCount(r, f) > 0)
+        reasons << QString("%1 %2").arg(core::reachFaultName(f)).arg(faultCount(r, f));
+    out += QString("    unreachable    %1\n").arg(reasons.join(", "));
+    int shown = 0;
+    for (const auto& p : r.patches) {
+      if (p.reachable) continue;
+      if (shown++ == 3) {
+        out += QString("    ... %1 more\n").arg(r.unreachable - 3);
+        break;
+      }
+      out += QString("    %1: %2\n").arg(core::reachFaultName(p.fault), QString::fromStdString(p.message));
+    }
+  }
+  out += QString(
+             "  joint-space time %1 s over the reachable passes (moveJ transfers %2 s, passes %3 s); "
+             "checked in %4 s\n")
+             .arg(c.toString(r.jointSpaceScanTimeS, 'f', 1), c.toString(r.transferTimeS, 'f', 1),
+                  c.toString(r.passTimeS, 'f', 1), c.toString(r.checkS, 'f', 3));
+  std::fputs(out.toLocal8Bit().constData(), stdout);
+}
+
 void printSummary(const core::ScanPlan& plan) {
   const auto& s = plan.stats;
   const auto& o = plan.params.patches.optics;
@@ -264,6 +337,11 @@ int runPlan(const QStringList& arguments) {
                     "Camera frame on the robot flange for --urscript: offset along the flange z in mm; "
                     "default 100.",
                     "mm"});
+  parser.addOption({"cell",
+                    "Cell description file (format specscan-cell) for the reachability check; default: the "
+                    "built-in default cell. With --cell, --urscript also uses its part pose and camera mount "
+                    "unless --part-pose / --camera-mount are given.",
+                    "FILE"});
   parser.addOption({"json", "Print one JSON object instead of the summary."});
   if (!parser.parse(QStringList{"specscan-cli plan"} + arguments))
     return reportUsageError(parser.errorText());
@@ -289,11 +367,29 @@ int runPlan(const QStringList& arguments) {
     T_flange_camera.translation().z() = 0.1;
   }
 
+  // The cell for the reachability check: the file, or the default cell; --part-pose and --camera-mount
+  // override its part pose and camera mount when given.
+  core::CellDescription cell;
+  std::string cellName = "the default cell";
+  if (parser.isSet("cell")) {
+    auto loadedCell = core::loadCellDescription(parser.value("cell").toStdString());
+    if (!loadedCell) return reportError(loadedCell.error());
+    cell = *loadedCell;
+    cellName = parser.value("cell").toStdString();
+    if (!parser.isSet("part-pose")) *partPose = cell.T_base_part;
+    if (!parser.isSet("camera-mount")) T_flange_camera = cell.T_flange_camera;
+  }
+  if (parser.isSet("part-pose")) cell.T_base_part = *partPose;
+  if (parser.isSet("camera-mount")) cell.T_flange_camera = T_flange_camera;
+
   auto loaded = core::loadMesh(parser.positionalArguments().front().toStdString(), *loadOptions);
   if (!loaded) return reportError(loaded.error());
   core::JobContext job;
   auto plan = core::planScan(loaded->mesh, *params, job);
   if (!plan) return reportError(plan.error());
+
+  auto reach = core::checkReachability(*plan, cell, core::ReachabilityParams{}, job);
+  if (!reach) return reportError(reach.error());
 
   if (parser.isSet("out")) {
     if (auto ok = core::writePlanJson(*plan, parser.value("out").toStdString()); !ok)
@@ -310,9 +406,12 @@ int runPlan(const QStringList& arguments) {
       return reportError(ok.error());
   }
   if (parser.isSet("json")) {
-    std::printf("%s\n", QJsonDocument(summaryJson(*plan)).toJson(QJsonDocument::Compact).constData());
+    QJsonObject j = summaryJson(*plan);
+    addReachabilityJson(j, *reach);
+    std::printf("%s\n", QJsonDocument(j).toJson(QJsonDocument::Compact).constData());
   } else {
     printSummary(*plan);
+    printReachability(*reach, cellName);
   }
   return kExitOk;
 }

@@ -2,13 +2,22 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QLocale>
 #include <QMessageBox>
 #include <QSettings>
 #include <QSurfaceFormat>
 #include <QTimer>
+#include <algorithm>
 #include <cstdio>
+#include <numeric>
+#include <vector>
+
+#include "app/gui/sim_cell.h"
+#include "core/cell/cell_description.h"
+#include "ui/plan/plan_dock.h"
+#include "ui/plan/plan_job.h"
 
 #include "core/common/log.h"
 #include "core/version.h"
@@ -34,6 +43,66 @@ QLocale chooseLocale(int argc, char** argv) {
   const QString saved = QSettings().value(QLatin1String(specscan::ui::settings_keys::kLanguage)).toString();
   if (!saved.isEmpty()) return QLocale(saved);
   return QLocale::system();
+}
+
+/// --bench-render: demo:mirror, a default plan (time from Plan to shown), a plan of `samples` points, then
+/// `frames` orbit frames; one JSON line on stdout; quits the application.
+void runRenderBenchmark(specscan::ui::MainWindow& window, int frames, int samples) {
+  using specscan::ui::PlanParam;
+  struct State {
+    int phase = 0;
+    QElapsedTimer clock;
+    double defaultPlanS = 0;
+    size_t defaultPatches = 0;
+  };
+  auto state = std::make_shared<State>();
+  QObject::connect(&window, &specscan::ui::MainWindow::partLoaded, &window, [&window, state] {
+    window.setStage(specscan::ui::Stage::kPlan);
+    state->phase = 1;
+    state->clock.start();
+    window.startPlan();
+  });
+  auto fail = [](const QString& message) {
+    std::printf("{\"benchmark\":\"render\",\"error\":\"%s\"}\n", message.toUtf8().constData());
+    std::fflush(stdout);
+    QCoreApplication::exit(2);
+  };
+  QObject::connect(&window, &specscan::ui::MainWindow::loadFailed, &window, fail);
+  QObject::connect(&window, &specscan::ui::MainWindow::planFailed, &window, fail);
+  QObject::connect(
+      &window, &specscan::ui::MainWindow::planFinished, &window, [&window, state, frames, samples] {
+        if (state->phase == 1) {
+          state->defaultPlanS = static_cast<double>(state->clock.nsecsElapsed()) / 1e9;
+          state->defaultPatches = window.currentPlan()->plan.stats.patches;
+          state->phase = 2;
+          window.planDock()->setValue(PlanParam::kSamples, samples);
+          state->clock.start();
+          window.startPlan();
+          return;
+        }
+        const double bigPlanS = static_cast<double>(state->clock.nsecsElapsed()) / 1e9;
+        // Let the window show the plan once before measuring.
+        QTimer::singleShot(200, &window, [&window, state, frames, bigPlanS] {
+          std::vector<double> ms = window.partView()->benchmarkOrbit(frames);
+          const double mean = ms.empty() ? 0.0 : std::accumulate(ms.begin(), ms.end(), 0.0) / ms.size();
+          std::sort(ms.begin(), ms.end());
+          const double p95 =
+              ms.empty() ? 0.0 : ms[std::min(ms.size() - 1, static_cast<size_t>(0.95 * ms.size()))];
+          const auto& s = window.currentPlan()->plan.stats;
+          const QSize size = window.partView()->size() * window.devicePixelRatioF();
+          std::printf(
+              "{\"benchmark\":\"render\",\"part\":\"demo:mirror\",\"frames\":%zu,\"frame_ms_mean\":%.2f,"
+              "\"frame_ms_p95\":%.2f,\"viewport\":[%d,%d],\"cloud_points\":%zu,\"patches\":%zu,\"regions\":%"
+              "zu,"
+              "\"default_plan_patches\":%zu,\"default_plan_click_to_shown_s\":%.3f,\"big_plan_samples\":%zu,"
+              "\"big_plan_click_to_shown_s\":%.3f}\n",
+              ms.size(), mean, p95, size.width(), size.height(), s.exterior, s.patches, s.regions,
+              state->defaultPatches, state->defaultPlanS, s.sampled, bigPlanS);
+          std::fflush(stdout);
+          QCoreApplication::exit(0);
+        });
+      });
+  QTimer::singleShot(0, &window, [&window] { window.openSource(QStringLiteral("demo:mirror")); });
 }
 
 void writeStderr(const QString& text) {
@@ -87,8 +156,26 @@ int main(int argc, char** argv) {
       QCoreApplication::translate("main",
                                   "Cell description file (robot, camera, light) for the cell to use."),
       QCoreApplication::translate("main", "file"));
+  const QCommandLineOption benchOption(
+      QStringLiteral("bench-render"),
+      QCoreApplication::translate(
+          "main",
+          "Render benchmark: open demo:mirror, plan it, orbit the camera for the given "
+          "number of frames and print one JSON line."),
+      QCoreApplication::translate("main", "frames"), QStringLiteral("120"));
+  const QCommandLineOption benchSamplesOption(
+      QStringLiteral("bench-samples"),
+      QCoreApplication::translate("main", "Sample count of the benchmark's large plan (default 1000000)."),
+      QCoreApplication::translate("main", "count"), QStringLiteral("1000000"));
+  const QCommandLineOption simPartOption(
+      QStringLiteral("sim-part"),
+      QCoreApplication::translate("main", "Part on the simulated cell's table (default demo:mirror)."),
+      QCoreApplication::translate("main", "mesh"), QStringLiteral("demo:mirror"));
   parser.addOption(langOption);
   parser.addOption(cellOption);
+  parser.addOption(benchOption);
+  parser.addOption(benchSamplesOption);
+  parser.addOption(simPartOption);
   if (!parser.parse(QCoreApplication::arguments())) {
     writeStderr(parser.errorText());
     writeStderr(parser.helpText());
@@ -129,8 +216,26 @@ int main(int argc, char** argv) {
   {
     specscan::ui::MainWindow window;
     window.setCellFile(cellFile);
+    // The composition root: the simulated cell, handed to the UI as device interfaces.
+    auto devices = specscan::app::createSimulatedCell(window.cellDescription(),
+                                                      parser.value(simPartOption).toStdString());
+    if (devices) {
+      window.setDevices(*devices);
+    } else {
+      specscan::core::logError("simulated cell not available: " + devices.error().toString());
+    }
     window.show();
-    if (!positional.isEmpty()) {
+    if (parser.isSet(benchOption)) {
+      bool ok = false;
+      const int frames = parser.value(benchOption).toInt(&ok);
+      const int samples = parser.value(benchSamplesOption).toInt();
+      if (!ok || frames <= 0 || samples < 0) {
+        writeStderr(QCoreApplication::translate("main", "--bench-render needs a positive number of frames."));
+        return kExitUsage;
+      }
+      runRenderBenchmark(window, frames, samples);
+    }
+    if (!positional.isEmpty() && !parser.isSet(benchOption)) {
       const QString source = positional.first();
       // Open once the event loop runs, so the window is on screen before the worker starts.
       QTimer::singleShot(0, &window, [&window, source] { window.openSource(source); });

@@ -1,6 +1,7 @@
 #include "core/cell/cell_description.h"
 
 #include <sys/stat.h>
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <initializer_list>
@@ -173,7 +174,192 @@ class Reader {
   std::optional<Error> error_;
 };
 
+constexpr CellDeviceRole kRoles[] = {CellDeviceRole::kRobot, CellDeviceRole::kLineCamera,
+                                     CellDeviceRole::kStrobe, CellDeviceRole::kDepthCamera};
+
+// Drivers whose address is required.
+bool driverNeedsAddress(const std::string& driver) {
+  return driver == "ur" || driver == "gardasoft-tcp" || driver == "gardasoft-serial" || driver == "file";
+}
+
+std::string joinList(const std::vector<std::string>& items) {
+  std::string out;
+  for (const std::string& s : items) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+// An option's file value as text (see CellDeviceConfig::options).
+std::string optionText(const json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+  return v.dump();  // numbers: nlohmann writes the shortest round-trip form
+}
+
+json optionJson(const std::string& text) {
+  if (text == "true") return true;
+  if (text == "false") return false;
+  const json n = json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (!n.is_discarded() && n.is_number() && n.dump() == text) return n;
+  return text;
+}
+
+json deviceJson(const CellDeviceConfig& d) {
+  json j = {{"driver", d.driver}};
+  if (!d.name.empty()) j["name"] = d.name;
+  if (!d.address.empty()) j["address"] = d.address;
+  if (!d.ports.empty()) {
+    json p = json::object();
+    for (const auto& [k, v] : d.ports) p[k] = v;
+    j["ports"] = p;
+  }
+  if (!d.timeouts.empty()) {
+    json t = json::object();
+    for (const auto& [k, v] : d.timeouts) t[k] = v;
+    j["timeouts"] = t;
+  }
+  if (!d.options.empty()) {
+    json o = json::object();
+    for (const auto& [k, v] : d.options) o[k] = optionJson(v);
+    j["options"] = o;
+  }
+  return j;
+}
+
+void readDevice(Reader& r, const json& parent, const std::string& section, CellDeviceRole role,
+                CellDeviceConfig& out) {
+  const char* key = cellDeviceRoleKey(role);
+  const json* d = r.object(parent, section, key, /*required=*/false);
+  if (!d) return;
+  const std::string p = section + "." + key;
+  r.checkKeys(*d, p, {"driver", "name", "address", "ports", "timeouts", "options"});
+  out.driver = r.string(*d, p, "driver");
+  if (r.member(*d, p, "name", false)) out.name = r.string(*d, p, "name");
+  if (r.member(*d, p, "address", false)) out.address = r.string(*d, p, "address");
+  if (const json* ports = r.object(*d, p, "ports", false)) {
+    for (auto it = ports->begin(); it != ports->end() && !r.failed(); ++it) {
+      out.ports[it.key()] = r.integer(*ports, p + ".ports", it.key().c_str());
+    }
+  }
+  if (const json* t = r.object(*d, p, "timeouts", false)) {
+    for (auto it = t->begin(); it != t->end() && !r.failed(); ++it) {
+      out.timeouts[it.key()] = r.number(*t, p + ".timeouts", it.key().c_str());
+    }
+  }
+  if (const json* o = r.object(*d, p, "options", false)) {
+    for (auto it = o->begin(); it != o->end() && !r.failed(); ++it) {
+      if (!(it->is_string() || it->is_number() || it->is_boolean())) {
+        r.fail(fieldError(ErrorCode::kCorruptData, p + ".options." + it.key(),
+                          "must be a string, number or true/false"));
+      } else {
+        out.options[it.key()] = optionText(*it);
+      }
+    }
+  }
+}
+
+Result<void> validateDevice(const CellDeviceConfig& d, CellDeviceRole role) {
+  const std::string p = std::string("devices.") + cellDeviceRoleKey(role);
+  const std::vector<std::string> drivers = cellDeviceDrivers(role);
+  if (std::find(drivers.begin(), drivers.end(), d.driver) == drivers.end()) {
+    return fieldError(ErrorCode::kInvalidArgument, p + ".driver",
+                      "'" + d.driver + "' unknown (" + joinList(drivers) + ")");
+  }
+  if (driverNeedsAddress(d.driver) && d.address.empty()) {
+    const char* what = d.driver == "gardasoft-serial" ? "a serial port path (e.g. /dev/ttyUSB0)"
+                       : d.driver == "file"           ? "the path of the recorded depth data"
+                                                      : "a host name or IP address";
+    return fieldError(ErrorCode::kInvalidArgument, p + ".address",
+                      std::string("must be given for driver '") + d.driver + "': " + what);
+  }
+  for (const auto& [k, v] : d.ports) {
+    if (k.empty()) return fieldError(ErrorCode::kInvalidArgument, p + ".ports", "names must not be empty");
+    if (v < 1 || v > 65535)
+      return fieldError(ErrorCode::kInvalidArgument, p + ".ports." + k, "must be in 1..65535");
+  }
+  for (const auto& [k, v] : d.timeouts) {
+    if (k.empty()) return fieldError(ErrorCode::kInvalidArgument, p + ".timeouts", "names must not be empty");
+    if (!(std::isfinite(v) && v > 0 && v <= 3600))
+      return fieldError(ErrorCode::kInvalidArgument, p + ".timeouts." + k, "must be in (0, 3600] s");
+  }
+  for (const auto& [k, v] : d.options) {
+    if (k.empty()) return fieldError(ErrorCode::kInvalidArgument, p + ".options", "names must not be empty");
+  }
+  return {};
+}
+
 }  // namespace
+
+const char* cellDeviceRoleKey(CellDeviceRole role) {
+  switch (role) {
+    case CellDeviceRole::kRobot:
+      return "robot";
+    case CellDeviceRole::kLineCamera:
+      return "line_camera";
+    case CellDeviceRole::kStrobe:
+      return "strobe";
+    case CellDeviceRole::kDepthCamera:
+      return "depth_camera";
+  }
+  return "?";
+}
+
+std::vector<std::string> cellDeviceDrivers(CellDeviceRole role) {
+  switch (role) {
+    case CellDeviceRole::kRobot:
+      return {"ur", "sim"};
+    case CellDeviceRole::kLineCamera:
+      return {"aravis", "sim"};
+    case CellDeviceRole::kStrobe:
+      return {"gardasoft-tcp", "gardasoft-serial", "sim"};
+    case CellDeviceRole::kDepthCamera:
+      return {"openni2", "file", "sim"};
+  }
+  return {"sim"};
+}
+
+std::string CellDeviceConfig::option(const std::string& key, const std::string& fallback) const {
+  auto it = options.find(key);
+  return it == options.end() ? fallback : it->second;
+}
+
+int CellDeviceConfig::port(const std::string& key, int fallback) const {
+  auto it = ports.find(key);
+  return it == ports.end() ? fallback : it->second;
+}
+
+double CellDeviceConfig::timeout(const std::string& key, double fallback) const {
+  auto it = timeouts.find(key);
+  return it == timeouts.end() ? fallback : it->second;
+}
+
+CellDeviceConfig& CellDevices::operator[](CellDeviceRole role) {
+  switch (role) {
+    case CellDeviceRole::kRobot:
+      return robot;
+    case CellDeviceRole::kLineCamera:
+      return lineCamera;
+    case CellDeviceRole::kStrobe:
+      return strobe;
+    case CellDeviceRole::kDepthCamera:
+      return depthCamera;
+  }
+  return robot;
+}
+
+const CellDeviceConfig& CellDevices::operator[](CellDeviceRole role) const {
+  return const_cast<CellDevices&>(*this)[role];
+}
+
+bool CellDevices::isDefault() const {
+  for (CellDeviceRole role : kRoles) {
+    const CellDeviceConfig& d = (*this)[role];
+    if (d.driver != "sim" || !d.name.empty() || !d.address.empty() || !d.ports.empty() ||
+        !d.timeouts.empty() || !d.options.empty()) {
+      return false;
+    }
+  }
+  return true;
+}
 
 Eigen::Isometry3d CellDescription::defaultFlangeCamera() {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -234,6 +420,9 @@ Result<void> validateCellDescription(const CellDescription& cell) {
       return bad("calibration.residuals." + name, "must be a non-negative number");
     }
   }
+  for (CellDeviceRole role : kRoles) {
+    if (auto ok = validateDevice(cell.devices[role], role); !ok) return ok;
+  }
   return {};
 }
 
@@ -261,6 +450,11 @@ std::string toJson(const CellDescription& cell) {
       {"part", {{"T_base_part", poseJson(cell.T_base_part)}}},
       {"calibration", {{"date", cell.calibration.date}, {"residuals", residuals}}},
   };
+  if (!cell.devices.isDefault()) {
+    json devices = json::object();
+    for (CellDeviceRole role : kRoles) devices[cellDeviceRoleKey(role)] = deviceJson(cell.devices[role]);
+    j["devices"] = devices;
+  }
   return j.dump(2) + "\n";
 }
 
@@ -287,7 +481,7 @@ Result<CellDescription> cellFromJson(const std::string& text, std::vector<std::s
   if (version < 1) return fieldError(ErrorCode::kInvalidArgument, "version", "must be 1");
   r.checkKeys(root, "",
               {"format", "version", "simulated", "robot", "table", "line_camera", "depth_camera", "part",
-               "calibration"});
+               "calibration", "devices"});
 
   CellDescription cell;
   cell.simulated = r.boolean(root, "", "simulated");
@@ -353,6 +547,10 @@ Result<CellDescription> cellFromJson(const std::string& text, std::vector<std::s
         }
       }
     }
+  }
+  if (const json* devices = r.object(root, "", "devices", /*required=*/false)) {
+    r.checkKeys(*devices, "devices", {"robot", "line_camera", "strobe", "depth_camera"});
+    for (CellDeviceRole role : kRoles) readDevice(r, *devices, "devices", role, cell.devices[role]);
   }
   if (r.failed()) return r.error();
   if (auto ok = validateCellDescription(cell); !ok) return ok.error();

@@ -10,11 +10,22 @@
 //     "depth_camera": {"T_base_depth": POSE,
 //                      "intrinsics": {"fx": .., "fy": .., "cx": .., "cy": .., "width": 640, "height": 480}},
 //     "part": {"T_base_part": POSE},
-//     "calibration": {"date": "2026-12-01", "residuals": {"hand_eye_rms_m": 0.0004, ...}}   // optional
+//     "calibration": {"date": "2026-12-01", "residuals": {"hand_eye_rms_m": 0.0004, ...}},  // optional
+//     "devices": {                                                                          // optional
+//       "robot": {"driver": "ur", "address": "192.168.1.10", "ports": {"rtde": 30004, "dashboard": 29999},
+//                 "timeouts": {"connect": 2.0, "reply": 1.0}},
+//       "line_camera": {"driver": "aravis", "address": "21234567", "options": {"line_trigger_source":
+//       "Line1"}}, "strobe": {"driver": "gardasoft-tcp", "address": "192.168.1.20", "options": {"channel":
+//       1}}, "depth_camera": {"driver": "sim"}
+//     }
 //   }
 //   POSE = {"position": [x, y, z], "rotation_vector": [rx, ry, rz]}   (axis * angle, as UR pose vectors)
-// Every field except "calibration" is required. Unknown keys are reported as warnings; a newer version is an
-// error.
+// Every field except "calibration" and "devices" is required. Unknown keys are reported as warnings; a newer
+// version is an error. A missing "devices" section (every file written before it existed) means the simulated
+// cell: every device "sim". Each device entry needs only "driver"; see CellDeviceConfig for the rest and
+// docs/cell-configuration.md for each driver's fields. The section is written only when some device differs
+// from the simulated default, so files of a simulated cell stay as they were (version 1 either way: older
+// readers report the section as an unknown key and ignore it).
 //
 // Thread-safety: all functions are pure / reentrant.
 #pragma once
@@ -51,6 +62,53 @@ struct CalibrationRecord {
   std::map<std::string, double> residuals;
 };
 
+/// Roles of the cell's devices, in the order of the "devices" section.
+enum class CellDeviceRole { kRobot, kLineCamera, kStrobe, kDepthCamera };
+/// "robot", "line_camera", "strobe", "depth_camera" (the keys in the file).
+const char* cellDeviceRoleKey(CellDeviceRole role);
+/// Drivers a role accepts, "sim" last: robot {ur, sim}; line_camera {aravis, sim}; strobe {gardasoft-tcp,
+/// gardasoft-serial, sim}; depth_camera {openni2, file, sim}.
+std::vector<std::string> cellDeviceDrivers(CellDeviceRole role);
+
+/// Which driver runs one device and how to reach it. Meaning of `address` by driver: "ur" host/IP of the
+/// controller; "aravis" camera id, serial number, IP or name (empty = first camera found); "gardasoft-tcp"
+/// host/IP; "gardasoft-serial" serial port path (/dev/ttyUSB0, /dev/serial/by-id/...); "openni2" device URI
+/// (empty = first); "file" path of a recorded depth file or folder; "sim" unused.
+struct CellDeviceConfig {
+  std::string driver = "sim";
+  std::string name;     ///< display name; empty = the role's default ("UR3 arm", "line camera", ...)
+  std::string address;  ///< see above
+  /// Named TCP/UDP ports, 1..65535: "ur" {"rtde": 30004, "dashboard": 29999}; "gardasoft-tcp" {"command":
+  /// 30313}. A missing entry means the driver's default.
+  std::map<std::string, int> ports;
+  /// Named timeouts in s, > 0: "connect", "reply" (per command), "frame" (silence while streaming). Missing =
+  /// driver default.
+  std::map<std::string, double> timeouts;
+  /// Driver-specific options. In the file a value is a string, number or true/false; here its text (numbers
+  /// in shortest round-trip form). Written back as a number or boolean when the text is one.
+  std::map<std::string, std::string> options;
+
+  bool isSimulated() const { return driver == "sim"; }
+  /// The option's text, or `fallback` when absent.
+  std::string option(const std::string& key, const std::string& fallback = {}) const;
+  /// The port / timeout, or `fallback` when absent.
+  int port(const std::string& key, int fallback) const;
+  double timeout(const std::string& key, double fallback) const;
+};
+
+/// The "devices" section: one entry per role; the default is the simulated cell.
+struct CellDevices {
+  CellDeviceConfig robot;
+  CellDeviceConfig lineCamera;
+  CellDeviceConfig strobe;
+  CellDeviceConfig depthCamera;
+
+  CellDeviceConfig& operator[](CellDeviceRole role);
+  const CellDeviceConfig& operator[](CellDeviceRole role) const;
+  /// True when every device is "sim" with nothing else set (the section is then not written).
+  bool isDefault() const;
+};
+
 /// The cell. Frames: `world` (the cell's reference, by default = base), `base` (UR controller base),
 /// `flange`, `camera` (line camera optical frame: +z viewing direction, +x along the sensor line), `depth`
 /// (depth camera optical frame: +z viewing, +x right, +y down in the image), `part` (the part's model frame).
@@ -80,6 +138,7 @@ struct CellDescription {
   Eigen::Isometry3d T_base_part = defaultBasePart();
   CalibrationRecord calibration;
   bool simulated = true;
+  CellDevices devices;  ///< which drivers run the cell; default all simulated
 
   static Eigen::Isometry3d defaultFlangeCamera();
   static Eigen::Isometry3d defaultBaseDepth();
@@ -87,7 +146,9 @@ struct CellDescription {
 };
 
 /// Checks every field; the error (kInvalidArgument) names the first bad one, e.g.
-/// "cell file: depth_camera.intrinsics.fx must be positive".
+/// "cell file: depth_camera.intrinsics.fx must be positive" or "cell file: devices.line_camera.driver 'gige'
+/// unknown (aravis, sim)". Devices: driver known for the role; an address where the driver needs one (ur,
+/// gardasoft-tcp, gardasoft-serial, file); ports 1..65535; timeouts finite and > 0; names and keys non-empty.
 Result<void> validateCellDescription(const CellDescription& cell);
 
 /// The cell as JSON text (pretty-printed, format version kCellFormatVersion). Doubles are written with full

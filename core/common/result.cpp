@@ -28,6 +28,8 @@ const char* errorCodeName(ErrorCode code) {
       return "timeout";
     case ErrorCode::kInternal:
       return "internal";
+    case ErrorCode::kPermissionDenied:
+      return "permission_denied";
   }
   return "internal";
 }

@@ -24,6 +24,7 @@ enum class ErrorCode {
   kDeviceError,        ///< a device reported a fault or stopped answering
   kTimeout,            ///< an operation did not finish in its time budget
   kInternal,           ///< a third-party library failed in a way we could not classify
+  kPermissionDenied,   ///< the logged-in user's role does not allow the action
 };
 
 /// Stable, lower-case name of a code ("invalid_argument", ...), used in JSON output and logs.

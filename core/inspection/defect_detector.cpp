@@ -59,6 +59,15 @@ Result<DefectPolarity> parsePolarity(const std::string& name) {
 DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy) {
   DetectorParams p;
   p.strategy = strategy;
+  if (preset == DetectorPreset::kDarkField && strategy == DetectorStrategy::kDefault) {
+    // Dents of 1-4 mm span 100-400 px at the cell's resolution: background opening over 21 cells (336 px),
+    // ring arcs merged within half the dent's size; dust (4-12 um, below a pixel) stays within the 5x5
+    // smoothing kernel plus a pixel each side.
+    p.backgroundOpeningCells = 10;
+    p.mergeRelative = 0.5;
+    p.dustMaxExtentPx = 7;
+    p.minEdgeStep = 6.0;
+  }
   if (preset == DetectorPreset::kBrightFieldPitting) {
     // Chosen by a sweep on BSData's 70 labelled images (no held-out split; see `bench detection`): pits are
     // dark, 5-200 px across, on a bright surface whose grooves and reflections vary over ~100 px. Long dark
@@ -104,6 +113,11 @@ Result<void> validateParams(const DetectorParams& p) {
   if (!(p.noiseK >= 0.0)) return bad("noiseK must be >= 0");
   if (!(p.minContrast >= 0.0 && p.minContrast <= 255.0)) return bad("minContrast must be in [0, 255]");
   if (p.closingRadius < 0 || p.closingRadius > 15) return bad("closingRadius must be in [0, 15]");
+  if (p.backgroundOpeningCells < 0 || p.backgroundOpeningCells > 64)
+    return bad("backgroundOpeningCells must be in [0, 64]");
+  if (!(p.mergeRelative >= 0.0 && p.mergeRelative <= 10.0)) return bad("mergeRelative must be in [0, 10]");
+  if (p.dustMaxExtentPx < 0) return bad("dustMaxExtentPx must be >= 0");
+  if (!(p.minEdgeStep >= 0.0 && p.minEdgeStep <= 255.0)) return bad("minEdgeStep must be in [0, 255]");
   if (std::isnan(p.mergeDistancePx)) return bad("mergeDistancePx must be a number");
   if (!(p.scratchElongation >= 1.0)) return bad("scratchElongation must be >= 1");
   if (!(p.pitSolidity >= 0.0 && p.pitSolidity <= 1.0)) return bad("pitSolidity must be in [0, 1]");
@@ -209,6 +223,28 @@ double regionStats(const std::vector<std::vector<cv::Point>>& contours, int i, c
   return count > 0 ? count : cv::countNonZero(region);
 }
 
+// Mean of the smoothed image in a band `b` px wide just inside region i's outline minus the mean in a band
+// just outside it: a defect's edge is a step (scratch walls, a dent's rim), shading that merely crosses the
+// threshold has a step of only its gradient times the band width.
+double edgeStep(const std::vector<std::vector<cv::Point>>& contours, int i, const cv::Rect& rect,
+                const cv::Mat& smooth8, int b) {
+  const cv::Rect roi =
+      (rect + cv::Size(2 * b, 2 * b) - cv::Point(b, b)) & cv::Rect(0, 0, smooth8.cols, smooth8.rows);
+  cv::Mat region = cv::Mat::zeros(roi.size(), CV_8U);
+  cv::drawContours(region, contours, i, cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(), INT_MAX,
+                   cv::Point(-roi.x, -roi.y));
+  const cv::Mat se = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * b + 1, 2 * b + 1));
+  cv::Mat grown, shrunk, inner, outer;
+  cv::dilate(region, grown, se);
+  cv::erode(region, shrunk, se, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(255));
+  cv::subtract(region, shrunk, inner);
+  cv::subtract(grown, region, outer);
+  if (cv::countNonZero(inner) == 0) inner = region;
+  if (cv::countNonZero(outer) == 0) return 255.0;  // the region fills its surroundings: no edge to judge
+  const cv::Mat patch = smooth8(roi);
+  return cv::mean(patch, inner)[0] - cv::mean(patch, outer)[0];
+}
+
 std::vector<PixelPoint> toPoints(const std::vector<cv::Point>& c, int dy) {
   std::vector<PixelPoint> out;
   out.reserve(c.size());
@@ -309,6 +345,53 @@ Lerp cellLerp(int globalPos, int f, int cellsGlobal) {
   return l;
 }
 
+// Grey opening (or closing) of a cell grid with a square of 2r + 1 cells. Beyond the image's edges the grid
+// continues by point reflection (2 f(edge) - f(inside)), which extends a ramp as a ramp: shading that rises
+// towards an edge (a specular lobe at the field's border) stays background, where a plain opening would clip
+// its top and report it. Window edges inside the image (streaming) replicate: they lie in the inexact margin.
+void openGrid(cv::Mat& grid8, int r, int op, bool padTop, bool padBottom) {
+  cv::Mat g;
+  grid8.convertTo(g, CV_32F);
+  const int rows = g.rows, cols = g.cols;
+  // Rows first (into a column-padded copy), then columns of the result.
+  cv::Mat tall(rows + 2 * r, cols, CV_32F);
+  for (int y = 0; y < tall.rows; ++y) {
+    const int sy = y - r;
+    float* dst = tall.ptr<float>(y);
+    if (sy >= 0 && sy < rows) {
+      std::memcpy(dst, g.ptr<float>(sy), sizeof(float) * static_cast<size_t>(cols));
+      continue;
+    }
+    const bool above = sy < 0;
+    const int ey = above ? 0 : rows - 1;
+    const float* edge = g.ptr<float>(ey);
+    if (above ? !padTop : !padBottom) {
+      std::memcpy(dst, edge, sizeof(float) * static_cast<size_t>(cols));
+      continue;
+    }
+    const int my = above ? std::min(-sy, rows - 1) : std::max(2 * (rows - 1) - sy, 0);
+    const float* mirror = g.ptr<float>(my);
+    for (int x = 0; x < cols; ++x) dst[x] = 2.0f * edge[x] - mirror[x];
+  }
+  cv::Mat padded(tall.rows, cols + 2 * r, CV_32F);
+  for (int y = 0; y < tall.rows; ++y) {
+    const float* src = tall.ptr<float>(y);
+    float* dst = padded.ptr<float>(y);
+    for (int x = 0; x < padded.cols; ++x) {
+      const int sx = x - r;
+      if (sx < 0)
+        dst[x] = 2.0f * src[0] - src[std::min(-sx, cols - 1)];
+      else if (sx >= cols)
+        dst[x] = 2.0f * src[cols - 1] - src[std::max(2 * (cols - 1) - sx, 0)];
+      else
+        dst[x] = src[sx];
+    }
+  }
+  const cv::Mat se = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * r + 1, 2 * r + 1));
+  cv::morphologyEx(padded, padded, op, se);
+  padded(cv::Rect(r, r, cols, rows)).convertTo(grid8, CV_8U);
+}
+
 std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imageHeight, int ownY0, int ownY1,
                                       const DetectorParams& p) {
   const cv::Mat src8 = to8bit(src, p.mono16Shift);
@@ -322,6 +405,16 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
   cellStats(smooth, f, mean8, std8);
   cv::medianBlur(mean8, bg8, p.backgroundCells);
   cv::medianBlur(std8, noise8, p.backgroundCells);
+  if (p.backgroundOpeningCells > 0) {
+    // Bright defects: the floor under them (opening); dark ones: the ceiling over them (closing); both
+    // polarities keep the median. The noise is the quietest level around (opening), not a defect's edges.
+    const bool top = windowY0 == 0, bottom = windowY0 + h >= imageHeight;
+    if (p.polarity == DefectPolarity::kBright)
+      openGrid(bg8, p.backgroundOpeningCells, cv::MORPH_OPEN, top, bottom);
+    if (p.polarity == DefectPolarity::kDark)
+      openGrid(bg8, p.backgroundOpeningCells, cv::MORPH_CLOSE, top, bottom);
+    openGrid(noise8, p.backgroundOpeningCells, cv::MORPH_OPEN, top, bottom);
+  }
   const int ncx = mean8.cols, ncy = mean8.rows;
   const bool wantBright = p.polarity != DefectPolarity::kDark;
   const bool wantDark = p.polarity != DefectPolarity::kBright;
@@ -401,6 +494,11 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
     const int ccx = std::min((rect.x + rect.width / 2) / f, ncx - 1);
     const int ccy = std::min((rect.y + rect.height / 2) / f, ncy - 1);
     d.contrast = std::abs(smoothMean - bg8.at<std::uint8_t>(ccy, ccx));
+    if (p.minEdgeStep > 0.0 && d.areaPx >= p.minAreaPx) {
+      const double step = edgeStep(contours, i, rect, smooth, 3);
+      const bool bright = smoothMean >= bg8.at<std::uint8_t>(ccy, ccx);
+      if ((bright ? step : -step) < p.minEdgeStep) continue;  // shading, not a defect
+    }
     d.contour = toPoints(contours[i], windowY0);
     d.clipped = windowEndsEarly && rect.y + rect.height > h - ctx;
     out.push_back(std::move(d));
@@ -457,19 +555,60 @@ bool boxOrder(const Detection& a, const Detection& b) {
 std::vector<Detection> mergeFragments(std::vector<Detection> dets, const DetectorParams& p) {
   const int n = static_cast<int>(dets.size());
   if (n < 2) return dets;
-  const double gap = p.mergeDistancePx;
   UnionFind uf(n);
-  // Sorted by top row (finalizeDetections), so a sweep suffices.
+  // Shape of each fragment for the relative distance: compact fragments (arcs of a dent's ring) reach a
+  // fraction of their own size; elongated ones (scratch dashes) only join a collinear elongated one.
+  struct Shape {
+    bool compact = true;
+    double size = 0.0;  // longer box side
+    cv::Point2f centre;
+    cv::Point2f axis;  // unit direction of the long side
+    double halfWidth = 0.0;
+  };
+  std::vector<Shape> shapes(static_cast<size_t>(n));
+  int largest = 0;
+  for (int i = 0; i < n; ++i) {
+    const Detection& d = dets[i];
+    if (d.defectClass == DefectClass::kDust) continue;
+    largest = std::max({largest, d.box.width, d.box.height});
+    Shape& sh = shapes[i];
+    sh.size = std::max(d.box.width, d.box.height);
+    if (p.mergeRelative <= 0.0 || d.contour.empty()) continue;
+    const cv::RotatedRect rr = cv::minAreaRect(cvPoints(d.contour));
+    const double a = rr.size.width + 1.0, b = rr.size.height + 1.0;
+    sh.compact = std::max(a, b) / std::min(a, b) < p.scratchElongation;
+    const double ang = (a >= b ? rr.angle : rr.angle + 90.0) * CV_PI / 180.0;
+    sh.axis = cv::Point2f(static_cast<float>(std::cos(ang)), static_cast<float>(std::sin(ang)));
+    sh.centre = rr.center;
+    sh.halfWidth = 0.5 * std::min(a, b);
+  }
+  auto relativeReach = [&](int i, int j) {
+    const Shape &a = shapes[i], &b = shapes[j];
+    if (p.mergeRelative <= 0.0) return 0.0;
+    if (!a.compact && !b.compact) {
+      // Collinear dashes: parallel within ~15 degrees, each centre on the other's axis line.
+      if (std::abs(a.axis.dot(b.axis)) < 0.966f) return 0.0;
+      const cv::Point2f d = b.centre - a.centre;
+      const double offA = std::abs(d.x * a.axis.y - d.y * a.axis.x);
+      const double offB = std::abs(d.x * b.axis.y - d.y * b.axis.x);
+      const double tol = std::max(a.halfWidth, b.halfWidth) + 3.0;
+      return offA <= tol && offB <= tol ? p.mergeRelative * std::max(a.size, b.size) : 0.0;
+    }
+    return p.mergeRelative * std::max(a.compact ? a.size : 0.0, b.compact ? b.size : 0.0);
+  };
+  // The reach of the largest region bounds every gap (sorted by top row, so a sweep suffices).
+  const double maxGap = std::max(p.mergeDistancePx, p.mergeRelative * largest);
   for (int i = 0; i < n; ++i) {
     if (dets[i].defectClass == DefectClass::kDust) continue;
     const PixelBox& a = dets[i].box;
     for (int j = i + 1; j < n; ++j) {
       const PixelBox& b = dets[j].box;
-      if (b.y - a.bottom() > gap) break;  // sorted by top row: no later box can come closer
+      if (b.y - a.bottom() > maxGap) break;  // sorted by top row: no later box can come closer
       if (dets[j].defectClass == DefectClass::kDust) continue;
       const double dx = std::max({0, b.x - a.right(), a.x - b.right()});
       const double dy = std::max({0, b.y - a.bottom(), a.y - b.bottom()});
-      if (dx <= gap && dy <= gap) uf.unite(i, j);
+      const double gap = std::max(dx, dy);
+      if (gap <= p.mergeDistancePx || gap <= relativeReach(i, j)) uf.unite(i, j);
     }
   }
   std::vector<std::vector<int>> groups(static_cast<size_t>(n));
@@ -531,7 +670,8 @@ int contextRows(const DetectorParams& p) {
   } else {
     // First/last cell row of a window is inexact (smoothing), the median spreads that by backgroundCells / 2
     // cells, interpolation by one more; closing by 2 * radius.
-    rows = (p.backgroundCells / 2 + 2) * f + gr + 2 * p.closingRadius + 2;
+    // The background opening spreads it by 2 * backgroundOpeningCells cells more.
+    rows = (p.backgroundCells / 2 + 2 + 2 * p.backgroundOpeningCells) * f + gr + 2 * p.closingRadius + 2;
   }
   return (rows + f - 1) / f * f;
 }
@@ -558,7 +698,9 @@ std::vector<Detection> finalizeDetections(std::vector<Detection> raw, const Dete
   std::sort(raw.begin(), raw.end(), boxOrder);
   const bool isDefault = p.strategy == DetectorStrategy::kDefault;
   for (auto& d : raw)
-    if (isDefault && d.areaPx < p.minAreaPx) d.defectClass = DefectClass::kDust;
+    if (isDefault &&
+        (d.areaPx < p.minAreaPx || (d.box.width <= p.dustMaxExtentPx && d.box.height <= p.dustMaxExtentPx)))
+      d.defectClass = DefectClass::kDust;
   std::vector<Detection> dets =
       isDefault && p.mergeDistancePx >= 0.0 ? mergeFragments(std::move(raw), p) : std::move(raw);
   std::vector<Detection> kept;
@@ -582,6 +724,7 @@ std::vector<Detection> finalizeDetections(std::vector<Detection> raw, const Dete
   for (auto& d : dets) {
     if (p.maxAreaPx > 0.0 && d.areaPx > p.maxAreaPx) continue;
     if (d.score < p.minScore) continue;
+    if (d.defectClass == DefectClass::kDust && !p.reportDust) continue;
     if ((d.defectClass == DefectClass::kScratch && !p.reportScratches) ||
         (d.defectClass == DefectClass::kPit && !p.reportPits) ||
         (d.defectClass == DefectClass::kOther && !p.reportOther))

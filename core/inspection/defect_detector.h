@@ -19,7 +19,9 @@ enum class DetectorStrategy {
   /// (median over neighbouring cells of each cell's mean and standard deviation) -> threshold at
   /// background + max(minContrast, k * noise) -> morphological closing -> connected regions with area >=
   /// minArea
-  /// -> merging of nearby fragments -> class and score per defect.
+  /// (optionally: the background opened over large cells, shading without an edge step dropped, point-like
+  /// regions taken for dust) -> merging of nearby fragments (fixed distance, and optionally relative to a
+  /// compact fragment's size or along collinear scratch dashes) -> class and score per defect.
   kDefault,
 };
 
@@ -94,12 +96,28 @@ struct DetectorParams {
 
   // --- default ---
   DefectPolarity polarity = DefectPolarity::kBright;
-  int cellSize = 16;               ///< statistics cell edge, pixels (>= 4)
-  int backgroundCells = 5;         ///< odd, >= 3: median over this many cells in each direction (5 -> 80 px)
-  double noiseK = 6.0;             ///< threshold = background + max(minContrast, noiseK * local noise sigma)
-  double minContrast = 12.0;       ///< grey levels
-  int closingRadius = 1;           ///< px; 0 = no closing (joins broken scratch edges)
-  double mergeDistancePx = 32.0;   ///< regions whose boxes come closer than this are one defect; < 0: off
+  int cellSize = 16;          ///< statistics cell edge, pixels (>= 4)
+  int backgroundCells = 5;    ///< odd, >= 3: median over this many cells in each direction (5 -> 80 px)
+  double noiseK = 6.0;        ///< threshold = background + max(minContrast, noiseK * local noise sigma)
+  double minContrast = 12.0;  ///< grey levels
+  /// Radius, in cells, of a grey opening (min then max filter) of the cell background after the median;
+  /// 0 = off. The median alone takes a bright defect larger than half its window (a dent of several mm
+  /// fills 80 px) for background and misses it; the opening keeps only structures wider than 2r + 1 cells
+  /// (dark polarity: a closing). Needs 2r more cells of context (contextRows()).
+  int backgroundOpeningCells = 0;
+  int closingRadius = 1;          ///< px; 0 = no closing (joins broken scratch edges)
+  double mergeDistancePx = 32.0;  ///< regions whose boxes come closer than this are one defect; < 0: off
+  /// Also merge regions whose boxes come closer than this fraction of the longer box side of the larger
+  /// compact region (elongation below scratchElongation: a dent's ring breaks into arcs a fixed distance
+  /// cannot join on a large dent); two elongated regions only when collinear (parallel within ~15 degrees,
+  /// each centre on the other's axis: dashes of one faint scratch); 0 = off.
+  double mergeRelative = 0.0;
+  /// Regions whose box fits in this many pixels in both directions are point-like (a particle smaller than
+  /// a pixel, spread only by the optics and the smoothing kernel): dust, whatever their pixel count; 0 = off.
+  int dustMaxExtentPx = 0;
+  /// Smoothed grey level just inside a region's outline minus just outside (3 px bands) below which the
+  /// region is shading (a specular lobe crossing the threshold), not a defect with an edge; 0 = off.
+  double minEdgeStep = 0.0;
   double scratchElongation = 4.0;  ///< elongation at or above which a region is a scratch
   double pitSolidity = 0.7;        ///< solidity at or above which a compact region is a pit / dent
   bool reportDust = false;         ///< also report regions in [dustMinAreaPx, minAreaPx) as kDust

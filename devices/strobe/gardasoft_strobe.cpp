@@ -15,7 +15,6 @@ using core::ErrorCode;
 
 namespace {
 
-constexpr const char* kCheckCable = "check the controller's network cable and power";
 constexpr std::size_t kMaxEvents = 64;
 constexpr std::size_t kMaxTriggers = 4096;
 
@@ -34,6 +33,9 @@ class TcpTransport : public GardasoftTransport {
     return socket_.readUntil(std::string(1, gs::kPrompt), std::max(0.0, timeoutS - used), gs::kMaxReplyBytes);
   }
   std::string describe() const override { return "tcp " + host_ + ":" + std::to_string(port_); }
+  std::string checkHint() const override {
+    return "check the controller's network cable and power, and its IP address in the cell file";
+  }
 
  private:
   std::string host_;
@@ -125,7 +127,7 @@ core::Result<gs::Reply> GardasoftStrobe::commandLocked(const std::string& comman
     if (e.code == ErrorCode::kTimeout) {
       faultLocked("controller stopped answering (no reply to '" + command + "' within " +
                       gs::formatNumber(options_.replyTimeoutS) + " s)",
-                  kCheckCable);
+                  transport_->checkHint());
       return Error(ErrorCode::kTimeout, "strobe controller stopped answering").withContext(where);
     }
     if (e.code == ErrorCode::kLimitExceeded) {
@@ -133,7 +135,7 @@ core::Result<gs::Reply> GardasoftStrobe::commandLocked(const std::string& comman
                   "reconnect; if it repeats, check that " + options_.host + " is a Gardasoft RT controller");
       return Error(ErrorCode::kCorruptData, e.message).withContext(where);
     }
-    faultLocked("connection lost: " + e.message, std::string(kCheckCable) + ", then reconnect");
+    faultLocked("connection lost: " + e.message, transport_->checkHint() + ", then reconnect");
     return Error(ErrorCode::kDeviceError, "connection to the strobe controller lost: " + e.message)
         .withContext(where);
   }
@@ -192,7 +194,7 @@ core::Result<void> GardasoftStrobe::connect() {
   if (!opened) {
     std::lock_guard<std::mutex> lock(stateMutex_);
     faultLocked("cannot connect to the strobe controller: " + opened.error().message,
-                std::string(kCheckCable) + ", and its IP address in the cell file");
+                transport_->checkHint());
     return std::move(opened).withContext("connecting to strobe controller " + transport_->describe());
   }
   const std::string stage = "connecting to strobe controller " + transport_->describe();

@@ -27,6 +27,9 @@ class GardasoftTransport {
   virtual core::Result<std::string> transact(const std::string& line, double timeoutS) = 0;
   /// "tcp 10.0.0.5:30313", for messages.
   virtual std::string describe() const = 0;
+  /// What the operator should check when the link fails ("check the controller's network cable and power,
+  /// and its IP address in the cell file"), for the next step of a fault.
+  virtual std::string checkHint() const = 0;
 };
 
 /// TCP transport (port 30313 on Ethernet models). Not thread-safe (see GardasoftTransport).

@@ -6,6 +6,7 @@
 #include <QtTest>
 
 #include "cli_runner.h"
+#include "core/cell/cell_description.h"
 
 class TestCliPlan : public QObject {
   Q_OBJECT
@@ -49,6 +50,55 @@ class TestCliPlan : public QObject {
     QVERIFY(r.out.contains("N_E"));
     QVERIFY(r.out.contains("coverage"));
     QVERIFY(r.out.contains("scan time"));
+  }
+  void reachabilitySummary() {
+    const auto r = run({"plan", "demo:mouse", "--samples", "2000", "--json"});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const auto o = QJsonDocument::fromJson(r.out).object();
+    for (const char* key : {"reachable_patches", "unreachable_patches", "unreachable_reasons",
+                            "joint_space_scan_time_s", "scan_time_s", "patches"})
+      QVERIFY2(o.contains(key), key);
+    const auto reasons = o["unreachable_reasons"].toObject();
+    double sum = 0;
+    for (const char* key :
+         {"no_ik", "joint_limit", "singularity", "table_collision", "self_collision", "joint_flip"}) {
+      QVERIFY2(reasons.contains(key), key);
+      sum += reasons[key].toDouble();
+    }
+    QCOMPARE(sum, o["unreachable_patches"].toDouble());
+    QCOMPARE(o["reachable_patches"].toDouble() + o["unreachable_patches"].toDouble(),
+             o["patches"].toDouble());
+    QVERIFY(o["reachable_patches"].toDouble() > 0);
+
+    const auto text = run({"plan", "demo:mouse", "--samples", "2000"});
+    QVERIFY2(text.exitCode == 0, text.err.constData());
+    QVERIFY(text.out.contains("reachability"));
+    QVERIFY(text.out.contains("passes reachable"));
+  }
+  void cellOption() {
+    QTemporaryDir dir;
+    specscan::core::CellDescription cell;
+    cell.T_base_part.translation() = Eigen::Vector3d(2.0, 0.0, 0.0);  // far out of the UR3's reach
+    const QString path = dir.filePath("far.cell.json");
+    QVERIFY(specscan::core::saveCellDescription(cell, path.toStdString()));
+    const auto r = run({"plan", "demo:mouse", "--samples", "2000", "--json", "--cell", path});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const auto o = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(o["reachable_patches"].toDouble(), 0.0);
+    QCOMPARE(o["unreachable_reasons"].toObject()["no_ik"].toDouble(), o["patches"].toDouble());
+
+    const auto missing =
+        run({"plan", "demo:mouse", "--samples", "2000", "--cell", dir.filePath("none.json")});
+    QCOMPARE(missing.exitCode, 2);
+    QVERIFY(missing.err.startsWith("specscan-cli: error: "));
+    QVERIFY(missing.err.contains("none.json"));
+    QFile junk(dir.filePath("junk.json"));
+    QVERIFY(junk.open(QIODevice::WriteOnly));
+    junk.write("{not json");
+    junk.close();
+    const auto bad = run({"plan", "demo:mouse", "--samples", "2000", "--cell", junk.fileName()});
+    QCOMPARE(bad.exitCode, 2);
+    QCOMPARE(bad.err.count('\n'), 1);
   }
   void badParameters() {
     for (const QStringList& args :

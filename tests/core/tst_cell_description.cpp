@@ -1,6 +1,7 @@
 // Cell description file: defaults, JSON round trip, validation messages, versioning, file errors.
 #include <QtTest>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -63,6 +64,34 @@ void compareCells(const CellDescription& a, const CellDescription& b) {
   QVERIFY(samePose(a.T_base_part, b.T_base_part));
   QCOMPARE(a.calibration.date, b.calibration.date);
   QVERIFY(a.calibration.residuals == b.calibration.residuals);
+  for (CellDeviceRole role : {CellDeviceRole::kRobot, CellDeviceRole::kLineCamera, CellDeviceRole::kStrobe,
+                              CellDeviceRole::kDepthCamera}) {
+    const CellDeviceConfig& da = a.devices[role];
+    const CellDeviceConfig& db = b.devices[role];
+    QCOMPARE(da.driver, db.driver);
+    QCOMPARE(da.name, db.name);
+    QCOMPARE(da.address, db.address);
+    QVERIFY(da.ports == db.ports);
+    QVERIFY(da.timeouts == db.timeouts);
+    QVERIFY(da.options == db.options);
+  }
+}
+
+// A real cell: UR robot, Aravis camera, Gardasoft strobe over TCP, simulated depth camera.
+CellDescription devicesCell() {
+  CellDescription c = calibratedCell();
+  c.devices.robot.driver = "ur";
+  c.devices.robot.address = "192.168.1.10";
+  c.devices.robot.ports = {{"rtde", 30004}, {"dashboard", 29999}};
+  c.devices.robot.timeouts = {{"connect", 2.0}, {"reply", 0.5}};
+  c.devices.lineCamera.driver = "aravis";
+  c.devices.lineCamera.name = "raL2048";
+  c.devices.lineCamera.address = "21234567";
+  c.devices.lineCamera.options = {{"line_trigger_source", "Line1"}, {"buffer_count", "32"}};
+  c.devices.strobe.driver = "gardasoft-tcp";
+  c.devices.strobe.address = "192.168.1.20";
+  c.devices.strobe.options = {{"channel", "2"}, {"pulse_delay_s", "2.5e-05"}, {"events", "true"}};
+  return c;
 }
 
 }  // namespace
@@ -90,6 +119,149 @@ class TestCellDescription : public QObject {
     const auto back2 = cellFromJson(toJson(c));
     QVERIFY(back2.ok());
     compareCells(c, *back2);
+  }
+
+  void devicesRoundTrip() {
+    const CellDescription c = devicesCell();
+    QVERIFY(validateCellDescription(c).ok());
+    const std::string text = toJson(c);
+    const json j = json::parse(text);
+    QCOMPARE(j.at("version").get<int>(), kCellFormatVersion);
+    QCOMPARE(j.at("devices").at("line_camera").at("driver").get<std::string>(), std::string("aravis"));
+    QCOMPARE(j.at("devices").at("robot").at("ports").at("rtde").get<int>(), 30004);
+    // Option values keep their JSON types.
+    QVERIFY(j.at("devices").at("strobe").at("options").at("channel").is_number_integer());
+    QVERIFY(j.at("devices").at("strobe").at("options").at("events").is_boolean());
+    QVERIFY(j.at("devices").at("line_camera").at("options").at("line_trigger_source").is_string());
+    std::vector<std::string> warnings;
+    const auto back = cellFromJson(text, &warnings);
+    QVERIFY2(back.ok(), back.ok() ? "" : back.error().toString().c_str());
+    QVERIFY(warnings.empty());
+    compareCells(c, *back);
+    QCOMPARE(json::parse(toJson(*back)).at("devices").dump(), j.at("devices").dump());  // stable
+    QCOMPARE(back->devices.strobe.option("channel"), std::string("2"));
+    QCOMPARE(back->devices.robot.port("rtde", 0), 30004);
+    QCOMPARE(back->devices.robot.port("absent", 7), 7);
+    QCOMPARE(back->devices.robot.timeout("reply", 9.0), 0.5);
+    QVERIFY(!back->devices.robot.isSimulated());
+    QVERIFY(back->devices.depthCamera.isSimulated());
+    const std::string path = outPath("cell_devices.json");
+    QVERIFY(saveCellDescription(c, path).ok());
+    const auto loaded = loadCellDescription(path);
+    QVERIFY(loaded.ok());
+    compareCells(c, *loaded);
+    std::remove(path.c_str());
+  }
+
+  void devicesAbsentIsSimulated() {
+    // A simulated cell writes no devices section (files stay as before) ...
+    const std::string text = toJson(calibratedCell());
+    QVERIFY(!json::parse(text).contains("devices"));
+    // ... and a version 1 file without one loads as the simulated cell.
+    json j = json::parse(text);
+    j["version"] = 1;
+    const auto r = cellFromJson(j.dump());
+    QVERIFY(r.ok());
+    QVERIFY(r->devices.isDefault());
+    for (CellDeviceRole role : {CellDeviceRole::kRobot, CellDeviceRole::kLineCamera, CellDeviceRole::kStrobe,
+                                CellDeviceRole::kDepthCamera})
+      QCOMPARE(r->devices[role].driver, std::string("sim"));
+    // A partial section: the roles not named stay simulated.
+    j["devices"] = {{"line_camera", {{"driver", "aravis"}}}};
+    const auto partial = cellFromJson(j.dump());
+    QVERIFY2(partial.ok(), partial.ok() ? "" : partial.error().toString().c_str());
+    QCOMPARE(partial->devices.lineCamera.driver, std::string("aravis"));
+    QVERIFY(partial->devices.lineCamera.address.empty());
+    QCOMPARE(partial->devices.robot.driver, std::string("sim"));
+    QCOMPARE(cellDeviceDrivers(CellDeviceRole::kStrobe).back(), std::string("sim"));
+    QCOMPARE(std::string(cellDeviceRoleKey(CellDeviceRole::kDepthCamera)), std::string("depth_camera"));
+  }
+
+  void badDeviceNamed_data() {
+    QTest::addColumn<std::string>("pointer");
+    QTest::addColumn<std::string>("value");  // JSON text; empty = remove the key
+    QTest::addColumn<QString>("field");
+    QTest::addColumn<int>("code");
+    const int inv = static_cast<int>(ErrorCode::kInvalidArgument);
+    const int corrupt = static_cast<int>(ErrorCode::kCorruptData);
+    auto row = [](const char* name, const char* ptr, const char* val, const char* field, int code) {
+      QTest::newRow(name) << std::string(ptr) << std::string(val) << QString(field) << code;
+    };
+    row("camera driver unknown", "/devices/line_camera/driver", "\"gige\"",
+        "devices.line_camera.driver 'gige' unknown (aravis, sim)", inv);
+    row("robot driver unknown", "/devices/robot/driver", "\"rtde\"",
+        "devices.robot.driver 'rtde' unknown (ur, sim)", inv);
+    row("strobe driver of another role", "/devices/strobe/driver", "\"aravis\"",
+        "devices.strobe.driver 'aravis' unknown (gardasoft-tcp, gardasoft-serial, sim)", inv);
+    row("depth driver unknown", "/devices/depth_camera/driver", "\"kinect\"",
+        "devices.depth_camera.driver 'kinect' unknown (openni2, file, sim)", inv);
+    row("driver missing", "/devices/robot/driver", "", "devices.robot.driver is missing", corrupt);
+    row("driver number", "/devices/robot/driver", "3", "devices.robot.driver must be a string", corrupt);
+    row("ur address missing", "/devices/robot/address", "", "devices.robot.address must be given", inv);
+    row("gardasoft address empty", "/devices/strobe/address", "\"\"", "devices.strobe.address must be given",
+        inv);
+    row("port zero", "/devices/robot/ports/rtde", "0", "devices.robot.ports.rtde must be in 1..65535", inv);
+    row("port too big", "/devices/robot/ports/dashboard", "70000", "devices.robot.ports.dashboard", inv);
+    row("port string", "/devices/robot/ports/rtde", "\"30004\"",
+        "devices.robot.ports.rtde must be an integer", corrupt);
+    row("timeout negative", "/devices/robot/timeouts/connect", "-1", "devices.robot.timeouts.connect", inv);
+    row("timeout string", "/devices/robot/timeouts/reply", "\"1s\"",
+        "devices.robot.timeouts.reply must be a number", corrupt);
+    row("option array", "/devices/line_camera/options/buffer_count", "[32]",
+        "devices.line_camera.options.buffer_count must be a string, number or true/false", corrupt);
+    row("options not object", "/devices/line_camera/options", "[]",
+        "devices.line_camera.options must be an object", corrupt);
+    row("device not object", "/devices/strobe", "\"sim\"", "devices.strobe must be an object", corrupt);
+    row("section not object", "/devices", "[]", "devices must be an object", corrupt);
+  }
+  void badDeviceNamed() {
+    QFETCH(std::string, pointer);
+    QFETCH(std::string, value);
+    QFETCH(QString, field);
+    QFETCH(int, code);
+    json j = json::parse(toJson(devicesCell()));
+    const json::json_pointer ptr(pointer);
+    if (value.empty()) {
+      j[ptr.parent_pointer()].erase(ptr.back());
+    } else {
+      j[ptr] = json::parse(value);
+    }
+    const auto r = cellFromJson(j.dump());
+    QVERIFY(!r.ok());
+    const QString message = QString::fromStdString(r.error().message);
+    qInfo("%s", qPrintable(message));
+    QVERIFY2(message.startsWith("cell file: "), qPrintable(message));
+    QVERIFY2(message.contains(field), qPrintable(message));
+    QCOMPARE(static_cast<int>(r.error().code), code);
+  }
+  void validateNamesDevice() {
+    CellDescription c = devicesCell();
+    c.devices.strobe.driver = "gardasoft-serial";
+    c.devices.strobe.address.clear();
+    QVERIFY(QString::fromStdString(validateCellDescription(c).error().message).contains("serial port path"));
+    c = devicesCell();
+    c.devices.lineCamera.timeouts["frame"] = std::nan("");
+    QVERIFY(QString::fromStdString(validateCellDescription(c).error().message)
+                .contains("devices.line_camera.timeouts.frame"));
+    c = devicesCell();
+    c.devices.depthCamera.driver = "file";
+    QVERIFY(QString::fromStdString(validateCellDescription(c).error().message)
+                .contains("devices.depth_camera.address"));
+    QVERIFY(!saveCellDescription(c, outPath("cell_bad_devices.json")).ok());
+    c = devicesCell();
+    c.devices.robot.options[""] = "x";
+    QVERIFY(!validateCellDescription(c).ok());
+  }
+  void unknownDeviceKeyWarns() {
+    json j = json::parse(toJson(devicesCell()));
+    j["devices"]["conveyor"] = {{"driver", "sim"}};
+    j["devices"]["robot"]["colour"] = "blue";
+    std::vector<std::string> warnings;
+    const auto r = cellFromJson(j.dump(), &warnings);
+    QVERIFY(r.ok());
+    QCOMPARE(warnings.size(), std::size_t(2));
+    QCOMPARE(warnings[0], std::string("cell file: unknown key devices.conveyor ignored"));
+    QCOMPARE(warnings[1], std::string("cell file: unknown key devices.robot.colour ignored"));
   }
 
   void saveAndLoadFile() {

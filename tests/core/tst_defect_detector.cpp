@@ -2,6 +2,8 @@
 // a few BSData photographs.
 #include <QtTest>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 
 #include "core/inspection/defect_detector.h"
@@ -34,6 +36,24 @@ DetectionCounts syntheticCounts(DetectorStrategy s, int scenes) {
     total += evaluateImage(detect(scene.image, params(s)), scene.truth).counts;
   }
   return total;
+}
+
+// A dark, slightly noisy surface (seeded) of the dark-field cell.
+Image darkSurface(int w, int h, unsigned seed) {
+  Image img(w, h);
+  unsigned state = seed;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      state = state * 1664525u + 1013904223u;
+      img.row(y)[x] = static_cast<std::uint8_t>(18 + (state >> 29));  // 18..25
+    }
+  return img;
+}
+
+// Adds `v` to a pixel, saturating.
+void addAt(Image& img, int x, int y, double v) {
+  if (x < 0 || y < 0 || x >= img.width() || y >= img.height()) return;
+  img.row(y)[x] = static_cast<std::uint8_t>(std::min(255.0, img.row(y)[x] + v));
 }
 
 }  // namespace
@@ -131,6 +151,123 @@ class TestDefectDetector : public QObject {
     QCOMPARE(static_cast<int>(detect(img, p).size()), 1);
     QCOMPARE(static_cast<int>(detect(img, params(DetectorStrategy::kPaper)).size()),
              1);  // Canny is polarity-blind
+  }
+
+  void largeRingDentIsOneDetection() {
+    // A dent 320 px across rendered as the simulator does (dark field): the slope profile
+    // 0.35 + 0.65 r (1 - r^2) / max, a bright ring around a dimmer plateau. It is larger than the median's
+    // 80 px window, so without the background opening it is taken for background.
+    Image img = darkSurface(1024, 1024, 3);
+    const double cx = 500, cy = 520, radius = 160, gain = 90;
+    for (int y = 0; y < 1024; ++y)
+      for (int x = 0; x < 1024; ++x) {
+        const double r = std::hypot(x - cx, y - cy) / radius;
+        if (r >= 1.0) continue;
+        addAt(img, x, y, gain * (0.35 + 0.65 * r * (1.0 - r * r) / 0.3849001794597505));
+      }
+    const auto dets = detect(img, params(DetectorStrategy::kDefault));
+    QCOMPARE(static_cast<int>(dets.size()), 1);
+    QVERIFY(qAbs(dets[0].box.x + dets[0].box.width / 2.0 - cx) < 8);
+    QVERIFY(qAbs(dets[0].box.y + dets[0].box.height / 2.0 - cy) < 8);
+    QVERIFY(dets[0].box.width > 280);
+    DetectorParams noOpening = params(DetectorStrategy::kDefault);
+    noOpening.backgroundOpeningCells = 0;
+    const auto before = detect(img, noOpening);
+    qInfo("ring dent without the background opening: %d detections", static_cast<int>(before.size()));
+    QVERIFY(before.size() != 1 || before[0].box.width < 280);
+  }
+
+  void ringArcsOfADentMergeIntoOne() {
+    // Three arcs of one ring 200 px across with gaps of ~50 px (more than the fixed 32 px merge distance):
+    // merged by the distance relative to their size.
+    Image img = darkSurface(800, 800, 5);
+    const double cx = 400, cy = 400, radius = 100;
+    const double pi = 3.14159265358979;
+    for (int k = 0; k < 3; ++k) {
+      const double a0 = k * 2.0 * pi / 3.0, a1 = a0 + 2.0 * pi / 3.0 - 0.55;  // ~55 px gap each
+      for (double a = a0; a < a1; a += 0.002)
+        for (int t = -3; t <= 3; ++t)
+          addAt(img, static_cast<int>(cx + (radius + t) * std::cos(a)),
+                static_cast<int>(cy + (radius + t) * std::sin(a)), 80);
+    }
+    const auto dets = detect(img, params(DetectorStrategy::kDefault));
+    QCOMPARE(static_cast<int>(dets.size()), 1);
+    DetectorParams fixedOnly = params(DetectorStrategy::kDefault);
+    fixedOnly.mergeRelative = 0.0;
+    QVERIFY(detect(img, fixedOnly).size() > 1);
+  }
+
+  void faintDashedScratchIsOneDetection() {
+    // A faint scratch broken into 5 dashes of 120 px with 45 px gaps (grazing light): one detection.
+    Image img = darkSurface(1200, 400, 7);
+    for (int d = 0; d < 5; ++d)
+      for (int x = 60 + d * 165; x < 60 + d * 165 + 120; ++x)
+        for (int t = -1; t <= 1; ++t) addAt(img, x, 200 + x / 20 + t, 30);
+    const auto dets = detect(img, params(DetectorStrategy::kDefault));
+    QCOMPARE(static_cast<int>(dets.size()), 1);
+    QCOMPARE(dets[0].defectClass, DefectClass::kScratch);
+    QVERIFY(dets[0].box.width > 700);
+  }
+
+  void pointLikeDustIsRejectedAtAnyBrightness() {
+    // Particles below a pixel, bright enough that smoothing spreads them over >= minAreaPx pixels: still
+    // dust.
+    Image img = darkSurface(640, 480, 9);
+    int particles = 0;
+    for (int y = 40; y < 440; y += 60)
+      for (int x = 40; x < 600; x += 70, ++particles)
+        for (int dy = 0; dy < 3; ++dy)
+          for (int dx = 0; dx < 3; ++dx) addAt(img, x + dx, y + dy, 235);
+    DetectorParams p = params(DetectorStrategy::kDefault);
+    DetectorParams noExtent = p;
+    noExtent.dustMaxExtentPx = 0;
+    const int byArea = static_cast<int>(detect(img, noExtent).size());
+    qInfo("%d particles: %d pass the area threshold alone", particles, byArea);
+    QVERIFY(byArea > 0);
+    QVERIFY(detect(img, p).empty());
+    p.reportDust = true;
+    const auto dust = detect(img, p);
+    QCOMPARE(static_cast<int>(dust.size()), particles);
+    for (const auto& d : dust) QCOMPARE(d.defectClass, DefectClass::kDust);
+  }
+
+  void smoothShadingHasNoEdgeAndIsNotADefect() {
+    // A specular lobe (Gaussian hump, sigma 60 px, 60 grey levels) narrower than the background opening
+    // crosses the threshold without an edge: shading. A dent of the same height with a rim is kept.
+    Image img = darkSurface(1024, 1024, 11);
+    for (int y = 0; y < 1024; ++y)
+      for (int x = 0; x < 1024; ++x) {
+        const double r2 = (x - 300.0) * (x - 300.0) + (y - 500.0) * (y - 500.0);
+        addAt(img, x, y, 60.0 * std::exp(-r2 / (2.0 * 60.0 * 60.0)));
+        if (std::hypot(x - 750.0, y - 500.0) < 60.0) addAt(img, x, y, 60.0);
+      }
+    const auto dets = detect(img, params(DetectorStrategy::kDefault));
+    QCOMPARE(static_cast<int>(dets.size()), 1);
+    QVERIFY(qAbs(dets[0].box.x + dets[0].box.width / 2.0 - 750) < 4);
+    DetectorParams noEdge = params(DetectorStrategy::kDefault);
+    noEdge.minEdgeStep = 0.0;
+    QCOMPARE(static_cast<int>(detect(img, noEdge).size()), 2);
+  }
+
+  void newParametersAreValidated() {
+    DetectorParams e;
+    e.minEdgeStep = -1.0;
+    QCOMPARE(validateParams(e).error().code, ErrorCode::kInvalidArgument);
+    DetectorParams p;
+    p.backgroundOpeningCells = -1;
+    QCOMPARE(validateParams(p).error().code, ErrorCode::kInvalidArgument);
+    p = DetectorParams{};
+    p.mergeRelative = -0.5;
+    QCOMPARE(validateParams(p).error().code, ErrorCode::kInvalidArgument);
+    p = DetectorParams{};
+    p.dustMaxExtentPx = -2;
+    QCOMPARE(validateParams(p).error().code, ErrorCode::kInvalidArgument);
+    // The paper's strategy stays the published pipeline.
+    const DetectorParams paper = params(DetectorStrategy::kPaper);
+    QCOMPARE(paper.backgroundOpeningCells, 0);
+    QCOMPARE(paper.mergeRelative, 0.0);
+    QCOMPARE(paper.dustMaxExtentPx, 0);
+    QCOMPARE(paper.minEdgeStep, 0.0);
   }
 
   void invalidInputsAreErrors() {

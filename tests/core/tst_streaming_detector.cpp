@@ -146,6 +146,33 @@ class TestStreamingDetector : public QObject {
     }
   }
 
+  void largeDentAcrossTileBordersFoundOnce() {
+    // A ring-profile dent 240 px across (background opening, relative fragment merging) straddling a tile
+    // border, next to shading at the frame's bottom edge: streamed exactly as on the whole frame.
+    Image img(1024, 2200);
+    unsigned state = 17;
+    for (int y = 0; y < img.height(); ++y)
+      for (int x = 0; x < img.width(); ++x) {
+        state = state * 1664525u + 1013904223u;
+        double v = 18 + (state >> 29);
+        const double r = std::hypot(x - 400.0, y - 1024.0) / 120.0;
+        if (r < 1.0) v += 90.0 * (0.35 + 0.65 * r * (1.0 - r * r) / 0.3849001794597505);
+        v += 40.0 * std::exp(-std::pow((img.height() - y) / 80.0, 2.0));  // lobe rising to the last line
+        img.at8(x, y) = static_cast<std::uint8_t>(std::min(255.0, v));
+      }
+    const DetectorParams p = params(DetectorStrategy::kDefault);
+    const auto ref = whole(img, p);
+    QCOMPARE(static_cast<int>(ref.size()), 1);
+    StreamingOptions o;
+    o.tileRows = 512;
+    o.maxDefectRows = 256;
+    for (int block : {512, 100}) {
+      const auto dets = streamed(img, p, block, o);
+      QString why;
+      QVERIFY2(sameDetections(dets, ref, why), qPrintable(why));
+    }
+  }
+
   void tallDefectReportedOnceAndClipped() {
     Image img(512, 1600);
     for (int y = 0; y < img.height(); ++y) std::fill(img.row(y), img.row(y) + img.width(), std::uint8_t(20));

@@ -299,7 +299,9 @@ class TstGardasoftStrobe : public QObject {
     QCOMPARE(r.error().code, core::ErrorCode::kTimeout);
     QVERIFY2(dt >= 0.25 && dt < 0.3 + 0.4, QByteArray::number(dt));
     QCOMPARE(strobe.status().state, ConnectionState::kFault);
-    QCOMPARE(strobe.status().nextStep, std::string("check the controller's network cable and power"));
+    QCOMPARE(
+        strobe.status().nextStep,
+        std::string("check the controller's network cable and power, and its IP address in the cell file"));
     QVERIFY(strobe.connect().ok());  // a fresh connection works
     QVERIFY(strobe.pollStatus().ok());
   }

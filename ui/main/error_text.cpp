@@ -34,6 +34,8 @@ QString errorCodeText(core::ErrorCode code) {
       return QCoreApplication::translate("specscan::ui::Error", "A device reported a fault.");
     case ErrorCode::kTimeout:
       return QCoreApplication::translate("specscan::ui::Error", "The operation timed out.");
+    case ErrorCode::kPermissionDenied:
+      return QCoreApplication::translate("specscan::ui::Error", "Your role does not allow this action.");
     case ErrorCode::kInternal:
       break;
   }

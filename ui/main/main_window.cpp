@@ -1,9 +1,11 @@
 #include "ui/main/main_window.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDir>
+#include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFileDialog>
@@ -18,21 +20,34 @@
 #include <QProgressBar>
 #include <QScreen>
 #include <QSettings>
+#include <QStackedWidget>
 #include <QStatusBar>
 #include <QStyle>
 #include <QToolBar>
 #include <QToolButton>
+#include <QUndoStack>
 #include <QUrl>
+#include <QVBoxLayout>
 #include <algorithm>
+#include <cmath>
 
 #include "core/common/log.h"
 #include "core/mesh/mesh_loader.h"
+#include "ui/cell/cell_header.h"
+#include "ui/cell/cell_status.h"
+#include "ui/cell/devices_dock.h"
+#include "ui/localise/localise_dock.h"
 #include "ui/main/about_dialog.h"
 #include "ui/main/error_text.h"
 #include "ui/main/log_dock.h"
 #include "ui/main/mesh_load_job.h"
 #include "ui/main/part_info_dock.h"
 #include "ui/main/recent_files.h"
+#include "ui/plan/path_preview.h"
+#include "ui/plan/plan_dock.h"
+#include "ui/plan/plan_job.h"
+#include "ui/scan/line_image_view.h"
+#include "ui/scan/scan_dock.h"
 #include "ui/settings_keys.h"
 #include "ui/views/part_view.h"
 
@@ -94,14 +109,40 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
   modalDialogs_ = !noModalDialogsFromEnvironment();
 
-  view_ = new PartView(this);
-  setCentralWidget(view_);
+  cellStatus_ = new CellStatus(this);
+  auto* central = new QWidget(this);
+  central->setObjectName(QStringLiteral("centralArea"));
+  auto* centralLayout = new QVBoxLayout(central);
+  centralLayout->setContentsMargins(0, 0, 0, 0);
+  centralLayout->setSpacing(0);
+  header_ = new CellHeader(cellStatus_, central);
+  centralLayout->addWidget(header_);
+  pages_ = new QStackedWidget(central);
+  pages_->setObjectName(QStringLiteral("stagePages"));
+  view_ = new PartView(pages_);
+  pages_->addWidget(view_);
+  // Part, Plan, Localise and Scan share the 3D view; Review keeps its checklist page.
+  for (int i = 2; i < 3; ++i) {
+    auto* page = new QLabel(pages_);
+    page->setObjectName(QStringLiteral("stagePage%1").arg(i + 2));
+    page->setAlignment(Qt::AlignCenter);
+    page->setWordWrap(true);
+    page->setTextFormat(Qt::RichText);
+    page->setMargin(40);
+    pages_->addWidget(page);
+    stagePages_ << page;
+  }
+  centralLayout->addWidget(pages_, 1);
+  setCentralWidget(central);
   job_ = new MeshLoadJob(this);
+  planJob_ = new PlanJob(this);
+  undo_ = new QUndoStack(this);
   recent_ = new RecentFiles(this);
 
   createActions();
   createMenus();
   createDocks();
+  createWorkflow();
   createStatusBar();
   retranslateUi();
   rebuildRecentMenu();
@@ -115,9 +156,40 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(job_, &MeshLoadJob::failed, this, &MainWindow::onLoadFailed);
   connect(job_, &MeshLoadJob::cancelled, this, &MainWindow::onLoadCancelled);
   connect(recent_, &RecentFiles::changed, this, &MainWindow::rebuildRecentMenu);
+  connect(planJob_, &PlanJob::started, this, [this] {
+    planDock_->setRunning(true);
+    cancelAction_->setEnabled(true);
+    statusBar()->showMessage(tr("Planning %1...").arg(currentSource()));
+  });
+  connect(planJob_, &PlanJob::progressChanged, planDock_, &PlanDock::setProgress);
+  connect(planJob_, &PlanJob::finished, this, &MainWindow::onPlanFinished);
+  connect(planJob_, &PlanJob::failed, this, &MainWindow::onPlanFailed);
+  connect(planJob_, &PlanJob::previewReady, this, [this](std::shared_ptr<const PreviewPoses> poses) {
+    if (!plan_ || !poses) return;
+    core::logInfo(QStringLiteral("path preview: %1 of %2 poses unreachable by the arm")
+                      .arg(poses->unreachable)
+                      .arg(poses->poses.size())
+                      .toStdString());
+    preview_->setPoses(std::move(poses));
+  });
+  connect(planJob_, &PlanJob::cancelled, this, [this] {
+    planDock_->setRunning(false);
+    setLoadingUi(job_->isRunning());
+    core::logInfo("planning cancelled");
+    statusBar()->showMessage(tr("Planning cancelled"), 5000);
+    emit planCancelled();
+  });
+  connect(planDock_, &PlanDock::planRequested, this, &MainWindow::startPlan);
+  connect(planDock_, &PlanDock::cancelRequested, this, &MainWindow::cancelPlan);
+  connect(view_, &PartView::patchPicked, this, &MainWindow::onPatchPicked);
+  connect(view_, &PartView::regionPicked, this, &MainWindow::onRegionPicked);
+  connect(cellStatus_, &CellStatus::changed, this, &MainWindow::updateStagePages);
+  updatePlanAvailability();
+  updateStagePages();
 
   // Every dock and toolbar exists now: the default layout can be captured and the saved one applied.
   restoreLayout();
+  updateViewForStage();
 }
 
 MainWindow::~MainWindow() = default;
@@ -151,7 +223,11 @@ void MainWindow::createActions() {
   cancelAction_->setShortcut(QKeySequence(Qt::Key_Escape));
   cancelAction_->setShortcutContext(Qt::WindowShortcut);
   cancelAction_->setIcon(style()->standardIcon(QStyle::SP_DialogCancelButton));
-  connect(cancelAction_, &QAction::triggered, this, &MainWindow::cancelLoad);
+  connect(cancelAction_, &QAction::triggered, this, [this] {
+    cancelLoad();
+    cancelPlan();
+    if (localiseDock_) localiseDock_->cancel();
+  });
   addAction(cancelAction_);  // Esc works wherever the focus is in the window
 
   resetCameraAction_ = new QAction(this);
@@ -259,7 +335,40 @@ void MainWindow::retranslateUi() {
   resetCameraAction_->setToolTip(tr("Show the whole part again"));
   resetLayoutAction_->setText(tr("Reset &Layout"));
   cancelAction_->setText(tr("Cancel"));
-  cancelAction_->setToolTip(tr("Cancel loading (Esc)"));
+  cancelAction_->setToolTip(tr("Cancel loading or planning (Esc)"));
+  const QString stageNames[kStageCount] = {tr("1 Part"), tr("2 Plan"), tr("3 Localise"), tr("4 Scan"),
+                                           tr("5 Review")};
+  const QString stageTips[kStageCount] = {tr("Load and check the part (Ctrl+1)"),
+                                          tr("Plan the scan and preview the path (Ctrl+2)"),
+                                          tr("Find the part on the table with the depth camera (Ctrl+3)"),
+                                          tr("Run the scan (Ctrl+4)"), tr("Review the detections (Ctrl+5)")};
+  for (int i = 0; i < kStageCount; ++i) {
+    stageActions_[i]->setText(stageNames[i]);
+    stageActions_[i]->setToolTip(stageTips[i]);
+  }
+  stageToolBar_->setWindowTitle(tr("Workflow"));
+  layerToolBar_->setWindowTitle(tr("Layers"));
+  layersMenu_->setTitle(tr("&Layers"));
+  const QString layerNames[kPlanLayerCount] = {tr("Regions"),  tr("Patches"), tr("Cameras"), tr("Tour"),
+                                               tr("Coverage"), tr("Cell"),    tr("Robot")};
+  const QString layerTips[kPlanLayerCount] = {tr("Exterior points coloured by region"),
+                                              tr("Patch outlines with their scan direction"),
+                                              tr("The line camera at the start of every pass"),
+                                              tr("The tour through the passes, numbered"),
+                                              tr("Passes covering each point; uncovered points in red"),
+                                              tr("Table, robot base and depth camera"),
+                                              tr("The arm at the path preview's pose")};
+  for (int k = 0; k < kPlanLayerCount; ++k) {
+    layerActions_[k]->setText(layerNames[k]);
+    layerActions_[k]->setToolTip(layerTips[k]);
+  }
+  editMenu_->setTitle(tr("&Edit"));
+  undoAction_->setText(tr("&Undo"));
+  redoAction_->setText(tr("&Redo"));
+  planAction_->setText(tr("&Plan"));
+  planAction_->setToolTip(tr("Plan the scan of the loaded part (F5)"));
+  previewDock_->setWindowTitle(tr("Path Preview"));
+  updateStagePages();
   helpMenu_->setTitle(tr("&Help"));
   aboutAction_->setText(tr("&About SpecScan"));
   aboutQtAction_->setText(tr("About &Qt"));
@@ -272,7 +381,8 @@ void MainWindow::retranslateUi() {
 void MainWindow::restoreLayout() {
   resize(1280, 820);
   resizeDocks({partDock_}, {400}, Qt::Horizontal);
-  resizeDocks({logDock_}, {150}, Qt::Vertical);
+  resizeDocks({planDock_, devicesDock_}, {380, 360}, Qt::Horizontal);
+  resizeDocks({logDock_}, {170}, Qt::Vertical);
   defaultState_ = saveState(settings_keys::kMainWindowStateVersion);
 
   QSettings settings;
@@ -284,8 +394,18 @@ void MainWindow::restoreLayout() {
       move(available.center() - rect().center());
     }
   }
-  const QByteArray state = settings.value(QLatin1String(settings_keys::kMainWindowState)).toByteArray();
-  if (!state.isEmpty()) restoreState(state, settings_keys::kMainWindowStateVersion);
+  for (int i = 0; i < kStageCount; ++i) {
+    stageStates_[i] =
+        settings.value(QLatin1String(settings_keys::kStageStatePrefix) + QString::number(i)).toByteArray();
+  }
+  const int saved = settings.value(QLatin1String(settings_keys::kStage), 0).toInt();
+  stage_ = static_cast<Stage>(std::clamp(saved, 0, kStageCount - 1));
+  stageActions_[static_cast<int>(stage_)]->setChecked(true);
+  pages_->setCurrentIndex(stage_ == Stage::kReview ? 1 : 0);
+  if (stageStates_[static_cast<int>(stage_)].isEmpty() ||
+      !restoreState(stageStates_[static_cast<int>(stage_)], settings_keys::kMainWindowStateVersion)) {
+    applyStageDefaults(stage_);
+  }
 }
 
 void MainWindow::saveLayout() const {
@@ -293,13 +413,309 @@ void MainWindow::saveLayout() const {
   settings.setValue(QLatin1String(settings_keys::kMainWindowGeometry), saveGeometry());
   settings.setValue(QLatin1String(settings_keys::kMainWindowState),
                     saveState(settings_keys::kMainWindowStateVersion));
+  settings.setValue(QLatin1String(settings_keys::kStage), static_cast<int>(stage_));
+  for (int i = 0; i < kStageCount; ++i) {
+    const QByteArray state =
+        i == static_cast<int>(stage_) ? saveState(settings_keys::kMainWindowStateVersion) : stageStates_[i];
+    settings.setValue(QLatin1String(settings_keys::kStageStatePrefix) + QString::number(i), state);
+  }
 }
 
 void MainWindow::resetLayout() {
+  stageStates_[static_cast<int>(stage_)].clear();
+  applyStageDefaults(stage_);
+}
+
+void MainWindow::applyStageDefaults(Stage stage) {
   restoreState(defaultState_, settings_keys::kMainWindowStateVersion);
-  partDock_->show();
-  logDock_->show();
-  mainToolBar_->show();
+  const bool part = stage == Stage::kPart;
+  const bool plan = stage == Stage::kPlan;
+  const bool cell = stage == Stage::kLocalise || stage == Stage::kScan;
+  partDock_->setVisible(part);
+  planDock_->setVisible(plan);
+  localiseDock_->setVisible(stage == Stage::kLocalise);
+  scanDock_->setVisible(stage == Stage::kScan);
+  liveDock_->setVisible(stage == Stage::kScan);
+  if (stage == Stage::kScan) resizeDocks({liveDock_}, {300}, Qt::Vertical);  // room for the live image
+  previewDock_->setVisible(plan);
+  devicesDock_->setVisible(cell);
+  logDock_->setVisible(true);
+  mainToolBar_->setVisible(true);
+  stageToolBar_->setVisible(true);
+  layerToolBar_->setVisible(plan);
+}
+
+void MainWindow::setStage(Stage stage) {
+  if (stage == stage_) {
+    stageActions_[static_cast<int>(stage)]->setChecked(true);
+    return;
+  }
+  stageStates_[static_cast<int>(stage_)] = saveState(settings_keys::kMainWindowStateVersion);
+  stage_ = stage;
+  stageActions_[static_cast<int>(stage)]->setChecked(true);
+  pages_->setCurrentIndex(stage == Stage::kReview ? 1 : 0);
+  const QByteArray& saved = stageStates_[static_cast<int>(stage)];
+  if (saved.isEmpty() || !restoreState(saved, settings_keys::kMainWindowStateVersion))
+    applyStageDefaults(stage);
+  updateStagePages();
+  updateViewForStage();
+  emit stageChanged(static_cast<int>(stage));
+}
+
+void MainWindow::createWorkflow() {
+  stageToolBar_ = new QToolBar(this);
+  stageToolBar_->setObjectName(QStringLiteral("stageToolBar"));
+  stageToolBar_->setMovable(false);
+  stageToolBar_->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  stageGroup_ = new QActionGroup(this);
+  stageGroup_->setExclusive(true);
+  const char* names[kStageCount] = {"stagePartAction", "stagePlanAction", "stageLocaliseAction",
+                                    "stageScanAction", "stageReviewAction"};
+  for (int i = 0; i < kStageCount; ++i) {
+    auto* a = new QAction(this);
+    a->setObjectName(QLatin1String(names[i]));
+    a->setCheckable(true);
+    a->setShortcut(QKeySequence(Qt::CTRL | static_cast<Qt::Key>(Qt::Key_1 + i)));
+    stageGroup_->addAction(a);
+    stageToolBar_->addAction(a);
+    connect(a, &QAction::triggered, this, [this, i] { setStage(static_cast<Stage>(i)); });
+    stageActions_ << a;
+  }
+  stageActions_.first()->setChecked(true);
+  // The stage bar reads as the main navigation: put it first.
+  insertToolBar(mainToolBar_, stageToolBar_);
+
+  planAction_ = new QAction(this);
+  planAction_->setObjectName(QStringLiteral("planAction"));
+  planAction_->setShortcut(QKeySequence(Qt::Key_F5));
+  planAction_->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
+  connect(planAction_, &QAction::triggered, this, &MainWindow::startPlan);
+  mainToolBar_->addAction(planAction_);
+
+  undoAction_ = undo_->createUndoAction(this);
+  undoAction_->setObjectName(QStringLiteral("undoAction"));
+  undoAction_->setShortcut(QKeySequence::Undo);
+  redoAction_ = undo_->createRedoAction(this);
+  redoAction_->setObjectName(QStringLiteral("redoAction"));
+  redoAction_->setShortcut(QKeySequence::Redo);
+  editMenu_ = new QMenu(this);
+  editMenu_->setObjectName(QStringLiteral("editMenu"));
+  editMenu_->addAction(undoAction_);
+  editMenu_->addAction(redoAction_);
+  editMenu_->addSeparator();
+  editMenu_->addAction(planAction_);
+  menuBar()->insertMenu(viewMenu_->menuAction(), editMenu_);
+
+  planDock_ = new PlanDock(undo_, this);
+  addDockWidget(Qt::LeftDockWidgetArea, planDock_);
+  previewDock_ = new QDockWidget(this);
+  previewDock_->setObjectName(QStringLiteral("pathPreviewDock"));
+  preview_ = new PathPreview(view_, previewDock_);
+  previewDock_->setWidget(preview_);
+  addDockWidget(Qt::BottomDockWidgetArea, previewDock_);
+  splitDockWidget(logDock_, previewDock_, Qt::Horizontal);
+  devicesDock_ = new DevicesDock(cellStatus_, this);
+  addDockWidget(Qt::RightDockWidgetArea, devicesDock_);
+  connect(planDock_, &PlanDock::paramsChanged, this, &MainWindow::updatePlanAvailability);
+  connect(planDock_, &PlanDock::paramsChanged, this, &MainWindow::updateScanPlan);
+
+  localiseDock_ = new LocaliseDock(view_, this);
+  localiseDock_->setCell(cell_);
+  addDockWidget(Qt::LeftDockWidgetArea, localiseDock_);
+  liveDock_ = new LiveImageDock(this);
+  addDockWidget(Qt::BottomDockWidgetArea, liveDock_);
+  splitDockWidget(logDock_, liveDock_, Qt::Horizontal);
+  scanDock_ = new ScanDock(view_, liveDock_, this);
+  scanDock_->setCell(cell_);
+  addDockWidget(Qt::LeftDockWidgetArea, scanDock_);
+  connect(localiseDock_, &LocaliseDock::acceptedPoseChanged, this, [this] {
+    scanDock_->setAcceptedPose(localiseDock_->acceptedPartPose());
+    updateStagePages();
+  });
+  connect(localiseDock_, &LocaliseDock::localiseFinished, this, [this] {
+    statusBar()->showMessage(tr("Localisation: %1").arg(localiseDock_->verdictText()), 5000);
+  });
+
+  layerToolBar_ = new QToolBar(this);
+  layerToolBar_->setObjectName(QStringLiteral("layerToolBar"));
+  layerToolBar_->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  addToolBar(Qt::TopToolBarArea, layerToolBar_);
+  layersMenu_ = new QMenu(this);
+  layersMenu_->setObjectName(QStringLiteral("layersMenu"));
+  const char* layerNames[kPlanLayerCount] = {
+      "layerRegionsAction",  "layerPatchesAction", "layerFrustumsAction", "layerTourAction",
+      "layerCoverageAction", "layerCellAction",    "layerRobotAction"};
+  for (int k = 0; k < kPlanLayerCount; ++k) {
+    auto* a = new QAction(this);
+    a->setObjectName(QLatin1String(layerNames[k]));
+    a->setCheckable(true);
+    a->setChecked(view_->layerVisible(static_cast<PlanLayer>(k)));
+    connect(a, &QAction::toggled, this,
+            [this, k](bool on) { view_->setLayerVisible(static_cast<PlanLayer>(k), on); });
+    layerToolBar_->addAction(a);
+    layersMenu_->addAction(a);
+    layerActions_ << a;
+  }
+  viewMenu_->insertMenu(viewMenu_->actions().value(0), layersMenu_);
+  viewMenu_->insertAction(viewMenu_->actions().value(1), planDock_->toggleViewAction());
+  viewMenu_->insertAction(viewMenu_->actions().value(1), previewDock_->toggleViewAction());
+  viewMenu_->insertAction(viewMenu_->actions().value(1), devicesDock_->toggleViewAction());
+  viewMenu_->insertAction(viewMenu_->actions().value(1), localiseDock_->toggleViewAction());
+  viewMenu_->insertAction(viewMenu_->actions().value(1), scanDock_->toggleViewAction());
+  viewMenu_->insertAction(viewMenu_->actions().value(1), liveDock_->toggleViewAction());
+}
+
+void MainWindow::setDevices(const CellDevices& devices) {
+  cellStatus_->setDevices(devices);
+  localiseDock_->setDevices(devices);
+  scanDock_->setDevices(devices);
+  if (devices.lineCamera) planDock_->setMaxLineRateHz(devices.lineCamera->limits().maxLineRateHz);
+  cellStatus_->connectAll();
+  updateStagePages();
+}
+
+void MainWindow::updatePlanAvailability() {
+  QString reason;
+  if (!part_) {
+    reason = tr("Load a part first (Part stage).");
+  } else if (const core::Result<void> ok = planDock_->params().validate(); !ok) {
+    reason = tr("Check the parameters: %1").arg(QString::fromStdString(ok.error().message));
+  }
+  planDock_->setPlanEnabled(reason.isEmpty(), reason);
+  planAction_->setEnabled(reason.isEmpty());
+}
+
+void MainWindow::updateStagePages() {
+  if (stagePages_.isEmpty() || !planDock_) return;
+  auto item = [](bool ok, const QString& text) {
+    return QStringLiteral("<tr><td style='padding-right:8px'>%1</td><td>%2</td></tr>")
+        .arg(ok ? QStringLiteral("✔") : QStringLiteral("✖"), text);
+  };
+  const QString notYet =
+      tr("This stage is not available in this version of SpecScan yet; nothing is "
+         "simulated in its place.");
+  stagePages_[0]->setText(
+      QStringLiteral("<h2>%1</h2><p>%2</p><table align='center'>%3</table><p style='color:gray'>%4</p>")
+          .arg(tr("Review"), tr("Available when:"), item(false, tr("a scan has been recorded")), notYet));
+}
+
+void MainWindow::updateViewForStage() {
+  if (!localiseDock_) return;
+  const bool cellStage = stage_ == Stage::kLocalise || stage_ == Stage::kScan;
+  view_->setPlanLayersSuppressed(cellStage);
+  localiseDock_->setOverlaysShown(stage_ == Stage::kLocalise);
+  view_->setOverlayVisible(OverlayLayer::kDefects, stage_ == Stage::kScan || stage_ == Stage::kReview);
+}
+
+void MainWindow::updateScanPlan() {
+  if (!scanDock_) return;
+  std::shared_ptr<const core::ScanPlan> plan;
+  if (plan_) plan = std::shared_ptr<const core::ScanPlan>(plan_, &plan_->plan);
+  scanDock_->setPlan(plan, planDock_->params(), planDock_->isStale());
+}
+
+void MainWindow::startPlan() {
+  updatePlanAvailability();
+  if (!part_ || job_->isRunning()) return;
+  const core::PlanParams params = planDock_->params();
+  if (const core::Result<void> ok = params.validate(); !ok) {
+    core::logWarning("plan parameters: " + ok.error().toString());
+    return;
+  }
+  if (stage_ != Stage::kPlan && stage_ != Stage::kPart) setStage(Stage::kPlan);
+  core::logInfo("planning " + part_->source.toStdString());
+  // The mesh stays alive with the part while the worker uses it.
+  std::shared_ptr<const core::Mesh> mesh(part_, &part_->loaded.mesh);
+  planJob_->start(part_->source, mesh, params, cell_);
+}
+
+void MainWindow::cancelPlan() {
+  if (!planJob_->isRunning()) return;
+  core::logInfo("cancel requested for planning");
+  statusBar()->showMessage(tr("Cancelling..."));
+  planJob_->cancel();
+}
+
+bool MainWindow::isPlanning() const {
+  return planJob_->isRunning();
+}
+
+void MainWindow::onPlanFinished(std::shared_ptr<const PlannedPart> result) {
+  planDock_->setRunning(false);
+  setLoadingUi(job_->isRunning());
+  if (!result) return;
+  plan_ = std::move(result);
+  view_->showPlan(plan_->view);
+  planDock_->showResult(*plan_);
+  updateScanPlan();
+  preview_->setPoses(nullptr);  // until the preview's inverse kinematics arrive
+  const core::PlanStats& s = plan_->plan.stats;
+  const QLocale c = QLocale::c();
+  core::logInfo(
+      QStringLiteral("planned %1: N_M %2, N_E %3, N_R %4, %5 patches, coverage %6 %, ready after %7 s")
+          .arg(plan_->source, QString::number(s.sampled), QString::number(s.exterior),
+               QString::number(s.regions), QString::number(s.patches), c.toString(s.coverage * 100.0, 'f', 1),
+               c.toString(plan_->wallS, 'f', 2))
+          .toStdString());
+  statusBar()->showMessage(
+      tr("Planned %1: %2 regions, %3 patches").arg(plan_->source).arg(s.regions).arg(s.patches), 5000);
+  updateStagePages();
+  emit planFinished();
+}
+
+void MainWindow::onPlanFailed(const core::Error& error) {
+  planDock_->setRunning(false);
+  setLoadingUi(job_->isRunning());
+  const QString details = errorDetails(error);
+  core::logError("planning failed: " + error.toString());
+  planDock_->setPlanEnabled(true, tr("Planning failed: %1").arg(details));
+  statusBar()->showMessage(tr("Planning failed"), 8000);
+  emit planFailed(details);
+}
+
+void MainWindow::onPatchPicked(int patch) {
+  if (!plan_ || patch < 0 || static_cast<size_t>(patch) >= plan_->plan.patches.size()) return;
+  const core::Patch& p = plan_->plan.patches[static_cast<size_t>(patch)];
+  const QLocale l;
+  int step = -1;
+  const auto& order = plan_->plan.tour.order;
+  for (size_t k = 0; k < order.size(); ++k) {
+    if (order[k] == patch) step = static_cast<int>(k);
+  }
+  planDock_->showPickInfo(
+      tr("<b>Patch %1</b> (region %2, pass %3 of the tour)<br>%4 × %5 mm, depth %6 mm, max. angle %7°<br>"
+         "%8 points, %9 lines at %10 kHz, ROI %11 px from %12")
+          .arg(patch)
+          .arg(p.region)
+          .arg(step + 1)
+          .arg(l.toString(p.lengthM * 1000.0, 'f', 1), l.toString(p.widthM * 1000.0, 'f', 1),
+               l.toString(p.depthM * 1000.0, 'f', 2),
+               l.toString(p.maxAngleRad * 180.0 / 3.14159265358979323846, 'f', 1))
+          .arg(p.points.size())
+          .arg(p.lines)
+          .arg(l.toString(p.lineRateHz / 1000.0, 'f', 2))
+          .arg(p.roiWidthPx)
+          .arg(p.roiOffsetPx));
+}
+
+void MainWindow::onRegionPicked(int region) {
+  if (!plan_ || region < 0 || static_cast<size_t>(region) >= plan_->plan.regions.regionCount()) return;
+  const core::Segmentation& s = plan_->plan.regions;
+  int patches = 0;
+  for (const core::Patch& p : plan_->plan.patches) patches += p.region == region ? 1 : 0;
+  const Eigen::Vector3d n = s.meanNormals[static_cast<size_t>(region)];
+  const QLocale l;
+  const QColor c = PartView::regionColour(region);
+  planDock_->showPickInfo(
+      tr("<b><span style='color:%1'>■</span> Region %2</b><br>%3 points, %4 patches, "
+         "max. angle to the mean normal %5°<br>mean normal (%6, %7, %8)")
+          .arg(c.name())
+          .arg(region)
+          .arg(region < static_cast<int>(s.sizes.size()) ? s.sizes[static_cast<size_t>(region)] : 0)
+          .arg(patches)
+          .arg(
+              l.toString(s.maxAngleRad[static_cast<size_t>(region)] * 180.0 / 3.14159265358979323846, 'f', 1),
+              l.toString(n.x(), 'f', 3), l.toString(n.y(), 'f', 3), l.toString(n.z(), 'f', 3)));
 }
 
 void MainWindow::rebuildRecentMenu() {
@@ -343,6 +759,18 @@ bool MainWindow::isLoading() const {
 void MainWindow::setCellFile(const QString& path) {
   if (!path.isEmpty() && path != cellFile_) {
     core::logInfo("cell file: " + QDir::toNativeSeparators(path).toStdString());
+  }
+  if (!path.isEmpty() && path != cellFile_) {
+    std::vector<std::string> warnings;
+    core::Result<core::CellDescription> cell = core::loadCellDescription(path.toStdString(), &warnings);
+    for (const std::string& w : warnings) core::logWarning(w);
+    if (cell) {
+      cell_ = std::move(cell).value();
+      if (localiseDock_) localiseDock_->setCell(cell_);
+      if (scanDock_) scanDock_->setCell(cell_);
+    } else {
+      core::logError("cell file not used, the default cell is shown: " + cell.error().toString());
+    }
   }
   cellFile_ = path;
   cellLabel_->setVisible(!path.isEmpty());
@@ -395,7 +823,7 @@ void MainWindow::updateTitle() {
 void MainWindow::setLoadingUi(bool loading) {
   progress_->setVisible(loading);
   cancelButton_->setVisible(loading);
-  cancelAction_->setEnabled(loading);
+  cancelAction_->setEnabled(loading || (planJob_ && planJob_->isRunning()));
   if (!loading) progress_->reset();
 }
 
@@ -436,7 +864,20 @@ void MainWindow::onLoadFinished(std::shared_ptr<const LoadedPart> part) {
   setLoadingUi(false);
   if (!part) return;
   part_ = std::move(part);
+  planJob_->cancel();
+  plan_.reset();
   view_->showPart(part_->view, part_->source);
+  planDock_->clearResult();
+  {
+    std::shared_ptr<const core::Mesh> mesh(part_, &part_->loaded.mesh);
+    localiseDock_->setPart(mesh, part_->source);
+    scanDock_->setPart(mesh, part_->source);
+    view_->setOverlay(OverlayLayer::kDefects, nullptr);
+    updateScanPlan();
+  }
+  preview_->setPoses(nullptr);
+  updatePlanAvailability();
+  updateStagePages();
   partDock_->setPart(part_);
   updatePartLabel();
   updateTitle();
@@ -481,6 +922,7 @@ void MainWindow::onLoadCancelled(const QString& source) {
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   job_->cancel();
+  planJob_->cancel();
   saveLayout();
   QMainWindow::closeEvent(event);
 }

@@ -7,12 +7,18 @@
 #include <QStringList>
 #include <memory>
 
+#include "core/cell/cell_description.h"
+
 class QAction;
 class QLabel;
 class QMenu;
 class QProgressBar;
 class QToolBar;
 class QToolButton;
+class QActionGroup;
+class QStackedWidget;
+class QUndoStack;
+class QDockWidget;
 
 namespace specscan::core {
 struct Error;
@@ -22,14 +28,31 @@ struct Error;
 namespace specscan {
 namespace ui {
 
+class CellHeader;
+class CellStatus;
+class DevicesDock;
+class LiveImageDock;
+class LocaliseDock;
 class LogDock;
+class ScanDock;
+class PathPreview;
+class PlanDock;
+class PlanJob;
+struct CellDevices;
+struct PlannedPart;
 class MeshLoadJob;
 class PartInfoDock;
 class PartView;
 class RecentFiles;
 struct LoadedPart;
 
-/// The first window. Loading runs on a worker (MeshLoadJob); the GUI thread only shows results.
+/// The workflow stages, in order.
+enum class Stage { kPart = 0, kPlan = 1, kLocalise = 2, kScan = 3, kReview = 4 };
+constexpr int kStageCount = 5;
+
+/// The main window, organised around the workflow Part -> Plan -> Localise -> Scan -> Review (stage tool bar,
+/// Ctrl+1..5), with the cell header always on top. Each stage remembers its own dock layout.
+/// Loading runs on a worker (MeshLoadJob); the GUI thread only shows results.
 /// Layout (geometry and dock state) is restored at construction and saved on close. GUI thread only.
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -59,6 +82,30 @@ class MainWindow : public QMainWindow {
   QString partStatusText() const;
   std::shared_ptr<const LoadedPart> currentPart() const { return part_; }
 
+  /// Hands the cell's devices to the window (the header, the devices dock) and connects them.
+  void setDevices(const CellDevices& devices);
+  CellStatus* cellStatus() const { return cellStatus_; }
+  CellHeader* cellHeader() const { return header_; }
+  const core::CellDescription& cellDescription() const { return cell_; }
+
+  Stage stage() const { return stage_; }
+  void setStage(Stage stage);
+
+  /// Plans the current part with the Plan dock's parameters (F5); cancels a plan in progress first.
+  void startPlan();
+  void cancelPlan();
+  bool isPlanning() const;
+  std::shared_ptr<const PlannedPart> currentPlan() const { return plan_; }
+  PlanDock* planDock() const { return planDock_; }
+  PathPreview* pathPreview() const { return preview_; }
+  DevicesDock* devicesDock() const { return devicesDock_; }
+  LocaliseDock* localiseDock() const { return localiseDock_; }
+  ScanDock* scanDock() const { return scanDock_; }
+  LiveImageDock* liveImageDock() const { return liveDock_; }
+  QUndoStack* undoStack() const { return undo_; }
+  /// The checkable View > Layers action of a plan layer (index as PlanLayer).
+  QAction* layerAction(int layer) const { return layerActions_.value(layer); }
+
   PartView* partView() const { return view_; }
   LogDock* logDock() const { return logDock_; }
   PartInfoDock* partInfoDock() const { return partDock_; }
@@ -75,6 +122,10 @@ class MainWindow : public QMainWindow {
   /// message: the core Error's toString() (technical, untranslated).
   void loadFailed(const QString& message);
   void loadCancelled(const QString& source);
+  void planFinished();
+  void planFailed(const QString& message);
+  void planCancelled();
+  void stageChanged(int stage);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -104,11 +155,48 @@ class MainWindow : public QMainWindow {
   void onLoadFinished(std::shared_ptr<const LoadedPart> part);
   void onLoadFailed(const QString& source, const core::Error& error);
   void onLoadCancelled(const QString& source);
+  void createWorkflow();
+  void applyStageDefaults(Stage stage);
+  void updatePlanAvailability();
+  void updateStagePages();
+  void updateViewForStage();
+  void updateScanPlan();
+  void onPlanFinished(std::shared_ptr<const PlannedPart> result);
+  void onPlanFailed(const core::Error& error);
+  void onPatchPicked(int patch);
+  void onRegionPicked(int region);
 
   PartView* view_ = nullptr;
   LogDock* logDock_ = nullptr;
   PartInfoDock* partDock_ = nullptr;
   QToolBar* mainToolBar_ = nullptr;
+  QToolBar* stageToolBar_ = nullptr;
+  QToolBar* layerToolBar_ = nullptr;
+  QActionGroup* stageGroup_ = nullptr;
+  QList<QAction*> stageActions_;
+  QList<QAction*> layerActions_;
+  QAction* planAction_ = nullptr;
+  QAction* undoAction_ = nullptr;
+  QAction* redoAction_ = nullptr;
+  QMenu* editMenu_ = nullptr;
+  QMenu* layersMenu_ = nullptr;
+  QStackedWidget* pages_ = nullptr;
+  QList<QLabel*> stagePages_;
+  CellStatus* cellStatus_ = nullptr;
+  CellHeader* header_ = nullptr;
+  DevicesDock* devicesDock_ = nullptr;
+  PlanDock* planDock_ = nullptr;
+  LocaliseDock* localiseDock_ = nullptr;
+  ScanDock* scanDock_ = nullptr;
+  LiveImageDock* liveDock_ = nullptr;
+  QDockWidget* previewDock_ = nullptr;
+  PathPreview* preview_ = nullptr;
+  PlanJob* planJob_ = nullptr;
+  QUndoStack* undo_ = nullptr;
+  std::shared_ptr<const PlannedPart> plan_;
+  core::CellDescription cell_;
+  Stage stage_ = Stage::kPart;
+  QByteArray stageStates_[kStageCount];
   MeshLoadJob* job_ = nullptr;
   RecentFiles* recent_ = nullptr;
 

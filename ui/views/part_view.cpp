@@ -4,21 +4,27 @@
 #include <vtkActor.h>
 #include <vtkActor2D.h>
 #include <vtkAxesActor.h>
+#include <vtkBillboardTextActor3D.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCaptionActor2D.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCellPicker.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkIntArray.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkLightKit.h>
 #include <vtkMath.h>
 #include <vtkNew.h>
 #include <vtkOrientationMarkerWidget.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPolyDataMapper2D.h>
 #include <vtkPolyDataNormals.h>
+#include <vtkPropCollection.h>
 #include <vtkProperty.h>
 #include <vtkProperty2D.h>
 #include <vtkRenderWindowInteractor.h>
@@ -26,13 +32,19 @@
 #include <vtkSmartPointer.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkTubeFilter.h>
+#include <vtkUnsignedCharArray.h>
+#include <QElapsedTimer>
 #include <QEvent>
 #include <QGridLayout>
 #include <QLabel>
 #include <QLocale>
+#include <QMouseEvent>
+#include <QTimer>
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_set>
 
 // Nested form on purpose: Qt 5 lupdate does not understand "namespace a::b {" and would lose tr() contexts.
 namespace specscan {
@@ -41,6 +53,25 @@ namespace ui {
 class PartView::Prepared {
  public:
   vtkSmartPointer<vtkPolyData> polyData;  // mm, with point normals split at sharp edges
+};
+
+/// One poly data per layer with an "id" cell array (patch or region index) for picking, colours as cell or
+/// point scalars; the cell model and the transforms that place the robot.
+class PartView::PreparedPlan {
+ public:
+  vtkSmartPointer<vtkPolyData> layers[kPlanLayerCount];
+  struct Label {
+    Eigen::Vector3d positionMm;
+    int number = 0;
+  };
+  std::vector<Label> tourLabels;
+  core::UrKinematics kinematics{core::UrModel::kUr3};
+  Eigen::Isometry3d T_part_base = Eigen::Isometry3d::Identity();  ///< m
+  Eigen::Isometry3d T_flange_camera = Eigen::Isometry3d::Identity();
+  int regionCount = 0;
+  int patchCount = 0;
+  double gammaDeg = 0.0;
+  double coverage = 0.0;
 };
 
 namespace {
@@ -59,7 +90,204 @@ void styleAxisCaption(vtkCaptionActor2D* caption, double r, double g, double b) 
   caption->GetTextActor()->SetTextScaleModeToNone();
 }
 
+// ---- plan layer builders (worker thread) -------------------------------------------------------------
+
+struct LayerBuilder {
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkCellArray> verts;
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkUnsignedCharArray> colours;  // per cell
+  vtkNew<vtkIntArray> ids;               // per cell
+
+  LayerBuilder() {
+    points->SetDataTypeToFloat();
+    colours->SetNumberOfComponents(3);
+    colours->SetName("colour");
+    ids->SetName("id");
+  }
+  vtkIdType point(const Eigen::Vector3d& pMm) { return points->InsertNextPoint(pMm.x(), pMm.y(), pMm.z()); }
+  void tag(const QColor& c, int id) {
+    const unsigned char rgb[3] = {static_cast<unsigned char>(c.red()), static_cast<unsigned char>(c.green()),
+                                  static_cast<unsigned char>(c.blue())};
+    colours->InsertNextTypedTuple(rgb);
+    ids->InsertNextValue(id);
+  }
+  void polyline(const std::vector<Eigen::Vector3d>& pts, const QColor& c, int id) {
+    std::vector<vtkIdType> idx;
+    for (const auto& p : pts) idx.push_back(point(p));
+    lines->InsertNextCell(static_cast<vtkIdType>(idx.size()), idx.data());
+    tag(c, id);
+  }
+  void quad(const Eigen::Vector3d* corners, const QColor& c, int id) {
+    vtkIdType idx[4];
+    for (int i = 0; i < 4; ++i) idx[i] = point(corners[i]);
+    polys->InsertNextCell(4, idx);
+    tag(c, id);
+  }
+  // Cells must be ordered verts, lines, polys for cell data to line up: build each layer with one kind only,
+  // except for boxes (polys only).
+  vtkSmartPointer<vtkPolyData> finish() {
+    auto pd = vtkSmartPointer<vtkPolyData>::New();
+    pd->SetPoints(points);
+    if (verts->GetNumberOfCells() > 0) pd->SetVerts(verts);
+    if (lines->GetNumberOfCells() > 0) pd->SetLines(lines);
+    if (polys->GetNumberOfCells() > 0) pd->SetPolys(polys);
+    pd->GetCellData()->SetScalars(colours);
+    pd->GetCellData()->AddArray(ids);
+    return pd;
+  }
+};
+
+Eigen::Vector3d mm(const Eigen::Vector3d& m) {
+  return m * kMmPerMetre;
+}
+
+void addBox(LayerBuilder& b, const Eigen::Isometry3d& T_part_box, const Eigen::Vector3d& sizeM,
+            const QColor& c, int id) {
+  const Eigen::Vector3d h = sizeM / 2.0;
+  auto corner = [&](int i) {
+    return mm(T_part_box *
+              Eigen::Vector3d((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z()));
+  };
+  const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& f : faces) {
+    const Eigen::Vector3d q[4] = {corner(f[0]), corner(f[1]), corner(f[2]), corner(f[3])};
+    b.quad(q, c, id);
+  }
+}
+
 }  // namespace
+
+QColor PartView::regionColour(int index) {
+  // Golden-angle hues within [30, 330] deg (red is reserved for uncovered points), two brightness levels.
+  const double hue = 30.0 + std::fmod(index * 137.50776, 300.0);
+  const double value = (index % 2 == 0) ? 0.95 : 0.78;
+  return QColor::fromHsvF(hue / 360.0, 0.62, value);
+}
+
+std::shared_ptr<const PartView::PreparedPlan> PartView::preparePlan(const core::ScanPlan& plan,
+                                                                    const core::CellDescription& cell) {
+  auto out = std::make_shared<PreparedPlan>();
+  out->regionCount = static_cast<int>(plan.regions.regionCount());
+  out->patchCount = static_cast<int>(plan.patches.size());
+  out->gammaDeg = plan.params.segmentation.gammaRad * 180.0 / 3.14159265358979323846;
+  out->coverage = plan.coverage.fraction;
+  const size_t n = std::min(plan.points.size(), plan.normals.size());
+
+  {  // regions: one vertex cell per point (cell id = point id), nudged 0.3 mm out so the mesh does not hide
+     // it
+    LayerBuilder b;
+    b.points->Allocate(static_cast<vtkIdType>(n));
+    for (size_t i = 0; i < n; ++i) {
+      const int region = i < plan.regions.labels.size() ? plan.regions.labels[i] : -1;
+      const vtkIdType id = b.point(mm(plan.points[i] + plan.normals[i] * 0.0003));
+      b.verts->InsertNextCell(1, &id);
+      b.tag(region >= 0 ? regionColour(region) : QColor(128, 128, 128), region);
+    }
+    out->layers[static_cast<int>(PlanLayer::kRegions)] = b.finish();
+  }
+  {  // patches: outline + arrow along the travel direction
+    LayerBuilder b;
+    const QColor outline(245, 246, 248);
+    for (size_t k = 0; k < plan.patches.size(); ++k) {
+      const core::Patch& p = plan.patches[k];
+      const Eigen::Isometry3d& T = p.T_part_patch;
+      const double l = p.lengthM, w = std::max(p.widthM, 1e-4) / 2.0;
+      auto at = [&](double x, double y) { return mm(T * Eigen::Vector3d(x, y, 0.0)); };
+      b.polyline({at(0, -w), at(l, -w), at(l, w), at(0, w), at(0, -w)}, outline, static_cast<int>(k));
+      const double head = std::min(0.25 * l, 1.5 * w + 0.001);
+      b.polyline({at(0.15 * l, 0), at(0.85 * l, 0)}, outline, static_cast<int>(k));
+      b.polyline({at(0.85 * l - head, -0.6 * head), at(0.85 * l, 0), at(0.85 * l - head, 0.6 * head)},
+                 outline, static_cast<int>(k));
+    }
+    out->layers[static_cast<int>(PlanLayer::kPatches)] = b.finish();
+  }
+  {  // frustums at each pass start: apex at the camera, base on the focal plane (V_F wide, 1/4 V_F deep)
+    LayerBuilder b;
+    const QColor colour(120, 200, 235);
+    const double vf = plan.params.patches.optics.fieldOfViewM();
+    const double wd = plan.params.patches.optics.workingDistanceM;
+    for (size_t k = 0; k < plan.patches.size(); ++k) {
+      const Eigen::Isometry3d& T = plan.patches[k].T_part_cameraStart;
+      const Eigen::Vector3d apex = mm(T.translation());
+      const Eigen::Vector3d c[4] = {
+          mm(T * Eigen::Vector3d(-vf / 8, -vf / 2, wd)), mm(T * Eigen::Vector3d(vf / 8, -vf / 2, wd)),
+          mm(T * Eigen::Vector3d(vf / 8, vf / 2, wd)), mm(T * Eigen::Vector3d(-vf / 8, vf / 2, wd))};
+      const int id = static_cast<int>(k);
+      b.polyline({c[0], c[1], c[2], c[3], c[0]}, colour, id);
+      for (const auto& corner : c) b.polyline({apex, corner}, colour, id);
+    }
+    out->layers[static_cast<int>(PlanLayer::kFrustums)] = b.finish();
+  }
+  {  // tour: passes and transfers as one polyline, every k-th pass numbered
+    LayerBuilder b;
+    std::vector<Eigen::Vector3d> path;
+    const size_t steps = plan.tour.order.size();
+    const size_t every = std::max<size_t>(1, steps / 30);
+    for (size_t k = 0; k < steps; ++k) {
+      const Eigen::Isometry3d s = core::tourStartPose(plan.patches, plan.tour, k);
+      const Eigen::Isometry3d e = core::tourEndPose(plan.patches, plan.tour, k);
+      path.push_back(mm(s.translation()));
+      path.push_back(mm(e.translation()));
+      if (k % every == 0) out->tourLabels.push_back({mm(s.translation()), static_cast<int>(k + 1)});
+    }
+    if (path.size() >= 2) b.polyline(path, QColor(255, 214, 120), -1);
+    out->layers[static_cast<int>(PlanLayer::kTour)] = b.finish();
+  }
+  {  // coverage: passes per planning point (heat map), uncovered check points red
+    LayerBuilder b;
+    std::vector<int> count(n, 0);
+    for (const core::Patch& p : plan.patches) {
+      for (int i : p.points) {
+        if (i >= 0 && static_cast<size_t>(i) < n) ++count[static_cast<size_t>(i)];
+      }
+    }
+    const QColor heat[4] = {QColor(200, 30, 30), QColor(60, 90, 170), QColor(70, 170, 160),
+                            QColor(235, 225, 120)};
+    for (size_t i = 0; i < n; ++i) {
+      const vtkIdType id = b.point(mm(plan.points[i] + plan.normals[i] * 0.0003));
+      b.verts->InsertNextCell(1, &id);
+      b.tag(heat[std::min(count[i], 3)], count[i]);
+    }
+    for (const Eigen::Vector3d& u : plan.coverage.uncovered) {
+      const vtkIdType id = b.point(mm(u));
+      b.verts->InsertNextCell(1, &id);
+      b.tag(heat[0], 0);
+    }
+    out->layers[static_cast<int>(PlanLayer::kCoverage)] = b.finish();
+  }
+  // The cell, in the part frame.
+  out->T_part_base = cell.T_base_part.inverse();
+  out->T_flange_camera = cell.T_flange_camera;
+  out->kinematics = core::UrKinematics(cell.robotModel, cell.T_flange_camera);
+  {
+    LayerBuilder b;
+    const Eigen::Vector3d nBase = cell.tableNormal_base.normalized();
+    // Table: a 0.9 x 0.7 m slab under base and part, its top on the table plane.
+    Eigen::Isometry3d T_base_table = Eigen::Isometry3d::Identity();
+    T_base_table.linear() =
+        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), nBase).toRotationMatrix();
+    const Eigen::Vector3d mid = 0.5 * (Eigen::Vector3d::Zero() + cell.T_base_part.translation());
+    T_base_table.translation() = mid - nBase * (nBase.dot(mid - cell.tablePoint_base)) - nBase * 0.01;
+    addBox(b, out->T_part_base * T_base_table, Eigen::Vector3d(0.9, 0.7, 0.02), QColor(96, 100, 106), 0);
+    // Robot base: a 0.12 m block of the mount.
+    addBox(b, out->T_part_base * Eigen::Translation3d(0, 0, 0.03), Eigen::Vector3d(0.128, 0.128, 0.06),
+           QColor(70, 74, 80), 1);
+    // Depth camera: a 0.18 x 0.04 x 0.04 m housing, its field of view as thin lines is left out for clarity.
+    addBox(b, out->T_part_base * cell.T_base_depth, Eigen::Vector3d(0.165, 0.04, 0.03), QColor(40, 42, 46),
+           2);
+    out->layers[static_cast<int>(PlanLayer::kCell)] = b.finish();
+  }
+  out->layers[static_cast<int>(PlanLayer::kRobot)] = vtkSmartPointer<vtkPolyData>::New();
+  return out;
+}
+
+struct PartView::PreparedOverlay {
+  vtkSmartPointer<vtkPolyData> polyData;  // mm, part frame, RGB point colours in "colours"
+  int count = 0;
+};
 
 struct PartView::Impl {
   QVTKOpenGLNativeWidget* widget = nullptr;
@@ -76,6 +304,44 @@ struct PartView::Impl {
   vtkNew<vtkCallbackCommand> startCallback;
   std::shared_ptr<const Prepared> part;
   QString label;
+
+  // Plan layers: one mapper and actor each.
+  vtkNew<vtkPolyDataMapper> layerMappers[kPlanLayerCount];
+  vtkNew<vtkActor> layerActors[kPlanLayerCount];
+  bool layerOn[kPlanLayerCount] = {true, true, false, false, false, true, true};
+  std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> tourLabels;
+  std::shared_ptr<const PreparedPlan> plan;
+  vtkNew<vtkPolyData> robotSkeleton;
+  vtkNew<vtkTubeFilter> robotTubes;
+  vtkNew<vtkPolyData> markerGeometry;
+  vtkNew<vtkPolyDataMapper> markerMapper;
+  vtkNew<vtkActor> marker3d;
+  vtkNew<vtkCellPicker> picker;
+  QLabel* legend = nullptr;
+  // Localise / Scan overlays: one mapper and actor each.
+  vtkNew<vtkPolyDataMapper> overlayMappers[kOverlayLayerCount];
+  vtkNew<vtkActor> overlayActors[kOverlayLayerCount];
+  std::shared_ptr<const PreparedOverlay> overlays[kOverlayLayerCount];
+  bool overlayOn[kOverlayLayerCount] = {true, true, true, true, true};
+  bool planSuppressed = false;
+  bool renderPending = false;
+  QPoint pressPos;
+  bool pressed = false;
+
+  void applyLayerVisibility() {
+    for (int k = 0; k < kPlanLayerCount; ++k)
+      layerActors[k]->SetVisibility(plan != nullptr && layerOn[k] && !planSuppressed);
+    for (int k = 0; k < kOverlayLayerCount; ++k)
+      overlayActors[k]->SetVisibility(overlays[k] != nullptr && overlays[k]->count > 0 && overlayOn[k]);
+    // The tube filter has nothing to draw until the path preview has posed the arm.
+    if (robotSkeleton->GetNumberOfPoints() < 2)
+      layerActors[static_cast<int>(PlanLayer::kRobot)]->SetVisibility(false);
+    const bool labels = plan != nullptr && !planSuppressed && layerOn[static_cast<int>(PlanLayer::kTour)];
+    for (auto& a : tourLabels) a->SetVisibility(labels);
+    marker3d->SetVisibility(plan != nullptr && !planSuppressed &&
+                            layerOn[static_cast<int>(PlanLayer::kRobot)] &&
+                            markerGeometry->GetNumberOfPoints() > 0);
+  }
 
   static void onRenderStart(vtkObject*, unsigned long, void* clientData, void*) {
     static_cast<Impl*>(clientData)->updateScaleBar();
@@ -138,6 +404,17 @@ struct PartView::Impl {
   void render() {
     if (widget) widget->renderWindow()->Render();
   }
+
+  /// One render at the next event-loop turn, however many overlay changes come before it.
+  void scheduleRender() {
+    if (renderPending || !widget) return;
+    renderPending = true;
+    QTimer::singleShot(0, widget, [this] {
+      renderPending = false;
+      render();
+      widget->update();
+    });
+  }
 };
 
 std::shared_ptr<const PartView::Prepared> PartView::prepare(const core::Mesh& mesh) {
@@ -187,6 +464,10 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
   d_->widget->setObjectName(QStringLiteral("partRenderWidget"));
   d_->widget->setRenderWindow(d_->window);
   d_->window->AddRenderer(d_->renderer);
+  // FXAA instead of 8x multisampling: the same smooth edges on a GPU, and several times cheaper under a
+  // software OpenGL (Mesa llvmpipe), where multisampled framebuffers dominate the frame time.
+  d_->window->SetMultiSamples(0);
+  d_->renderer->UseFXAAOn();
   layout->addWidget(d_->widget, 0, 0);
 
   // Qt, not VTK, draws the placeholder: VTK's built-in font has no CJK glyphs.
@@ -199,6 +480,14 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
   d_->placeholder->setStyleSheet(
       QStringLiteral("QLabel { color: #f2f3f5; font-size: 12pt; background: transparent; }"));
   layout->addWidget(d_->placeholder, 0, 0, Qt::AlignCenter);
+  d_->legend = new QLabel(this);
+  d_->legend->setObjectName(QStringLiteral("planLegend"));
+  d_->legend->setAttribute(Qt::WA_TransparentForMouseEvents);
+  d_->legend->setStyleSheet(QStringLiteral(
+      "QLabel { color: #f2f3f5; background: rgba(30, 32, 36, 150); padding: 6px; border-radius: 4px; }"));
+  d_->legend->setVisible(false);
+  layout->addWidget(d_->legend, 0, 0, Qt::AlignTop | Qt::AlignLeft);
+  d_->widget->installEventFilter(this);
   setPlaceholderText(
       tr("No part loaded.\nOpen a mesh or CAD file with File \u25B8 Open\u2026, pick a demo part, "
          "or drop a file here."));
@@ -223,6 +512,72 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
   prop->SetSpecularColor(1.0, 1.0, 1.0);
   d_->actor->SetVisibility(false);
   r->AddActor(d_->actor);
+
+  // Plan layers. Points and lines are unlit flat colours so they read the same from every side.
+  for (int k = 0; k < kPlanLayerCount; ++k) {
+    vtkPolyDataMapper* m = d_->layerMappers[k];
+    m->SetScalarModeToUseCellData();
+    m->SetColorModeToDirectScalars();
+    m->ScalarVisibilityOn();
+    vtkActor* a = d_->layerActors[k];
+    a->SetMapper(m);
+    a->SetVisibility(false);
+    a->PickableOff();
+    vtkProperty* p = a->GetProperty();
+    const auto layer = static_cast<PlanLayer>(k);
+    if (layer == PlanLayer::kRegions || layer == PlanLayer::kCoverage) {
+      p->SetPointSize(3.0F);
+      p->LightingOff();
+    } else if (layer == PlanLayer::kCell) {
+      p->SetAmbient(0.25);
+    } else if (layer == PlanLayer::kRobot) {
+      m->ScalarVisibilityOff();
+      p->SetColor(0.80, 0.82, 0.85);
+      p->SetSpecular(0.4);
+    } else {
+      p->SetLineWidth(layer == PlanLayer::kTour ? 2.0F : 1.5F);
+      p->LightingOff();
+    }
+    r->AddActor(a);
+  }
+  d_->layerActors[static_cast<int>(PlanLayer::kRegions)]->PickableOn();
+  d_->layerActors[static_cast<int>(PlanLayer::kPatches)]->PickableOn();
+  d_->layerActors[static_cast<int>(PlanLayer::kFrustums)]->PickableOn();
+  d_->robotTubes->SetInputData(d_->robotSkeleton);
+  d_->robotTubes->SetRadius(28.0);
+  d_->robotTubes->SetNumberOfSides(16);
+  d_->robotTubes->CappingOn();
+  d_->layerMappers[static_cast<int>(PlanLayer::kRobot)]->SetInputConnection(d_->robotTubes->GetOutputPort());
+  d_->markerMapper->SetInputData(d_->markerGeometry);
+  d_->marker3d->SetMapper(d_->markerMapper);
+  d_->marker3d->GetProperty()->SetColor(1.0, 1.0, 1.0);
+  d_->marker3d->GetProperty()->SetLineWidth(3.0F);
+  d_->marker3d->GetProperty()->LightingOff();
+  d_->marker3d->SetVisibility(false);
+  d_->marker3d->PickableOff();
+  r->AddActor(d_->marker3d);
+  // Overlays: the cloud as small points, boundaries and defects as shaded spheres, the plane translucent.
+  const double pointSizes[kOverlayLayerCount] = {2.0, 1.0, 4.0, 4.0, 13.0};
+  for (int k = 0; k < kOverlayLayerCount; ++k) {
+    vtkMapper* m = d_->overlayMappers[k];
+    m->SetScalarModeToUsePointFieldData();
+    m->SelectColorArray("colours");
+    m->SetColorModeToDirectScalars();
+    m->ScalarVisibilityOn();
+    vtkActor* a = d_->overlayActors[k];
+    a->SetMapper(m);
+    a->PickableOff();
+    a->GetProperty()->SetPointSize(static_cast<float>(pointSizes[k] * devicePixelRatioF()));
+    a->GetProperty()->SetRenderPointsAsSpheres(k >= static_cast<int>(OverlayLayer::kBoundaryBefore));
+    a->GetProperty()->LightingOff();
+    if (k == static_cast<int>(OverlayLayer::kTablePlane)) a->GetProperty()->SetOpacity(0.28);
+    if (k == static_cast<int>(OverlayLayer::kDefects)) a->GetProperty()->LightingOn();
+    a->SetVisibility(false);
+    r->AddActor(a);
+  }
+  d_->actor->PickableOff();
+  d_->picker->SetTolerance(0.004);
+  d_->picker->PickFromListOff();
 
   vtkNew<vtkPolyDataMapper2D> barMapper;
   barMapper->SetInputData(d_->scaleBarGeometry);
@@ -273,6 +628,7 @@ void PartView::showPart(std::shared_ptr<const Prepared> part, const QString& lab
   d_->mapper->SetInputData(d_->part ? d_->part->polyData.Get() : nullptr);
   d_->actor->SetVisibility(d_->part != nullptr);
   d_->placeholder->setVisible(d_->part == nullptr);
+  showPlan(nullptr);
   resetCamera();
 }
 
@@ -304,6 +660,242 @@ void PartView::resetCamera() {
   d_->renderer->ResetCameraClippingRange(bounds);
   d_->render();
   d_->widget->update();
+}
+
+void PartView::showPlan(std::shared_ptr<const PreparedPlan> plan) {
+  vtkRenderer* r = d_->renderer;
+  for (auto& a : d_->tourLabels) r->RemoveActor(a);
+  d_->tourLabels.clear();
+  d_->plan = std::move(plan);
+  const PreparedPlan* p = d_->plan.get();
+  for (int k = 0; k < kPlanLayerCount; ++k) {
+    if (k == static_cast<int>(PlanLayer::kRobot)) continue;
+    d_->layerMappers[k]->SetInputData(p ? p->layers[k].Get() : nullptr);
+  }
+  d_->robotSkeleton->Initialize();
+  d_->markerGeometry->Initialize();
+  if (p) {
+    for (const PreparedPlan::Label& l : p->tourLabels) {
+      vtkNew<vtkBillboardTextActor3D> a;
+      a->SetInput(QString::number(l.number).toUtf8().constData());
+      a->SetPosition(l.positionMm.x(), l.positionMm.y(), l.positionMm.z());
+      a->GetTextProperty()->SetColor(1.0, 0.86, 0.5);
+      a->GetTextProperty()->SetFontSize(static_cast<int>(12 * devicePixelRatioF()));
+      a->GetTextProperty()->BoldOn();
+      a->PickableOff();
+      r->AddActor(a);
+      d_->tourLabels.emplace_back(a);
+    }
+    const QLocale locale;
+    d_->legend->setText(tr("Regions N<sub>R</sub> = %1 (γ = %2°)<br>Patches: %3<br>Coverage: %4 %"
+                           "<br><span style='color:#f28b82'>■</span> not covered (coverage layer)")
+                            .arg(p->regionCount)
+                            .arg(locale.toString(p->gammaDeg, 'f', 0))
+                            .arg(p->patchCount)
+                            .arg(locale.toString(p->coverage * 100.0, 'f', 1)));
+  }
+  d_->legend->setVisible(p != nullptr && !d_->planSuppressed);
+  d_->applyLayerVisibility();
+  d_->render();
+  d_->widget->update();
+}
+
+bool PartView::hasPlan() const {
+  return d_->plan != nullptr;
+}
+
+std::shared_ptr<const PartView::PreparedOverlay> PartView::prepareOverlay(
+    const std::vector<Eigen::Vector3d>& pointsM, const std::vector<QRgb>& colours, bool polygon) {
+  auto out = std::make_shared<PreparedOverlay>();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetName("colours");
+  rgb->SetNumberOfComponents(3);
+  const bool perPoint = colours.size() == pointsM.size();
+  for (size_t i = 0; i < pointsM.size(); ++i) {
+    const Eigen::Vector3d& p = pointsM[i];
+    if (!p.allFinite()) continue;
+    points->InsertNextPoint(p.x() * kMmPerMetre, p.y() * kMmPerMetre, p.z() * kMmPerMetre);
+    const QRgb c = perPoint ? colours[i] : qRgb(170, 174, 180);
+    const unsigned char v[3] = {static_cast<unsigned char>(qRed(c)), static_cast<unsigned char>(qGreen(c)),
+                                static_cast<unsigned char>(qBlue(c))};
+    rgb->InsertNextTypedTuple(v);
+  }
+  const vtkIdType n = points->GetNumberOfPoints();
+  vtkNew<vtkCellArray> cells;
+  if (polygon && n >= 3) {
+    std::vector<vtkIdType> ids(static_cast<size_t>(n));
+    for (vtkIdType i = 0; i < n; ++i) ids[static_cast<size_t>(i)] = i;
+    cells->InsertNextCell(n, ids.data());
+  } else {
+    for (vtkIdType i = 0; i < n; ++i) cells->InsertNextCell(1, &i);
+  }
+  out->polyData = vtkSmartPointer<vtkPolyData>::New();
+  out->polyData->SetPoints(points);
+  if (polygon && n >= 3) {
+    out->polyData->SetPolys(cells);
+  } else {
+    out->polyData->SetVerts(cells);
+  }
+  out->polyData->GetPointData()->AddArray(rgb);
+  out->count = static_cast<int>(n);
+  return out;
+}
+
+QColor PartView::defectClassColour(int defectClass) {
+  switch (defectClass) {
+    case 0:
+      return QColor(229, 57, 53);  // scratch: red
+    case 1:
+      return QColor(251, 140, 0);  // pit / dent: orange
+    case 2:
+      return QColor(30, 136, 229);  // dust: blue
+    default:
+      return QColor(142, 36, 170);  // other: purple
+  }
+}
+
+void PartView::setOverlay(OverlayLayer layer, std::shared_ptr<const PreparedOverlay> overlay) {
+  const int k = static_cast<int>(layer);
+  d_->overlays[k] = std::move(overlay);
+  d_->overlayMappers[k]->SetInputData(d_->overlays[k] ? d_->overlays[k]->polyData.Get() : nullptr);
+  d_->applyLayerVisibility();
+  d_->scheduleRender();
+}
+
+int PartView::overlayPointCount(OverlayLayer layer) const {
+  const auto& o = d_->overlays[static_cast<int>(layer)];
+  return o ? o->count : 0;
+}
+
+void PartView::setOverlayVisible(OverlayLayer layer, bool visible) {
+  d_->overlayOn[static_cast<int>(layer)] = visible;
+  d_->applyLayerVisibility();
+  d_->scheduleRender();
+}
+
+bool PartView::overlayVisible(OverlayLayer layer) const {
+  return d_->overlayOn[static_cast<int>(layer)];
+}
+
+void PartView::setPlanLayersSuppressed(bool suppressed) {
+  d_->planSuppressed = suppressed;
+  d_->legend->setVisible(d_->plan != nullptr && !suppressed);
+  d_->applyLayerVisibility();
+  d_->scheduleRender();
+}
+
+void PartView::setLayerVisible(PlanLayer layer, bool visible) {
+  d_->layerOn[static_cast<int>(layer)] = visible;
+  d_->applyLayerVisibility();
+  d_->render();
+  d_->widget->update();
+}
+
+bool PartView::layerVisible(PlanLayer layer) const {
+  return d_->layerOn[static_cast<int>(layer)];
+}
+
+void PartView::setRobotJoints(const core::JointVector& q) {
+  if (!d_->plan) return;
+  const PreparedPlan& p = *d_->plan;
+  const std::array<Eigen::Isometry3d, 7> frames = p.kinematics.forwardFrames(q);
+  vtkNew<vtkPoints> pts;
+  // Base column, then the DH frame origins (shoulder, elbow, wrists, flange) and the camera on its holder.
+  std::vector<Eigen::Vector3d> chain;
+  chain.push_back(mm(p.T_part_base * Eigen::Vector3d(0, 0, 0.0)));
+  for (const Eigen::Isometry3d& f : frames) chain.push_back(mm(p.T_part_base * f.translation()));
+  chain.push_back(mm(p.T_part_base * (frames[6] * p.T_flange_camera).translation()));
+  vtkNew<vtkCellArray> lines;
+  std::vector<vtkIdType> ids;
+  for (const Eigen::Vector3d& c : chain) {
+    // Consecutive identical points (zero-length links) break the tube filter's normals.
+    if (!ids.empty()) {
+      double last[3];
+      pts->GetPoint(ids.back(), last);
+      if ((Eigen::Vector3d(last[0], last[1], last[2]) - c).norm() < 1e-3) continue;
+    }
+    ids.push_back(pts->InsertNextPoint(c.x(), c.y(), c.z()));
+  }
+  lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+  d_->robotSkeleton->SetPoints(pts);
+  d_->robotSkeleton->SetLines(lines);
+  d_->robotSkeleton->Modified();
+  d_->applyLayerVisibility();
+  d_->widget->update();  // coalesced: one render per paint, however often the preview ticks
+}
+
+void PartView::setPreviewCamera(const Eigen::Isometry3d* T_part_camera) {
+  d_->markerGeometry->Initialize();
+  if (T_part_camera && d_->plan) {
+    LayerBuilder b;
+    const Eigen::Isometry3d& T = *T_part_camera;
+    const double s = 0.008;
+    const Eigen::Vector3d apex = mm(T.translation());
+    const Eigen::Vector3d c[4] = {mm(T * Eigen::Vector3d(-s, -s, 2 * s)),
+                                  mm(T * Eigen::Vector3d(s, -s, 2 * s)), mm(T * Eigen::Vector3d(s, s, 2 * s)),
+                                  mm(T * Eigen::Vector3d(-s, s, 2 * s))};
+    b.polyline({c[0], c[1], c[2], c[3], c[0]}, QColor(255, 255, 255), 0);
+    for (const auto& corner : c) b.polyline({apex, corner}, QColor(255, 255, 255), 0);
+    d_->markerGeometry->ShallowCopy(b.finish());
+  }
+  d_->applyLayerVisibility();
+  d_->widget->update();  // coalesced: one render per paint, however often the preview ticks
+}
+
+std::vector<double> PartView::benchmarkOrbit(int frames) {
+  std::vector<double> ms;
+  if (frames <= 0) return ms;
+  vtkCamera* camera = d_->renderer->GetActiveCamera();
+  vtkRenderWindow* window = d_->widget->renderWindow();
+  window->Render();
+  QElapsedTimer timer;
+  for (int i = 0; i < frames; ++i) {
+    camera->Azimuth(360.0 / frames);
+    d_->renderer->ResetCameraClippingRange();
+    timer.start();
+    window->Render();
+    window->WaitForCompletion();
+    ms.push_back(static_cast<double>(timer.nsecsElapsed()) / 1.0e6);
+  }
+  d_->widget->update();
+  return ms;
+}
+
+bool PartView::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == d_->widget && d_->plan) {
+    if (event->type() == QEvent::MouseButtonPress) {
+      auto* e = static_cast<QMouseEvent*>(event);
+      if (e->button() == Qt::LeftButton) {
+        d_->pressed = true;
+        d_->pressPos = e->pos();
+      }
+    } else if (event->type() == QEvent::MouseButtonRelease && d_->pressed) {
+      auto* e = static_cast<QMouseEvent*>(event);
+      d_->pressed = false;
+      if ((e->pos() - d_->pressPos).manhattanLength() <= 3) {
+        const double dpr = d_->widget->devicePixelRatioF();
+        const int* size = d_->renderer->GetRenderWindow()->GetSize();
+        const double x = e->pos().x() * dpr;
+        const double y = size[1] - 1 - e->pos().y() * dpr;
+        if (d_->picker->Pick(x, y, 0.0, d_->renderer) && d_->picker->GetCellId() >= 0) {
+          vtkActor* actor = d_->picker->GetActor();
+          vtkDataSet* picked = d_->picker->GetDataSet();
+          auto* ids = picked ? vtkIntArray::SafeDownCast(picked->GetCellData()->GetArray("id")) : nullptr;
+          const int id = ids ? ids->GetValue(d_->picker->GetCellId()) : -1;
+          if (actor == d_->layerActors[static_cast<int>(PlanLayer::kRegions)].Get()) {
+            emit regionPicked(id);
+          } else if (id >= 0) {
+            emit patchPicked(id);
+          }
+        } else {
+          emit pickCleared();
+        }
+      }
+    }
+  }
+  return QWidget::eventFilter(watched, event);
 }
 
 void PartView::setPlaceholderText(const QString& text) {

@@ -1,16 +1,44 @@
 // The 3D view of the loaded part (VTK inside, hidden behind a pimpl so this header stays VTK-free).
 #pragma once
 
+#include <QColor>
 #include <QImage>
 #include <QSurfaceFormat>
 #include <QWidget>
 #include <memory>
 
+#include <vector>
+
+#include "core/cell/cell_description.h"
+#include "core/kinematics/ur_kinematics.h"
 #include "core/mesh/mesh.h"
+#include "core/planning/scan_plan.h"
 
 // Nested form on purpose: Qt 5 lupdate does not understand "namespace a::b {" and would lose tr() contexts.
 namespace specscan {
 namespace ui {
+
+/// Layers of a plan drawn over the part (each one actor: a 1,000-patch plan or 1 M points stay interactive).
+enum class PlanLayer {
+  kRegions = 0,   ///< exterior points coloured by region
+  kPatches = 1,   ///< patch outlines with their scan direction (arrow)
+  kFrustums = 2,  ///< the line camera at the start of each pass, as a small frustum
+  kTour = 3,      ///< the tour as a polyline, every k-th pass numbered
+  kCoverage = 4,  ///< passes covering each point as a heat map; uncovered check points in red
+  kCell = 5,      ///< table, robot base, depth camera
+  kRobot = 6,     ///< the UR arm at the path preview's joints
+};
+constexpr int kPlanLayerCount = 7;
+
+/// Layers of the Localise and Scan stages (each one actor), drawn in the part frame like the plan layers.
+enum class OverlayLayer {
+  kDepthCloud = 0,      ///< the depth camera's points around the part (table grey, anything else amber)
+  kTablePlane = 1,      ///< the fitted table plane, a translucent square under the part
+  kBoundaryBefore = 2,  ///< the measured hole boundary placed with the nominal pose (before ICP), orange
+  kBoundaryAfter = 3,   ///< the same boundary placed with the localised pose (after ICP), green
+  kDefects = 4,         ///< defects found by the scan, one marker each, coloured by class
+};
+constexpr int kOverlayLayerCount = 5;
 
 /// Shows one part with a calm grey-blue metallic look on a grey gradient, an axes orientation marker
 /// (bottom left) and a scale bar (bottom right). Everything inside is in millimetres.
@@ -26,6 +54,26 @@ class PartView : public QWidget {
   /// the GUI thread never computes. An empty mesh gives an empty (but valid) result.
   static std::shared_ptr<const Prepared> prepare(const core::Mesh& mesh);
 
+  /// Render-ready plan layers and the robot / cell model (mm, part frame). Opaque; immutable once built.
+  class PreparedPlan;
+  /// Builds every plan layer and the cell model (`cell` places robot, table and depth camera relative to the
+  /// part). Pure and thread-safe: call it on the planning worker.
+  static std::shared_ptr<const PreparedPlan> preparePlan(const core::ScanPlan& plan,
+                                                         const core::CellDescription& cell);
+  /// The colour of region `index` (distinct neighbours; red is kept for "not covered").
+  static QColor regionColour(int index);
+
+  /// Render-ready overlay geometry (points or one polygon, mm, part frame). Opaque; immutable once built.
+  class PreparedOverlay;
+  /// Builds an overlay from points in the part frame (metres) with one colour each (`colours` empty: all
+  /// grey; otherwise the same size as `pointsM`). polygon = true joins the points into one filled polygon
+  /// (the table plane). Pure and thread-safe: call it on a worker.
+  static std::shared_ptr<const PreparedOverlay> prepareOverlay(const std::vector<Eigen::Vector3d>& pointsM,
+                                                               const std::vector<QRgb>& colours,
+                                                               bool polygon = false);
+  /// The marker colour of a defect class (core::DefectClass as int: scratch, pit, dust, other).
+  static QColor defectClassColour(int defectClass);
+
   /// The OpenGL format VTK needs. Call QSurfaceFormat::setDefaultFormat(PartView::defaultSurfaceFormat())
   /// before constructing the QApplication (the app's main() and the UI test do).
   static QSurfaceFormat defaultSurfaceFormat();
@@ -40,6 +88,29 @@ class PartView : public QWidget {
   bool hasPart() const;
   QString partLabel() const;
 
+  /// Shows a plan's layers over the current part (null removes them). Keeps the camera.
+  void showPlan(std::shared_ptr<const PreparedPlan> plan);
+  bool hasPlan() const;
+  void setLayerVisible(PlanLayer layer, bool visible);
+  bool layerVisible(PlanLayer layer) const;
+  /// Shows (or, with null, removes) an overlay layer. Keeps the camera.
+  void setOverlay(OverlayLayer layer, std::shared_ptr<const PreparedOverlay> overlay);
+  /// Number of points (markers) of an overlay layer; 0 when none is shown.
+  int overlayPointCount(OverlayLayer layer) const;
+  void setOverlayVisible(OverlayLayer layer, bool visible);
+  bool overlayVisible(OverlayLayer layer) const;
+  /// Hides the plan layers without changing their View > Layers state (the Localise and Scan stages).
+  void setPlanLayersSuppressed(bool suppressed);
+
+  /// Poses the robot model at joints q (rad); nothing while no plan (and so no cell) is shown.
+  void setRobotJoints(const core::JointVector& q);
+  /// Highlights the camera pose T_part_camera (m) of the path preview; nullptr hides the marker.
+  void setPreviewCamera(const Eigen::Isometry3d* T_part_camera);
+
+  /// Orbits the camera once around the part in `frames` steps, rendering each, and returns each frame's
+  /// render time in ms (GPU finished). For the render benchmark.
+  std::vector<double> benchmarkOrbit(int frames);
+
   /// Frames the whole part (isometric, from the front-right-top).
   void resetCamera();
 
@@ -52,7 +123,15 @@ class PartView : public QWidget {
   /// The QVTKOpenGLNativeWidget inside (for tests and focus handling).
   QWidget* renderWidget() const;
 
+ signals:
+  /// A click (no drag) on a patch outline / frustum / tour, or on a point of the region cloud.
+  void patchPicked(int patch);
+  void regionPicked(int region);
+  /// A click on empty space.
+  void pickCleared();
+
  protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
   void changeEvent(QEvent* event) override;
 
  private:

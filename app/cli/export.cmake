@@ -1,0 +1,4 @@
+# specscan-cli sources of this command (included from app/CMakeLists.txt).
+target_sources(specscan-cli PRIVATE
+  cli/cli_export.h cli/cli_export.cpp
+)

@@ -1,0 +1,5 @@
+# Sources of this module (owned by its module; included from core/CMakeLists.txt).
+target_sources(specscan_core PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/reachability.h
+  ${CMAKE_CURRENT_LIST_DIR}/reachability.cpp
+)

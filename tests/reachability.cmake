@@ -1,0 +1,3 @@
+# Tests of this area (included from tests/CMakeLists.txt).
+specscan_add_test(NAME core.Reachability SOURCES core/tst_reachability.cpp LIBS specscan_core LABELS core
+                  TIMEOUT 300)

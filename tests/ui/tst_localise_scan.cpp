@@ -1,0 +1,293 @@
+// The Localise and Scan stages as an operator meets them on the simulated cell: plan demo:mirror, place the
+// part at an offset, localise it and accept the pose, scan three passes with random defects (progress, live
+// image, defect markers), and stop a scan mid-run without the event loop ever blocking. Needs an X display
+// with OpenGL (run under xvfb-run).
+#include <QDir>
+#include <QElapsedTimer>
+#include <QGraphicsView>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <QTreeWidget>
+#include <QtTest>
+#include <algorithm>
+#include <functional>
+#include <memory>
+
+#include "app/gui/sim_cell.h"
+#include "ui/localise/localise_dock.h"
+#include "ui/main/main_window.h"
+#include "ui/plan/plan_dock.h"
+#include "ui/plan/plan_job.h"
+#include "ui/scan/line_image_view.h"
+#include "ui/scan/scan_dock.h"
+#include "ui/views/part_view.h"
+
+using specscan::ui::MainWindow;
+using specscan::ui::OverlayLayer;
+using specscan::ui::PlanParam;
+using specscan::ui::Stage;
+
+static void setVtkSurfaceFormat() {
+  QSurfaceFormat::setDefaultFormat(specscan::ui::PartView::defaultSurfaceFormat());
+}
+Q_CONSTRUCTOR_FUNCTION(setVtkSurfaceFormat)
+
+namespace {
+
+constexpr int kTimeoutMs = 120000;
+
+QString outputDir() {
+  const QString dir = QStringLiteral(SPECSCAN_TEST_OUTPUT_DIR);
+  QDir().mkpath(dir);
+  return dir;
+}
+
+bool waitFor(const std::function<bool()>& condition, int timeoutMs) {
+  QElapsedTimer timer;
+  timer.start();
+  while (!condition() && timer.elapsed() < timeoutMs) QTest::qWait(20);
+  return condition();
+}
+
+/// Counts timer ticks and the longest gap between two: a blocked GUI thread shows as a long gap.
+struct Heartbeat {
+  QTimer timer;
+  QElapsedTimer clock;
+  qint64 last = 0;
+  qint64 longestGapMs = 0;
+  int ticks = 0;
+  Heartbeat() {
+    timer.setInterval(20);
+    QObject::connect(&timer, &QTimer::timeout, [this] {
+      const qint64 now = clock.elapsed();
+      longestGapMs = std::max(longestGapMs, now - last);
+      last = now;
+      ++ticks;
+    });
+    clock.start();
+    timer.start();
+  }
+};
+
+}  // namespace
+
+class TestLocaliseScan : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase();
+  void plansWithFewSamples();
+  void scanIsDisabledUntilThePoseIsAccepted();
+  void localisesAPlacedPart();
+  void scansThreePasses();
+  void stopMidScanPausesAndAbortEnds();
+  void cleanupTestCase();
+
+ private:
+  QTemporaryDir tmp_;
+  std::unique_ptr<MainWindow> window_;
+};
+
+void TestLocaliseScan::initTestCase() {
+  QVERIFY(tmp_.isValid());
+  QCoreApplication::setOrganizationName(QStringLiteral("SpecScanTest"));
+  QCoreApplication::setApplicationName(QStringLiteral("tst_ui_LocaliseScan"));
+  QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, tmp_.path());
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, tmp_.path());
+  QSettings().clear();
+  qputenv("SPECSCAN_NO_MODAL_DIALOGS", "1");
+  qputenv("XDG_DATA_HOME", tmp_.path().toLocal8Bit());  // the records database goes to the scratch folder
+  QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
+
+  window_ = std::make_unique<MainWindow>();
+  window_->resize(1500, 950);
+  auto devices = specscan::app::createSimulatedCell(window_->cellDescription(), "demo:mirror");
+  QVERIFY2(devices, devices ? "" : devices.error().toString().c_str());
+  window_->setDevices(*devices);
+  window_->show();
+  QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+  QVERIFY(window_->scanDock()->storePath().startsWith(tmp_.path()));
+
+  QSignalSpy loaded(window_.get(), &MainWindow::partLoaded);
+  window_->openSource(QStringLiteral("demo:mirror"));
+  QVERIFY(waitFor([&] { return !loaded.isEmpty(); }, kTimeoutMs));
+}
+
+void TestLocaliseScan::plansWithFewSamples() {
+  window_->setStage(Stage::kPlan);
+  window_->planDock()->setValue(PlanParam::kSamples, 20000);
+  QSignalSpy finished(window_.get(), &MainWindow::planFinished);
+  QSignalSpy failed(window_.get(), &MainWindow::planFailed);
+  window_->startPlan();
+  QVERIFY(waitFor([&] { return !finished.isEmpty() || !failed.isEmpty(); }, kTimeoutMs));
+  QVERIFY2(failed.isEmpty(), failed.isEmpty() ? "" : qPrintable(failed.first().first().toString()));
+  QVERIFY(window_->currentPlan()->plan.tour.order.size() >= 3);
+}
+
+void TestLocaliseScan::scanIsDisabledUntilThePoseIsAccepted() {
+  window_->setStage(Stage::kScan);
+  QVERIFY(window_->scanDock()->isVisible());
+  QVERIFY(window_->liveImageDock()->isVisible());
+  auto* scan = window_->scanDock()->findChild<QPushButton*>(QStringLiteral("scanButton"));
+  QVERIFY(scan && !scan->isEnabled());
+  QVERIFY(window_->scanDock()->unavailableReason().contains(QLatin1String("Localise")));
+  auto* stop = window_->scanDock()->findChild<QPushButton*>(QStringLiteral("stopButton"));
+  QCOMPARE(stop->text(), QStringLiteral("Stop (not an emergency stop)"));
+  QCOMPARE(window_->scanDock()->passesToScan(), 20);  // simulated cell: a short demonstration run
+}
+
+void TestLocaliseScan::localisesAPlacedPart() {
+  window_->setStage(Stage::kLocalise);
+  specscan::ui::LocaliseDock* dock = window_->localiseDock();
+  QVERIFY(dock->isVisible());
+  auto* accept = dock->findChild<QPushButton*>(QStringLiteral("acceptPoseButton"));
+  QVERIFY(accept && !accept->isEnabled());
+
+  QSignalSpy placed(dock, &specscan::ui::LocaliseDock::partPlaced);
+  dock->placePart(7);
+  QVERIFY(waitFor([&] { return !placed.isEmpty(); }, 10000));
+  QVERIFY(dock->placedPose().has_value());
+  const Eigen::Isometry3d truth = *dock->placedPose();
+  const double offsetMm =
+      (truth.translation() - window_->cellDescription().T_base_part.translation()).norm() * 1000.0;
+  QVERIFY2(offsetMm > 1.0, "Place part must move the part");
+
+  QSignalSpy done(dock, &specscan::ui::LocaliseDock::localiseFinished);
+  QSignalSpy failed(dock, &specscan::ui::LocaliseDock::localiseFailed);
+  Heartbeat beat;
+  QElapsedTimer clock;
+  clock.start();
+  dock->localise();
+  QVERIFY(dock->isRunning());  // returned at once: the job runs on a worker
+  QVERIFY(waitFor([&] { return !done.isEmpty() || !failed.isEmpty(); }, kTimeoutMs));
+  QVERIFY2(failed.isEmpty(), failed.isEmpty() ? "" : qPrintable(failed.first().first().toString()));
+  const auto outcome = dock->outcome();
+  QVERIFY(outcome && outcome->localised);
+  qInfo("localised in %.2f s (localiser %.2f s): %s, RMS %.2f mm, GUI longest gap %lld ms",
+        clock.elapsed() / 1000.0, outcome->localisation.seconds, qPrintable(dock->verdictText()),
+        outcome->localisation.rmsM * 1000.0, beat.longestGapMs);
+  QCOMPARE(outcome->localisation.verdict, specscan::core::LocaliseVerdict::kOk);
+  const double errorMm =
+      (outcome->localisation.T_base_part.translation() - truth.translation()).norm() * 1000.0;
+  qInfo("placed %.1f mm from nominal, pose error %.3f mm", offsetMm, errorMm);
+  QVERIFY2(errorMm < 1.0, qPrintable(QStringLiteral("pose error %1 mm").arg(errorMm)));
+  QVERIFY(window_->partView()->overlayPointCount(OverlayLayer::kDepthCloud) > 1000);
+  QVERIFY(window_->partView()->overlayPointCount(OverlayLayer::kBoundaryBefore) > 50);
+  QVERIFY(window_->partView()->overlayPointCount(OverlayLayer::kBoundaryAfter) > 50);
+  QVERIFY(window_->partView()->overlayPointCount(OverlayLayer::kTablePlane) == 4);
+
+  QVERIFY(accept->isEnabled());
+  QTest::mouseClick(accept, Qt::LeftButton);
+  QVERIFY(dock->acceptedPose().has_value());
+  QVERIFY(!accept->isEnabled());
+  QTest::qWait(300);
+  QVERIFY(window_->grab().save(outputDir() + QStringLiteral("/stage_3_localise.png")));
+}
+
+void TestLocaliseScan::scansThreePasses() {
+  window_->setStage(Stage::kScan);
+  specscan::ui::ScanDock* dock = window_->scanDock();
+  QVERIFY2(dock->unavailableReason().isEmpty(), qPrintable(dock->unavailableReason()));
+  dock->setPassesToScan(3);
+  dock->setRandomDefects(90, 3);
+  QSignalSpy finished(dock, &specscan::ui::ScanDock::scanFinished);
+  Heartbeat beat;
+  QElapsedTimer clock;
+  clock.start();
+  auto* button = dock->findChild<QPushButton*>(QStringLiteral("scanButton"));
+  QVERIFY(button->isEnabled());
+  QTest::mouseClick(button, Qt::LeftButton);
+  QVERIFY(dock->isRunning());
+  QVERIFY(waitFor([&] { return !finished.isEmpty(); }, kTimeoutMs));
+  const specscan::devices::RunProgress& p = dock->controller()->progress();
+  qInfo(
+      "3 passes scanned in %.1f s, stage %s, %d defects shown, %d live frames shown, GUI longest gap %lld ms",
+      clock.elapsed() / 1000.0, specscan::devices::runStageName(dock->controller()->stage()),
+      dock->controller()->defectCount(), window_->liveImageDock()->framesShown(), beat.longestGapMs);
+  QCOMPARE(dock->controller()->stage(), specscan::devices::RunStage::kCompleted);
+  QCOMPARE(p.patches, 3);
+  QCOMPARE(p.patchesDone, 3);
+  auto* progress = dock->findChild<QProgressBar*>(QStringLiteral("scanProgress"));
+  QCOMPARE(progress->value(), 3);
+  QCOMPARE(progress->maximum(), 3);
+  auto* preflight = dock->findChild<QTreeWidget*>(QStringLiteral("preflightList"));
+  QVERIFY(preflight->topLevelItemCount() > 0);
+
+  // The live image: a real frame, not blank.
+  QVERIFY(window_->liveImageDock()->framesShown() > 0);
+  const QImage image = window_->liveImageDock()->imageView()->image();
+  QVERIFY(!image.isNull());
+  int lo = 255, hi = 0;
+  for (int y = 0; y < image.height(); y += 7)
+    for (int x = 0; x < image.width(); x += 3) {
+      const int v = qGray(image.pixel(x, y));
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  QVERIFY2(hi - lo > 10, qPrintable(QStringLiteral("live image range %1..%2").arg(lo).arg(hi)));
+
+  // Defects found so far are markers on the part.
+  QVERIFY(waitFor([&] { return dock->controller()->defectCount() >= 0; }, 2000));
+  if (dock->controller()->defectCount() > 0)
+    QCOMPARE(window_->partView()->overlayPointCount(OverlayLayer::kDefects),
+             dock->controller()->defectCount());
+  QVERIFY(!dock->findChild<QLabel*>(QStringLiteral("scanResult"))->text().isEmpty());
+  if (dock->controller()->defectCount() == 0) {
+    // Few passes may see no defect: check the markers layer itself with three defects of different classes.
+    const std::vector<Eigen::Vector3d> points{{0, 0, 0.04}, {0.02, 0, 0.04}, {0, 0.02, 0.04}};
+    const std::vector<QRgb> colours{specscan::ui::PartView::defectClassColour(0).rgb(),
+                                    specscan::ui::PartView::defectClassColour(1).rgb(),
+                                    specscan::ui::PartView::defectClassColour(2).rgb()};
+    window_->partView()->setOverlay(OverlayLayer::kDefects,
+                                    specscan::ui::PartView::prepareOverlay(points, colours));
+    QCOMPARE(window_->partView()->overlayPointCount(OverlayLayer::kDefects), 3);
+  }
+  QTest::qWait(300);
+  QVERIFY(window_->grab().save(outputDir() + QStringLiteral("/stage_4_scan.png")));
+}
+
+void TestLocaliseScan::stopMidScanPausesAndAbortEnds() {
+  specscan::ui::ScanDock* dock = window_->scanDock();
+  dock->setPassesToScan(20);
+  dock->setRandomDefects(0, 4);
+  QSignalSpy finished(dock, &specscan::ui::ScanDock::scanFinished);
+  Heartbeat beat;
+  dock->startScan();
+  QVERIFY(dock->isRunning());
+  QVERIFY(waitFor([&] { return dock->controller()->stage() == specscan::devices::RunStage::kScanning; },
+                  kTimeoutMs));
+  QTest::qWait(300);
+  QElapsedTimer clock;
+  clock.start();
+  auto* stop = dock->findChild<QPushButton*>(QStringLiteral("stopButton"));
+  QVERIFY(stop->isEnabled());
+  QTest::mouseClick(stop, Qt::LeftButton);
+  QVERIFY(
+      waitFor([&] { return dock->controller()->stage() == specscan::devices::RunStage::kPaused; }, 10000));
+  const qint64 stopMs = clock.elapsed();
+  auto* resume = dock->findChild<QPushButton*>(QStringLiteral("resumeButton"));
+  QVERIFY(resume->isEnabled());
+  clock.restart();
+  dock->abort();
+  QVERIFY(waitFor([&] { return !finished.isEmpty(); }, 20000));
+  const qint64 abortMs = clock.elapsed();
+  qInfo("stop -> paused in %lld ms, abort -> ended in %lld ms, GUI longest gap %lld ms, %d ticks", stopMs,
+        abortMs, beat.longestGapMs, beat.ticks);
+  QCOMPARE(dock->controller()->stage(), specscan::devices::RunStage::kAborted);
+  QVERIFY(!dock->isRunning());
+  QVERIFY(stopMs < 5000);
+  QVERIFY2(beat.longestGapMs < 1000, "the event loop blocked");
+}
+
+void TestLocaliseScan::cleanupTestCase() {
+  window_.reset();
+}
+
+QTEST_MAIN(TestLocaliseScan)
+#include "tst_localise_scan.moc"

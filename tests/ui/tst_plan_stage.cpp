@@ -1,0 +1,361 @@
+// The Plan stage as an operator meets it: plan demo:mirror in the background, see Table I and the regions in
+// the 3D view, cancel a large plan, undo a parameter, preview the path, and see a protective stop of the
+// (simulated) robot in the header. Needs an X display with OpenGL (run under xvfb-run).
+#include <QAction>
+#include <QDir>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QLabel>
+#include <QPushButton>
+#include <QSet>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSurfaceFormat>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <QToolButton>
+#include <QUndoStack>
+#include <QtTest>
+#include <cmath>
+#include <functional>
+#include <memory>
+
+#include "devices/sim/sim_robot.h"
+#include "ui/cell/cell_header.h"
+#include "ui/cell/cell_status.h"
+#include "ui/cell/devices_dock.h"
+#include "ui/main/main_window.h"
+#include "ui/plan/path_preview.h"
+#include "ui/plan/plan_dock.h"
+#include "ui/plan/plan_job.h"
+#include "ui/views/part_view.h"
+
+using specscan::ui::MainWindow;
+using specscan::ui::PlanLayer;
+using specscan::ui::PlanParam;
+using specscan::ui::Stage;
+
+static void setVtkSurfaceFormat() {
+  QSurfaceFormat::setDefaultFormat(specscan::ui::PartView::defaultSurfaceFormat());
+}
+Q_CONSTRUCTOR_FUNCTION(setVtkSurfaceFormat)
+
+namespace {
+
+constexpr int kTimeoutMs = 90000;
+
+QString outputDir() {
+  const QString dir = QStringLiteral(SPECSCAN_TEST_OUTPUT_DIR);
+  QDir().mkpath(dir);
+  return dir;
+}
+
+bool waitFor(const std::function<bool()>& condition, int timeoutMs) {
+  QElapsedTimer timer;
+  timer.start();
+  while (!condition() && timer.elapsed() < timeoutMs) QTest::qWait(20);
+  return condition();
+}
+
+}  // namespace
+
+class TestPlanStage : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase();
+  void plansDemoMirrorInTheBackground();
+  void viewShowsRegionColours();
+  void pickingAPatchShowsItsNumbers();
+  void parameterEditsUndoAndRedo();
+  void lineRateAboveTheCameraMaximumIsRed();
+  void eventLoopTurnsWhilePlanningOneMillionPoints();
+  void cancelStopsALargePlan();
+  void pathPreviewSteps();
+  void protectiveStopShowsInTheHeader();
+  void screenshotsOfEveryStage();
+  void cleanupTestCase();
+
+ private:
+  QTemporaryDir tmp_;
+  std::unique_ptr<MainWindow> window_;
+  std::shared_ptr<specscan::devices::SimRobot> robot_;
+};
+
+void TestPlanStage::initTestCase() {
+  QVERIFY(tmp_.isValid());
+  QCoreApplication::setOrganizationName(QStringLiteral("SpecScanTest"));
+  QCoreApplication::setApplicationName(QStringLiteral("tst_ui_PlanStage"));
+  QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, tmp_.path());
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, tmp_.path());
+  QSettings().clear();
+  qputenv("SPECSCAN_NO_MODAL_DIALOGS", "1");
+  QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
+
+  window_ = std::make_unique<MainWindow>();
+  window_->resize(1500, 950);
+  window_->show();
+  QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+
+  QSignalSpy loaded(window_.get(), &MainWindow::partLoaded);
+  window_->openSource(QStringLiteral("demo:mirror"));
+  QVERIFY(waitFor([&] { return !loaded.isEmpty(); }, kTimeoutMs));
+}
+
+void TestPlanStage::plansDemoMirrorInTheBackground() {
+  window_->setStage(Stage::kPlan);
+  QCOMPARE(window_->stage(), Stage::kPlan);
+  auto* planDock = window_->findChild<QDockWidget*>(QStringLiteral("planDock"));
+  QVERIFY(planDock && planDock->isVisible());
+  auto* button = window_->findChild<QPushButton*>(QStringLiteral("planButton"));
+  QVERIFY(button && button->isEnabled());
+
+  QSignalSpy finished(window_.get(), &MainWindow::planFinished);
+  QSignalSpy failed(window_.get(), &MainWindow::planFailed);
+  QElapsedTimer clock;
+  clock.start();
+  QTest::mouseClick(button, Qt::LeftButton);
+  QVERIFY(window_->isPlanning());  // the click returned at once: the plan runs on a worker
+  QVERIFY(waitFor([&] { return !finished.isEmpty() || !failed.isEmpty(); }, kTimeoutMs));
+  QVERIFY2(failed.isEmpty(), failed.isEmpty() ? "" : qPrintable(failed.first().first().toString()));
+  qInfo("demo:mirror planned and shown %.2f s after the click", clock.elapsed() / 1000.0);
+
+  QTableWidget* table = window_->planDock()->resultsTable();
+  const QLocale l;
+  auto number = [&](int row) { return l.toDouble(table->item(row, 1)->text()); };
+  QVERIFY(number(0) > 1000);                         // N_M
+  QVERIFY(number(1) > 0 && number(1) <= number(0));  // N_E
+  QVERIFY(number(2) > 0);                            // N_R
+  QVERIFY(number(3) > 0);                            // patches
+  QVERIFY(table->item(4, 1)->text().contains(QLatin1Char('%')));
+  QVERIFY(window_->partView()->hasPlan());
+  QCOMPARE(static_cast<double>(window_->currentPlan()->plan.stats.regions), number(2));
+}
+
+void TestPlanStage::viewShowsRegionColours() {
+  QVERIFY(window_->currentPlan());
+  specscan::ui::PartView* view = window_->partView();
+  // Only the region cloud: every other layer off (through the same checkable actions a user has).
+  for (int k = 0; k < specscan::ui::kPlanLayerCount; ++k) window_->layerAction(k)->setChecked(k == 0);
+  QVERIFY(view->layerVisible(PlanLayer::kRegions));
+  QVERIFY(!view->layerVisible(PlanLayer::kPatches));
+  const QImage frame = view->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+  frame.save(outputDir() + QStringLiteral("/plan_regions.png"));
+  const int regions = static_cast<int>(window_->currentPlan()->plan.regions.regionCount());
+  std::vector<QColor> palette;
+  for (int r = 0; r < regions; ++r) palette.push_back(specscan::ui::PartView::regionColour(r));
+  QSet<int> seen;
+  int matching = 0;
+  for (int y = 0; y < frame.height(); y += 2) {
+    const QRgb* row = reinterpret_cast<const QRgb*>(frame.constScanLine(y));
+    for (int x = 0; x < frame.width(); x += 2) {
+      for (int r = 0; r < regions; ++r) {
+        const QColor& c = palette[static_cast<size_t>(r)];
+        if (std::abs(qRed(row[x]) - c.red()) + std::abs(qGreen(row[x]) - c.green()) +
+                std::abs(qBlue(row[x]) - c.blue()) <=
+            6) {
+          ++matching;
+          seen.insert(r);
+          break;
+        }
+      }
+    }
+  }
+  qInfo("%d sampled pixels in region colours, %d of %d regions visible", matching, int(seen.size()), regions);
+  QVERIFY(matching > 500);
+  QVERIFY(seen.size() >= std::min(3, regions));
+  for (int k = 0; k < specscan::ui::kPlanLayerCount; ++k)
+    window_->layerAction(k)->setChecked(k == 0 || k == 1 || k == 5 || k == 6);
+}
+
+void TestPlanStage::pickingAPatchShowsItsNumbers() {
+  specscan::ui::PartView* view = window_->partView();
+  QSignalSpy patch(view, &specscan::ui::PartView::patchPicked);
+  QSignalSpy region(view, &specscan::ui::PartView::regionPicked);
+  QWidget* gl = view->renderWidget();
+  // Click around the centre until something of the plan is under the cursor.
+  for (int dy = -60; dy <= 60 && patch.isEmpty() && region.isEmpty(); dy += 12) {
+    for (int dx = -60; dx <= 60 && patch.isEmpty() && region.isEmpty(); dx += 12) {
+      const QPoint p = gl->rect().center() + QPoint(dx, dy);
+      QTest::mousePress(gl, Qt::LeftButton, Qt::NoModifier, p);
+      QTest::mouseRelease(gl, Qt::LeftButton, Qt::NoModifier, p);
+    }
+  }
+  QVERIFY(!patch.isEmpty() || !region.isEmpty());
+  auto* info = window_->findChild<QLabel*>(QStringLiteral("pickInfo"));
+  QVERIFY(info);
+  QVERIFY2(info->text().contains(QLatin1String("Patch")) || info->text().contains(QLatin1String("Region")),
+           qPrintable(info->text()));
+}
+
+void TestPlanStage::parameterEditsUndoAndRedo() {
+  specscan::ui::PlanDock* dock = window_->planDock();
+  QUndoStack* undo = window_->undoStack();
+  const double before = dock->value(PlanParam::kGammaDeg);
+  QCOMPARE(before, 20.0);
+  dock->setValue(PlanParam::kGammaDeg, 30.0);
+  QCOMPARE(dock->value(PlanParam::kGammaDeg), 30.0);
+  QVERIFY(dock->isStale());  // the shown plan no longer matches the parameters
+  QVERIFY(undo->canUndo());
+  auto* undoAction = window_->findChild<QAction*>(QStringLiteral("undoAction"));
+  auto* redoAction = window_->findChild<QAction*>(QStringLiteral("redoAction"));
+  QVERIFY(undoAction && redoAction);
+  QCOMPARE(undoAction->shortcut(), QKeySequence(QKeySequence::Undo));
+  undoAction->trigger();
+  QCOMPARE(dock->value(PlanParam::kGammaDeg), 20.0);
+  auto* field = window_->findChild<QDoubleSpinBox*>(QStringLiteral("gammaField"));
+  QVERIFY(field);
+  QCOMPARE(field->value(), 20.0);
+  redoAction->trigger();
+  QCOMPARE(field->value(), 30.0);
+  undoAction->trigger();
+  QCOMPARE(dock->params().segmentation.gammaRad, 20.0 * M_PI / 180.0);
+}
+
+void TestPlanStage::lineRateAboveTheCameraMaximumIsRed() {
+  specscan::ui::PlanDock* dock = window_->planDock();
+  auto* label = window_->findChild<QLabel*>(QStringLiteral("lineRateLabel"));
+  QVERIFY(label);
+  QVERIFY(!dock->lineRateExceeded());
+  dock->setValue(PlanParam::kSpeedMmPerS, 1000.0);
+  QVERIFY(dock->lineRateExceeded());
+  QVERIFY(label->styleSheet().contains(QLatin1String("#c62828")));
+  window_->undoStack()->undo();
+  QVERIFY(!dock->lineRateExceeded());
+  QVERIFY(label->styleSheet().isEmpty());
+}
+
+void TestPlanStage::eventLoopTurnsWhilePlanningOneMillionPoints() {
+  specscan::ui::PlanDock* dock = window_->planDock();
+  dock->setValue(PlanParam::kSamples, 1000000);
+  int ticks = 0;
+  QTimer timer;
+  timer.setInterval(20);
+  connect(&timer, &QTimer::timeout, [&] { ++ticks; });
+  timer.start();
+  QSignalSpy cancelled(window_.get(), &MainWindow::planCancelled);
+  window_->startPlan();
+  QVERIFY(window_->isPlanning());
+  QTest::qWait(1500);
+  const bool stillPlanning = window_->isPlanning();
+  qInfo("%d timer ticks of 20 ms in 1.5 s while planning 1,000,000 points", ticks);
+  // A GUI thread that waited for the planner would see no tick at all. The bound is loose because this
+  // machine's cores are shared with the planner's worker threads (and other processes).
+  QVERIFY(ticks >= 10);
+  if (stillPlanning) {
+    window_->cancelPlan();
+    QVERIFY(waitFor([&] { return !cancelled.isEmpty(); }, 5000));
+  }
+  QVERIFY(!window_->isPlanning());
+}
+
+void TestPlanStage::cancelStopsALargePlan() {
+  specscan::ui::PlanDock* dock = window_->planDock();
+  dock->setValue(PlanParam::kSamples, 2000000);
+  QSignalSpy cancelled(window_.get(), &MainWindow::planCancelled);
+  QSignalSpy finished(window_.get(), &MainWindow::planFinished);
+  window_->startPlan();
+  QTest::qWait(400);
+  QVERIFY(window_->isPlanning());
+  auto* cancel = window_->findChild<QPushButton*>(QStringLiteral("planCancelButton"));
+  QVERIFY(cancel && cancel->isEnabled());
+  QElapsedTimer clock;
+  clock.start();
+  auto* cancelAction = window_->findChild<QAction*>(QStringLiteral("cancelLoadAction"));
+  QVERIFY(cancelAction && cancelAction->isEnabled());
+  QCOMPARE(cancelAction->shortcut(), QKeySequence(Qt::Key_Escape));  // Esc cancels, like the button
+  QTest::mouseClick(cancel, Qt::LeftButton);
+  QVERIFY(waitFor([&] { return !cancelled.isEmpty(); }, 10000));
+  qInfo("cancel took effect after %lld ms", static_cast<long long>(clock.elapsed()));
+  QVERIFY(clock.elapsed() < 3000);
+  QVERIFY(finished.isEmpty());
+  QVERIFY(!window_->isPlanning());
+  QVERIFY(window_->partView()->hasPlan());  // the previous plan stays shown
+  dock->setValue(PlanParam::kSamples, 0);
+}
+
+void TestPlanStage::pathPreviewSteps() {
+  specscan::ui::PathPreview* preview = window_->pathPreview();
+  // The poses follow the plan: its inverse kinematics run after the plan is shown. Plan again (the last
+  // plans were cancelled) and wait for them.
+  QSignalSpy finished(window_.get(), &MainWindow::planFinished);
+  window_->startPlan();
+  QVERIFY(waitFor([&] { return !finished.isEmpty(); }, kTimeoutMs));
+  QVERIFY(waitFor([&] { return preview->poseCount() > 0; }, kTimeoutMs));
+  QVERIFY(preview->poseCount() >= 2);
+  QCOMPARE(preview->poseCount(), 2 * static_cast<int>(window_->currentPlan()->plan.tour.order.size()));
+  preview->setCurrentPose(5);
+  QCOMPARE(preview->currentPose(), 5);
+  QVERIFY2(preview->statusText().startsWith(QLatin1String("Pose 6 of")), qPrintable(preview->statusText()));
+  auto* forward = preview->findChild<QToolButton*>(QStringLiteral("previewForward"));
+  QVERIFY(forward);
+  QTest::mouseClick(forward, Qt::LeftButton);
+  QCOMPARE(preview->currentPose(), 6);
+  preview->play();
+  QVERIFY(preview->isPlaying());
+  QVERIFY(waitFor([&] { return preview->currentPose() > 6; }, 8000));
+  preview->pause();
+  QVERIFY(!preview->isPlaying());
+}
+
+void TestPlanStage::protectiveStopShowsInTheHeader() {
+  specscan::devices::SimRobotOptions options;
+  options.timeScale = 1.0;
+  robot_ = std::make_shared<specscan::devices::SimRobot>(options);
+  specscan::ui::CellDevices devices;
+  devices.robot = robot_;
+  window_->setDevices(devices);
+  specscan::ui::CellStatus* status = window_->cellStatus();
+  specscan::ui::CellHeader* header = window_->cellHeader();
+  QVERIFY(waitFor([&] { return status->robotState().has_value(); }, 10000));
+  QVERIFY2(header->stopText() == QLatin1String("No stop"), qPrintable(header->stopText()));
+  QVERIFY(header->safetyText().contains(QLatin1String("Normal")));
+  auto* kind = header->findChild<QLabel*>(QStringLiteral("headerCellKind"));
+  QVERIFY(kind && kind->text() == QLatin1String("SIMULATED CELL"));
+
+  robot_->injectProtectiveStop(status->robotState()->time + 0.05, "test: light curtain");
+  QVERIFY(waitFor([&] { return header->stopText() == QLatin1String("PROTECTIVE STOP"); }, 5000));
+  QVERIFY(header->safetyText().contains(QLatin1String("Protective stop")));
+  QCOMPARE(status->cellState(), specscan::ui::CellState::kProtectiveStop);
+  auto* stop = header->findChild<QLabel*>(QStringLiteral("headerStop"));
+  QVERIFY(stop->styleSheet().contains(QLatin1String("#c62828")));  // red: abnormal
+  // Never reset automatically: still stopped a moment later.
+  QTest::qWait(300);
+  QCOMPARE(header->stopText(), QStringLiteral("PROTECTIVE STOP"));
+  window_->setStage(Stage::kScan);
+  QTest::qWait(200);
+  window_->grab().save(outputDir() + QStringLiteral("/header_protective_stop.png"));
+  QVERIFY(window_->devicesDock()->stateText(0).contains(QLatin1String("simulated")));
+  QVERIFY(robot_->unlockProtectiveStop());
+  QVERIFY(waitFor([&] { return header->stopText() == QLatin1String("No stop"); }, 5000));
+}
+
+void TestPlanStage::screenshotsOfEveryStage() {
+  const char* names[5] = {"part", "plan", "localise", "scan", "review"};
+  for (int i = 0; i < 5; ++i) {
+    window_->setStage(static_cast<Stage>(i));
+    QCOMPARE(static_cast<int>(window_->stage()), i);
+    QTest::qWait(250);
+    const QImage shot = window_->grab().toImage();
+    QVERIFY(!shot.isNull());
+    QVERIFY(
+        shot.save(outputDir() + QStringLiteral("/stage_%1_%2.png").arg(i + 1).arg(QLatin1String(names[i]))));
+  }
+  // Each stage keeps its own layout: the Plan dock belongs to Plan, the Devices dock to Scan.
+  window_->setStage(Stage::kPlan);
+  QVERIFY(window_->planDock()->isVisible());
+  QVERIFY(!window_->devicesDock()->isVisible());
+  window_->setStage(Stage::kScan);
+  QVERIFY(window_->devicesDock()->isVisible());
+  QVERIFY(!window_->planDock()->isVisible());
+}
+
+void TestPlanStage::cleanupTestCase() {
+  window_.reset();
+  robot_.reset();
+}
+
+QTEST_MAIN(TestPlanStage)
+#include "tst_plan_stage.moc"

@@ -1,0 +1,51 @@
+// The Devices dock: one panel per device of the cell, read from the device interfaces.
+#pragma once
+
+#include <QDockWidget>
+
+class QLabel;
+class QPushButton;
+class QSlider;
+
+// Nested form on purpose: Qt 5 lupdate does not understand "namespace a::b {" and would lose tr() contexts.
+namespace specscan {
+namespace ui {
+
+class CellStatus;
+
+/// Robot (connection, robot / safety mode, joints, TCP pose, speed slider), line camera (model, limits,
+/// statistics), light (mode, brightness, health) and depth camera (intrinsics), each with its driver
+/// (simulated or real) and a Connect / Reconnect button. Values refresh with the CellStatus (robot) and
+/// every 500 ms (statistics). GUI thread only.
+class DevicesDock : public QDockWidget {
+  Q_OBJECT
+
+ public:
+  explicit DevicesDock(CellStatus* status, QWidget* parent = nullptr);
+
+  /// The text of a device's state line (for tests), index as DeviceKind.
+  QString stateText(int kind) const;
+
+ protected:
+  void changeEvent(QEvent* event) override;
+
+ private:
+  void buildUi();
+  void refresh();
+  void refreshStatic();
+
+  CellStatus* status_ = nullptr;
+  QLabel* titles_[4] = {};
+  QLabel* states_[4] = {};
+  QLabel* details_[4] = {};
+  QPushButton* connectButtons_[4] = {};
+  QLabel* robotLive_ = nullptr;
+  QLabel* cameraStats_ = nullptr;
+  QLabel* strobeHealth_ = nullptr;
+  QSlider* speedSlider_ = nullptr;
+  QLabel* speedValue_ = nullptr;
+  QPushButton* unlockButton_ = nullptr;
+};
+
+}  // namespace ui
+}  // namespace specscan

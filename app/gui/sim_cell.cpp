@@ -8,6 +8,7 @@
 
 #include "core/mesh/mesh_loader.h"
 #include "core/simulation/part_defects.h"
+#include "devices/linescan/device_factory.h"
 #include "devices/sim/sim_depth_camera.h"
 #include "devices/sim/sim_line_camera.h"
 #include "devices/sim/sim_robot.h"
@@ -143,6 +144,25 @@ core::Result<ui::CellDevices> createSimulatedCell(const core::CellDescription& c
     };
     return scan;
   };
+  return out;
+}
+
+core::Result<ui::CellDevices> createCell(const core::CellDescription& cell, const std::string& partSource) {
+  const core::CellDevices& d = cell.devices;
+  const bool allSimulated = d.robot.driver == "sim" && d.lineCamera.driver == "sim" &&
+                            d.strobe.driver == "sim" && d.depthCamera.driver == "sim";
+  if (allSimulated) return createSimulatedCell(cell, partSource);
+  core::Result<core::LoadedMesh> part = core::loadMesh(partSource);
+  if (!part) return withStage(part.error(), "loading the part the simulated devices of the cell see");
+  devices::SimScene scene;
+  scene.part = part->mesh;
+  auto set = devices::buildCellDevices(cell, scene);
+  if (!set) return withStage(set.error(), "building the devices of the cell file");
+  ui::CellDevices out;
+  out.robot = set->robot;
+  out.lineCamera = set->lineCamera;
+  out.strobe = set->strobe;
+  out.depthCamera = set->depthCamera;
   return out;
 }
 

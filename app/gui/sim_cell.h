@@ -15,4 +15,10 @@ namespace specscan::app {
 core::Result<ui::CellDevices> createSimulatedCell(const core::CellDescription& cell,
                                                   const std::string& partSource);
 
+/// The cell the window runs: the simulated cell when the cell file's `devices` section names only "sim"
+/// drivers (or is absent), otherwise the configured drivers (devices/linescan/device_factory.h; a role left
+/// at "sim" is simulated with `partSource` as the part). A real cell has no simulation controls (no Place
+/// part, no random defects). Errors: those of createSimulatedCell or of the factory, naming the field.
+core::Result<ui::CellDevices> createCell(const core::CellDescription& cell, const std::string& partSource);
+
 }  // namespace specscan::app

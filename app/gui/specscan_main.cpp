@@ -216,13 +216,14 @@ int main(int argc, char** argv) {
   {
     specscan::ui::MainWindow window;
     window.setCellFile(cellFile);
-    // The composition root: the simulated cell, handed to the UI as device interfaces.
-    auto devices = specscan::app::createSimulatedCell(window.cellDescription(),
-                                                      parser.value(simPartOption).toStdString());
+    // The composition root: the devices the cell file configures (the simulated cell when it names none),
+    // handed to the UI as device interfaces.
+    auto devices =
+        specscan::app::createCell(window.cellDescription(), parser.value(simPartOption).toStdString());
     if (devices) {
       window.setDevices(*devices);
     } else {
-      specscan::core::logError("simulated cell not available: " + devices.error().toString());
+      specscan::core::logError("cell devices not available: " + devices.error().toString());
     }
     window.show();
     if (parser.isSet(benchOption)) {

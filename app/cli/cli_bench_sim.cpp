@@ -17,6 +17,7 @@
 #include "core/mesh/mesh_loader.h"
 #include "core/planning/scan_plan.h"
 #include "core/simulation/part_defects.h"
+#include "devices/run/scan_run.h"
 #include "devices/sim/sim_line_camera.h"
 #include "devices/sim/sim_strobe.h"
 
@@ -143,19 +144,8 @@ int runCase(const std::string& part, bool quick, const std::string& truthMode) {
 }  // namespace
 
 devices::LineCameraConfig simPassCameraConfig(const core::Patch& p, const devices::LineCameraLimits& lim) {
-  const int inc = std::max(1, lim.widthIncrementPx);
-  int x0 = std::max(0, p.roiOffsetPx / inc * inc);
-  int x1 = std::min(lim.sensorWidthPx, (p.roiOffsetPx + p.roiWidthPx + inc - 1) / inc * inc);
-  if (x1 - x0 < lim.minWidthPx) {
-    x1 = std::min(lim.sensorWidthPx, x0 + lim.minWidthPx);
-    x0 = std::max(0, x1 - lim.minWidthPx);
-  }
-  devices::LineCameraConfig cfg;
-  cfg.offsetXPx = x0;
-  cfg.widthPx = x1 - x0;
-  cfg.lineRateHz = p.lineRateHz;
-  cfg.exposureS = std::min(100.0e-6, 0.8 / p.lineRateHz);
-  return cfg;
+  // The scan run's camera set-up with a 100 us exposure cap; callers choose their own frame length.
+  return devices::passCameraConfig(p, lim, 100.0e-6);
 }
 
 devices::SimLineCamera::PoseFn simPassPose(const Eigen::Isometry3d& T_part_cameraStart, double speedMps,

@@ -5,7 +5,6 @@
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QProcessEnvironment>
 
 #include <atomic>
 #include <chrono>
@@ -118,10 +117,7 @@ QJsonObject outcomeJson(const devices::RunOutcome& o, const QString& db) {
 }  // namespace
 
 QString defaultRecordsDb() {
-  const QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-  QString base = env.value("XDG_DATA_HOME");
-  if (base.isEmpty()) base = QDir::homePath() + "/.local/share";
-  return base + "/specscan/records.db";
+  return QString::fromStdString(core::defaultRecordsPath());
 }
 
 int executeSimScan(const std::string& recipeJson, const SimScanSetup& setup, const std::string& serial,

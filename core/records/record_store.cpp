@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <fstream>
@@ -1618,5 +1619,15 @@ Result<void> createDatabaseAtVersion(const std::string& path, int version) {
   return r;
 }
 }  // namespace detail
+
+std::string defaultRecordsPath() {
+  const char* xdg = std::getenv("XDG_DATA_HOME");
+  std::string base = xdg && *xdg ? std::string(xdg) : std::string();
+  if (base.empty()) {
+    const char* home = std::getenv("HOME");
+    base = std::string(home && *home ? home : ".") + "/.local/share";
+  }
+  return base + "/specscan/records.db";
+}
 
 }  // namespace specscan::core

@@ -280,6 +280,10 @@ struct IntegrityReport {
   bool ok() const { return integrityErrors.empty() && foreignKeyErrors.empty() && imageErrors.empty(); }
 };
 
+/// Where the records database lives unless the user names one: $XDG_DATA_HOME/specscan/records.db, or
+/// ~/.local/share/specscan/records.db when XDG_DATA_HOME is unset (the CLI and the window share it).
+std::string defaultRecordsPath();
+
 /// The store: one SQLite connection to one database file, plus the image folder `<db path>.images/`.
 ///
 /// Durability: WAL journal, synchronous=FULL (each commit is on disk before the call returns; one fsync per

@@ -168,16 +168,36 @@ class TestCliScan : public QObject {
     QTemporaryDir dir;
     const QString db = dir.filePath("records.db");
     std::mt19937 rng(7);
-    std::uniform_int_distribution<int> delayMs(2500, 8000);
+    // The kill lands after a seeded number of committed patches plus a seeded part of the next one, so it
+    // interrupts the scan on a fast machine as on a slow one.
+    std::uniform_int_distribution<int> patchesBeforeKill(1, 10), extraMs(0, 400);
     int resumed = 0;
     for (int round = 0; round < 3; ++round) {
+      const std::string serial = QString("K-%1").arg(round).toStdString();
       QProcess p;
-      p.start(SPECSCAN_CLI_PATH, {"scan", "--part", "demo:mirror", "--serial", QString("K-%1").arg(round),
+      p.start(SPECSCAN_CLI_PATH, {"scan", "--part", "demo:mirror", "--serial", QString::fromStdString(serial),
                                   "--max-patches", "12", "--db", db, "--json"});
       QVERIFY(p.waitForStarted());
-      const int delay = delayMs(rng);
-      if (p.waitForFinished(delay)) continue;  // finished before the kill: nothing to resume
-      p.kill();                                // SIGKILL
+      const int killAfter = patchesBeforeKill(rng);
+      const int extra = extraMs(rng);
+      bool finished = false;
+      for (;;) {
+        if (p.waitForFinished(50)) {
+          finished = true;
+          break;
+        }
+        if (!QFile::exists(db)) continue;
+        auto watch = specscan::core::RecordStore::open(db.toStdString(), specscan::core::OpenMode::kReadOnly);
+        if (!watch) continue;
+        specscan::core::RunFilter f;
+        f.serialNumber = serial;
+        auto current = (*watch)->listRuns(f);
+        if (current && !current->empty() && current->front().patchesDone >= killAfter) break;
+      }
+      if (finished) continue;  // finished before the kill: nothing to resume
+      p.waitForFinished(extra);
+      if (p.state() == QProcess::NotRunning) continue;
+      p.kill();  // SIGKILL
       QVERIFY(p.waitForFinished(10000));
       if (!QFile::exists(db)) continue;  // killed before the database was created
 

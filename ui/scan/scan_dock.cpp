@@ -1,5 +1,7 @@
 #include "ui/scan/scan_dock.h"
 
+#include "core/records/record_store.h"
+
 #include <QDateTime>
 #include <QDir>
 #include <QEvent>
@@ -9,7 +11,6 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLocale>
-#include <QProcessEnvironment>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
@@ -66,10 +67,7 @@ QString stageName(devices::RunStage stage) {
 }  // namespace
 
 QString defaultRecordsDatabase() {
-  const QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-  QString base = env.value(QStringLiteral("XDG_DATA_HOME"));
-  if (base.isEmpty()) base = QDir::homePath() + QStringLiteral("/.local/share");
-  return base + QStringLiteral("/specscan/records.db");
+  return QString::fromStdString(core::defaultRecordsPath());
 }
 
 ScanDock::ScanDock(PartView* view, LiveImageDock* live, QWidget* parent)

@@ -37,7 +37,7 @@ add_library(specscan_core STATIC
   version.h ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
 )
 # Modules whose source lists live beside them (one owner each).
-foreach(module registration calibration records kinematics users)
+foreach(module registration calibration records kinematics users planning inspection)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${module}/${module}.cmake)
 endforeach()
 configure_file(version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)

@@ -54,11 +54,13 @@ target_compile_definitions(tst_app_CliDetect PRIVATE SPECSCAN_CLI_PATH="$<TARGET
 add_dependencies(tst_app_CliDetect specscan-cli)
 
 if(SPECSCAN_BUILD_UI)
-  include(${CMAKE_CURRENT_SOURCE_DIR}/ui.cmake)
+  foreach(area ui ui_review ui_history ui_users)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
+  endforeach()
 endif()
 
 # Areas whose test lists live in their own file (one owner each).
-foreach(area registration calibration records run ur linescan depth reachability fuzz users)
+foreach(area registration calibration records run ur linescan depth reachability fuzz users planning detection)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
 endforeach()
 

@@ -34,7 +34,9 @@ target_link_libraries(specscan_ui
 # Registers the OpenGL2 / FreeType object factories for the VTK modules this library uses.
 vtk_module_autoinit(TARGETS specscan_ui MODULES ${VTK_LIBRARIES})
 # Areas whose source lists live beside them (one owner each).
-include(${CMAKE_CURRENT_SOURCE_DIR}/reports/reports.cmake)
+foreach(area reports review history users)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${area}/${area}.cmake)
+endforeach()
 # Where the translations target writes its .qm files, searched before the installed location.
 target_compile_definitions(specscan_ui PRIVATE
   SPECSCAN_BUILD_TRANSLATIONS_DIR="${PROJECT_BINARY_DIR}/translations"

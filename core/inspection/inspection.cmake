@@ -1,0 +1,1 @@
+# Further sources of core/inspection (included from core/CMakeLists.txt).

@@ -1,0 +1,1 @@
+# Further sources of core/planning (included from core/CMakeLists.txt).

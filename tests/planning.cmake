@@ -1,0 +1,1 @@
+# Tests of core/planning in their own list (included from tests/CMakeLists.txt).

@@ -1,0 +1,1 @@
+# GUI tests of ui/review (included from tests/CMakeLists.txt when SPECSCAN_BUILD_UI is on).

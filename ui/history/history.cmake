@@ -1,0 +1,1 @@
+# Sources of ui/history (included from ui/CMakeLists.txt).

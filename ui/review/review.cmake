@@ -1,0 +1,1 @@
+# Sources of ui/review (included from ui/CMakeLists.txt).

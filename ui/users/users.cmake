@@ -1,0 +1,1 @@
+# Sources of ui/users (included from ui/CMakeLists.txt).

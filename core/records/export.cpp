@@ -50,7 +50,8 @@ std::vector<std::string> runFields(const RunSummary& r) {
           std::to_string(r.defectCount),
           r.simulated ? "1" : "0",
           r.partial ? "1" : "0",
-          r.deviceSerialsJson};
+          r.deviceSerialsJson,
+          r.operatorName};
 }
 
 nlohmann::json runJson(const RunSummary& r) {
@@ -139,10 +140,10 @@ Result<std::vector<DefectExportRow>> collectDefects(RecordStore& store, const Ru
 
 const std::vector<std::string>& runCsvColumns() {
   static const std::vector<std::string> c{
-      "result_id",    "serial_number", "lot_number",       "product_id", "recipe_id",     "recipe_version",
-      "recipe_hash",  "job_id",        "software_version", "state",      "auto_verdict",  "reviewed_verdict",
-      "verdict",      "reviewed_by",   "creation_time",    "end_time",   "cycle_time_s",  "patch_count",
-      "patches_done", "defect_count",  "simulated",        "partial",    "device_serials"};
+      "result_id",    "serial_number", "lot_number",       "product_id", "recipe_id",      "recipe_version",
+      "recipe_hash",  "job_id",        "software_version", "state",      "auto_verdict",   "reviewed_verdict",
+      "verdict",      "reviewed_by",   "creation_time",    "end_time",   "cycle_time_s",   "patch_count",
+      "patches_done", "defect_count",  "simulated",        "partial",    "device_serials", "operator"};
   return c;
 }
 

@@ -484,6 +484,10 @@ CREATE INDEX parts_by_lot ON parts(lot_number);
 CREATE TRIGGER run_verdicts_append_only_u BEFORE UPDATE ON run_verdicts BEGIN SELECT RAISE(ABORT, 'reviewed verdicts are append-only'); END;
 CREATE TRIGGER run_verdicts_append_only_d BEFORE DELETE ON run_verdicts BEGIN SELECT RAISE(ABORT, 'reviewed verdicts are append-only'); END;
 )SQL",
+    // 4: who started the run (the logged-in operator; the OS account for the command line)
+    R"SQL(
+ALTER TABLE runs ADD COLUMN operator TEXT NOT NULL DEFAULT '';
+)SQL",
 };
 static_assert(sizeof(kMigrations) / sizeof(kMigrations[0]) == RecordStore::kSchemaVersion,
               "one migration step per schema version");
@@ -923,8 +927,8 @@ Result<std::string> RecordStore::beginRun(const RunInfo& info) {
         db,
         "INSERT INTO runs(result_id, part, recipe, job_id, software_version, device_serials, creation_time, "
         "result_state, is_simulated, patch_count, owner_pid, owner_host, owner_boot_id, heartbeat_time, "
-        "plan_hash) "
-        "VALUES(?,?,?,?,?,?,?,'processing',?,?,?,?,?,?,?)");
+        "plan_hash, operator) "
+        "VALUES(?,?,?,?,?,?,?,'processing',?,?,?,?,?,?,?,?)");
     s.bind(1, resultId).bind(2, partId);
     if (recipeRow > 0)
       s.bind(3, recipeRow);
@@ -933,6 +937,7 @@ Result<std::string> RecordStore::beginRun(const RunInfo& info) {
     s.bind(4, info.jobId).bind(5, info.softwareVersion).bind(6, info.deviceSerialsJson).bind(7, now);
     s.bind(8, info.simulated).bind(9, info.patchCount).bind(10, static_cast<long long>(::getpid()));
     s.bind(11, impl_->host).bind(12, impl_->bootId).bind(13, now).bind(14, info.planHash);
+    s.bind(15, info.operatorName);
     if (s.step() != SQLITE_DONE) return s.error(what);
     runId = static_cast<long long>(sqlite3_last_insert_rowid(db));
   }
@@ -1276,7 +1281,7 @@ Result<std::vector<RunSummary>> RecordStore::Impl::list(const RunFilter& f, cons
       "r.creation_time, r.end_time, r.cycle_time_s, r.patch_count, "
       "(SELECT count(*) FROM patches x WHERE x.run = r.id AND x.status = 'done'), "
       "(SELECT count(*) FROM defects d WHERE d.run = r.id), r.plan_hash, r.owner_pid, r.owner_host, "
-      "r.owner_boot_id, r.heartbeat_time, rv.verdict, rv.user, rv.time "
+      "r.owner_boot_id, r.heartbeat_time, rv.verdict, rv.user, rv.time, r.operator "
       "FROM runs r LEFT JOIN run_verdicts rv ON rv.id = (SELECT max(id) FROM run_verdicts WHERE run = r.id) "
       "JOIN parts p ON p.id = r.part LEFT JOIN recipes c ON c.id = r.recipe WHERE 1";
 
@@ -1355,6 +1360,7 @@ Result<std::vector<RunSummary>> RecordStore::Impl::list(const RunFilter& f, cons
       r.reviewUser = s.text(26);
       r.reviewTimeUtc = s.text(27);
     }
+    r.operatorName = s.text(28);
     if (f.onlyInterrupted && !r.interrupted) continue;
     out.push_back(std::move(r));
     if (f.limit > 0 && static_cast<int>(out.size()) >= f.limit) break;

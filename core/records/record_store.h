@@ -96,6 +96,9 @@ struct RunInfo {
   bool simulated = false;  ///< OPC UA IsSimulated: the simulated cell produced the data
   int patchCount = 0;      ///< patches in the tour; beginRun creates their rows as kPending (>= 0)
   std::string planHash;    ///< optional: hash of the plan that was executed (freshness checks)
+  /// Who started the run: the logged-in user in the GUI, the OS account (or --operator) on the command
+  /// line; may be empty (runs stored before schema version 4).
+  std::string operatorName;
 };
 
 /// Results of one patch, written by recordPatch() in one transaction together with its images and defects.
@@ -231,6 +234,7 @@ struct RunSummary {
   int patchesDone = 0;  ///< status kDone
   int defectCount = 0;
   std::string planHash;
+  std::string operatorName;  ///< who started the run (RunInfo::operatorName)
   /// The newest reviewed verdict (table run_verdicts, written when a review is closed), if any.
   std::optional<Verdict> reviewedVerdict;
   std::string reviewUser, reviewTimeUtc;  ///< who closed the newest review and when (empty when none)
@@ -305,7 +309,7 @@ std::string defaultRecordsPath();
 class RecordStore {
  public:
   /// Schema version this build writes (PRAGMA user_version).
-  static constexpr int kSchemaVersion = 3;
+  static constexpr int kSchemaVersion = 4;
   /// A processing run owned by a process on another host counts as interrupted after this long without a
   /// heartbeat (s).
   static constexpr double kHeartbeatTimeoutS = 120.0;

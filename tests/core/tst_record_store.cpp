@@ -195,8 +195,12 @@ class TestRecordStore : public QObject {
     QCOMPARE((*store)->schemaVersionOnOpen(), 1);
     QCOMPARE(userVersion(path), RecordStore::kSchemaVersion);
     QCOMPARE(rawCount(path, "SELECT count(*) FROM pragma_table_info('runs') WHERE name='plan_hash'"), 1LL);
+    QCOMPARE(rawCount(path, "SELECT count(*) FROM pragma_table_info('runs') WHERE name='operator'"), 1LL);
     auto id = (*store)->beginRun(sampleRun(2));
     REQUIRE_OK(id);
+    auto migrated = (*store)->loadRun(*id);
+    REQUIRE_OK(migrated);
+    QVERIFY(migrated->summary.operatorName.empty());
     QVERIFY(!detail::createDatabaseAtVersion(freshPath(), 99));
   }
 
@@ -306,9 +310,15 @@ class TestRecordStore : public QObject {
     RecordStore& s = **store;
     RunInfo info = sampleRun(3);
     info.planHash = "plan-1";
+    info.operatorName = "anna.k";
     auto id = s.beginRun(info);
     REQUIRE_OK(id);
     QCOMPARE(*s.resumePoint(*id), 0);
+    {
+      auto started = s.loadRun(*id);
+      REQUIRE_OK(started);
+      QCOMPARE(started->summary.operatorName, std::string("anna.k"));
+    }
     REQUIRE_OK(s.setPatchStatus(*id, 0, PatchStatus::kScanning));
     REQUIRE_OK(s.recordPatch(patchRec(*id, 0), {blob(1), blob(2)},
                              {defect(0, 0.9), defect(1, 0.4), defect(-1, 0.2)}));

@@ -95,6 +95,7 @@ core::Result<void> ReportWriter::write(core::RecordStore& store, const std::stri
   h += row(tr("Part number"), q(s.part.productId));
   h += row(tr("Result id"), q(s.resultId));
   h += row(tr("Job"), q(s.jobId));
+  h += row(tr("Operator"), q(s.operatorName.empty() ? "-" : s.operatorName));
   h += row(tr("Recipe"), tr("%1, version %2").arg(q(s.recipeId)).arg(s.recipeVersion));
   h += row(tr("Recipe hash (SHA-256)"), QStringLiteral("<code>%1</code>").arg(q(s.recipeHash)));
   h += row(tr("Plan hash"), QStringLiteral("<code>%1</code>").arg(q(s.planHash)));

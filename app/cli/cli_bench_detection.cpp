@@ -135,6 +135,71 @@ int throughput(int frames, int height) {
   return kExitOk;
 }
 
+// A crop around `focus` (margin 48 px, scaled down by an integer factor to at most maxSide px): on the left
+// the frame as the detector saw it, on the right the same with the truth pixels (any defect, dust included)
+// hatched and every detection's box outlined; the focus box is drawn dashed on both halves.
+void dumpCrop(const core::Image& image, const std::vector<int32_t>& truthId, const core::PixelBox& focus,
+              const std::vector<core::Detection>& dets, const std::string& path, int maxSide = 640) {
+  const int W = image.width(), L = image.height();
+  const int x0 = std::max(0, focus.x - 48), y0 = std::max(0, focus.y - 48);
+  const int x1 = std::min(W, focus.right() + 48), y1 = std::min(L, focus.bottom() + 48);
+  const int s = std::max(1, (std::max(x1 - x0, y1 - y0) + maxSide - 1) / maxSide);
+  const int cw = (x1 - x0) / s, ch = (y1 - y0) / s;
+  if (cw < 1 || ch < 1) return;
+  // Grey range of the crop for the left half's contrast stretch.
+  int lo = 255, hi = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      lo = std::min(lo, int(image.row(y)[x]));
+      hi = std::max(hi, int(image.row(y)[x]));
+    }
+  const double gain = 255.0 / std::max(1, hi - lo);
+  core::Image out(2 * cw + 4, ch);
+  std::vector<std::uint8_t> boxes(static_cast<size_t>(cw) * ch, 0);
+  auto outline = [&](const core::PixelBox& b, std::uint8_t v) {
+    for (int y = b.y; y < b.bottom(); ++y)
+      for (int x = b.x; x < b.right(); ++x) {
+        if (y != b.y && y != b.bottom() - 1 && x != b.x && x != b.right() - 1) continue;
+        const int cx = (x - x0) / s, cy = (y - y0) / s;
+        if (cx < 0 || cy < 0 || cx >= cw || cy >= ch) continue;
+        if (v == 2 && ((x + y) / 4) % 2) continue;
+        boxes[static_cast<size_t>(cy) * cw + cx] = v;
+      }
+  };
+  for (const auto& d : dets) outline(d.box, 1);
+  outline(focus, 2);
+  for (int cy = 0; cy < ch; ++cy) {
+    std::uint8_t* row = out.row(cy);
+    std::fill(row, row + out.width(), std::uint8_t{128});
+    for (int cx = 0; cx < cw; ++cx) {
+      const int x = x0 + cx * s, y = y0 + cy * s;
+      int v = 0;
+      bool truth = false;
+      for (int dy = 0; dy < s && y + dy < L; ++dy)
+        for (int dx = 0; dx < s && x + dx < W; ++dx) {
+          v = std::max(v, int(image.row(y + dy)[x + dx]));
+          truth = truth || truthId[static_cast<size_t>(y + dy) * W + x + dx] >= 0;
+        }
+      const std::uint8_t b = boxes[static_cast<size_t>(cy) * cw + cx];
+      row[cx] = b == 2 ? 255 : static_cast<std::uint8_t>(std::lround((v - lo) * gain));
+      std::uint8_t r = static_cast<std::uint8_t>(v);
+      if (truth && (cx + cy) % 3 == 0) r = 200;
+      if (b) r = b == 2 ? 255 : 180;
+      row[cw + 4 + cx] = r;
+    }
+  }
+  // Small crops are enlarged (nearest neighbour) so that a few pixels stay visible.
+  const int z = std::clamp(400 / std::max(out.width(), out.height()), 1, 6);
+  if (z == 1) {
+    (void)core::saveImage(out.view(), path);
+    return;
+  }
+  core::Image big(out.width() * z, out.height() * z);
+  for (int y = 0; y < big.height(); ++y)
+    for (int x = 0; x < big.width(); ++x) big.row(y)[x] = out.row(y / z)[x / z];
+  (void)core::saveImage(big.view(), path);
+}
+
 QString bsdataDir(const QCommandLineParser& p) {
   QStringList candidates;
   if (p.isSet("bsdata")) return p.value("bsdata");
@@ -151,6 +216,9 @@ QString bsdataDir(const QCommandLineParser& p) {
 
 int bsdata(const QCommandLineParser& p) {
   const QString root = bsdataDir(p);
+  const QString dumpDir = p.value("dump");
+  if (!dumpDir.isEmpty() && !QDir().mkpath(dumpDir))
+    return reportUsageError("--dump: cannot create the folder " + dumpDir);
   if (root.isEmpty())
     return reportError(core::Error(core::ErrorCode::kNotFound,
                                    "BSData not found (pass --bsdata DIR or set SPECSCAN_SHARED_DATA_DIR)"));
@@ -173,11 +241,47 @@ int bsdata(const QCommandLineParser& p) {
   for (auto s : {core::DetectorStrategy::kPaper, core::DetectorStrategy::kDefault}) {
     const core::DetectorParams params = core::detectorPreset(core::DetectorPreset::kBrightFieldPitting, s);
     core::DetectionCounts c;
+    int fpInside = 0, fpOutside = 0;
     const auto t0 = Clock::now();
-    for (const auto& it : items) {
+    for (size_t n = 0; n < items.size(); ++n) {
+      const Item& it = items[n];
       auto dets = core::detectDefects(it.image.view(), params);
       if (!dets) return reportError(dets.error());
-      c += core::evaluateImage(*dets, it.truth).counts;
+      const core::ImageEvaluation ev = core::evaluateImage(*dets, it.truth);
+      c += ev.counts;
+      // Where the errors lie: false positives centred inside a (matched) truth polygon are fragments of a
+      // labelled pit cluster; the rest lie on unlabelled surface.
+      for (size_t i = 0; i < dets->size(); ++i) {
+        if (ev.truthOfDetection[i] >= 0) continue;
+        const core::PixelBox& b = (*dets)[i].box;
+        const core::PointF centre{b.x + b.width / 2.0, b.y + b.height / 2.0};
+        bool inside = false;
+        for (const auto& r : it.truth.regions) inside = inside || r.contains(centre);
+        (inside ? fpInside : fpOutside)++;
+      }
+      if (!dumpDir.isEmpty()) {
+        // Truth pixels from the polygons, then the whole image with every detection outlined.
+        const int W = it.image.width(), H = it.image.height();
+        std::vector<int32_t> tid(static_cast<size_t>(W) * H, -1);
+        for (size_t r = 0; r < it.truth.regions.size(); ++r) {
+          const core::BoxF& b = it.truth.regions[r].box;
+          for (int y = std::max(0, int(b.y0)); y < std::min(H, int(b.y1) + 1); ++y)
+            for (int x = std::max(0, int(b.x0)); x < std::min(W, int(b.x1) + 1); ++x)
+              if (it.truth.regions[r].contains(core::PointF{x + 0.5, y + 0.5}))
+                tid[static_cast<size_t>(y) * W + x] = static_cast<int32_t>(r);
+        }
+        const std::string name = (dumpDir + "/bsdata_" + core::strategyName(s) + "_" +
+                                  QFileInfo(labels[static_cast<int>(n)]).completeBaseName() + ".png")
+                                     .toStdString();
+        dumpCrop(it.image, tid, core::PixelBox{48, 48, W - 96, H - 96}, *dets, name, 1600);
+        printJsonLine(QJsonObject{{"case", "bsdata_image"},
+                                  {"strategy", core::strategyName(s)},
+                                  {"image", labels[static_cast<int>(n)]},
+                                  {"tp", ev.counts.tp},
+                                  {"fp", ev.counts.fp},
+                                  {"fn", ev.counts.fn},
+                                  {"png", QString::fromStdString(name)}});
+      }
     }
     printJsonLine(QJsonObject{{"case", "bsdata"},
                               {"strategy", core::strategyName(s)},
@@ -189,6 +293,8 @@ int bsdata(const QCommandLineParser& p) {
                               {"precision", c.precision()},
                               {"recall", c.recall()},
                               {"f1", c.f1()},
+                              {"fp_inside_truth", fpInside},
+                              {"fp_on_surface", fpOutside},
                               {"mpx_s", mpx / secondsSince(t0)}});
   }
   return kExitOk;
@@ -228,6 +334,7 @@ struct SimOptions {
   bool printSimulated = true;
   bool printMapping = true;
   bool diagnose = false;  ///< one line per false positive / false negative of the default strategy
+  QString dumpDir;        ///< with diagnose: a PNG crop per false positive / negative written here
 };
 
 // One image of a pass (a long pass is cut into frames of at most kSimFrameLines lines).
@@ -438,7 +545,17 @@ int simulatedScans(const SimOptions& opt) {
           }
           for (size_t r = 0; r < truth.regions.size(); ++r)
             if (ev.detectionOfTruth[r] < 0 && regionPeak[r] < background + 12.0) ++fnFaint[int(s)];
-          if (opt.diagnose && s == core::DetectorStrategy::kDefault) {
+          auto dumpName = [&](const char* kind, const core::PixelBox& b) {
+            if (opt.dumpDir.isEmpty()) return QString();
+            return QString("%1/%2_%3_p%4_f%5_%6_%7_%8.png")
+                .arg(opt.dumpDir, QString(part).mid(5), kind)
+                .arg(k)
+                .arg(j0)
+                .arg(core::strategyName(s))
+                .arg(b.x)
+                .arg(b.y);
+          };
+          if (opt.diagnose) {
             for (size_t i = 0; i < kept.size(); ++i) {
               if (ev.truthOfDetection[i] >= 0) continue;
               const core::Detection& det = kept[i];
@@ -449,6 +566,7 @@ int simulatedScans(const SimOptions& opt) {
                 if (core::boxIou(det.box, truth.regions[r].box) > 0.0) overlapped = regionDefect[r];
               printJsonLine(QJsonObject{
                   {"case", "diag"},
+                  {"strategy", core::strategyName(s)},
                   {"part", part},
                   {"pass", static_cast<int>(k)},
                   {"kind", "fp"},
@@ -461,15 +579,41 @@ int simulatedScans(const SimOptions& opt) {
                   {"w", det.box.width},
                   {"h", det.box.height},
                   {"area", det.areaPx},
-                  {"contrast", det.contrast}});
+                  {"contrast", det.contrast},
+                  {"elongation", det.elongation},
+                  {"solidity", det.solidity},
+                  {"edge_sharpness", det.edgeSharpness},
+                  {"mean", det.meanIntensity},
+                  {"max", det.maxIntensity},
+                  {"png", dumpName("fp", det.box)}});
+              if (!opt.dumpDir.isEmpty())
+                dumpCrop(image, frame->truthDefectId, det.box, kept, dumpName("fp", det.box).toStdString());
+            }
+            for (size_t i = 0; i < kept.size(); ++i) {
+              if (ev.truthOfDetection[i] < 0) continue;
+              const core::Detection& det = kept[i];
+              printJsonLine(QJsonObject{{"case", "diag"},
+                                        {"strategy", core::strategyName(s)},
+                                        {"part", part},
+                                        {"pass", static_cast<int>(k)},
+                                        {"kind", "tp"},
+                                        {"type", truth.regions[ev.truthOfDetection[i]].label.c_str()},
+                                        {"w", det.box.width},
+                                        {"h", det.box.height},
+                                        {"area", det.areaPx},
+                                        {"contrast", det.contrast},
+                                        {"elongation", det.elongation},
+                                        {"edge_sharpness", det.edgeSharpness}});
             }
             for (size_t r = 0; r < truth.regions.size(); ++r) {
               if (ev.detectionOfTruth[r] >= 0) continue;
               const core::BoxF& b = truth.regions[r].box;
               int overlapping = 0;
+              const core::PixelBox tb{int(b.x0), int(b.y0), int(b.x1 - b.x0), int(b.y1 - b.y0)};
               for (const core::Detection& det : kept)
                 if (core::boxIou(det.box, b) > 0.0) ++overlapping;
               printJsonLine(QJsonObject{{"case", "diag"},
+                                        {"strategy", core::strategyName(s)},
                                         {"part", part},
                                         {"pass", static_cast<int>(k)},
                                         {"kind", "fn"},
@@ -480,7 +624,10 @@ int simulatedScans(const SimOptions& opt) {
                                         {"w", b.x1 - b.x0},
                                         {"h", b.y1 - b.y0},
                                         {"peak_above_bg", regionPeak[r] - background},
-                                        {"dets_overlapping", overlapping}});
+                                        {"dets_overlapping", overlapping},
+                                        {"png", dumpName("fn", tb)}});
+              if (!opt.dumpDir.isEmpty())
+                dumpCrop(image, frame->truthDefectId, tb, kept, dumpName("fn", tb).toStdString());
             }
           }
           byRegion[{int(s), p.region}] += ev.counts;
@@ -590,7 +737,11 @@ int runDetectionBench(const QStringList& arguments) {
   parser.addOption({"frame-height", "Throughput: lines per frame (default 16384).", "N"});
   parser.addOption(
       {"quick", "Throughput: 2 frames of 8192 lines; simulated / mapping: one part, 20 passes."});
-  parser.addOption({"diagnose", "Simulated: also one line per false positive / negative of the default."});
+  parser.addOption({"diagnose", "Simulated: also one line per false positive / negative of each strategy."});
+  parser.addOption({"dump",
+                    "Simulated, with --diagnose: a PNG crop per false positive / negative in DIR; bsdata: "
+                    "each image with its truth and detections.",
+                    "DIR"});
   parser.addOption({"bsdata", "Folder of BSData pitting (label/ and data/).", "DIR"});
   if (!parser.parse(QStringList{"specscan-cli bench detection"} + arguments))
     return reportUsageError(parser.errorText());
@@ -622,6 +773,9 @@ int runDetectionBench(const QStringList& arguments) {
     SimOptions so;
     so.quick = parser.isSet("quick");
     so.diagnose = parser.isSet("diagnose");
+    so.dumpDir = parser.value("dump");
+    if (!so.dumpDir.isEmpty() && !QDir().mkpath(so.dumpDir))
+      return reportUsageError("--dump: cannot create the folder " + so.dumpDir);
     so.printSimulated = only.isEmpty() || only == "simulated";
     so.printMapping = only.isEmpty() || only == "mapping";
     if (int rc = simulatedScans(so); rc != kExitOk) return rc;

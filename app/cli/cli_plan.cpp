@@ -116,6 +116,7 @@ core::Result<core::PlanParams> planParams(const QCommandLineParser& p) {
   if (p.isSet("paper-split")) params.patches.paperUniformSplit = true;
   if (p.isSet("no-connectivity-split")) params.splitDisconnected = false;
   if (p.isSet("no-2opt")) params.tour.twoOpt = false;
+  if (p.isSet("no-gap-fill")) params.gapFill = false;
   if (auto ok = params.validate(); !ok) return ok.error();
   return params;
 }
@@ -158,6 +159,16 @@ QJsonObject summaryJson(const core::ScanPlan& plan) {
   j["uncovered_outside"] = static_cast<double>(plan.coverage.outsideEveryPass);
   j["uncovered_out_of_focus"] = static_cast<double>(plan.coverage.outOfFocus);
   j["uncovered_too_oblique"] = static_cast<double>(plan.coverage.tooOblique);
+  j["uncovered_not_visible"] = static_cast<double>(plan.coverage.notVisible);
+  j["coverage_of_coverable"] = s.coverageOfCoverable;
+  j["coverage_rounds"] = s.coverageRounds;
+  j["patches_before_gap_fill"] = static_cast<double>(s.patchesBeforeGapFill);
+  j["gap_fill_patches"] = static_cast<double>(s.gapFillPatches);
+  j["gap_fill_clusters"] = static_cast<double>(s.gapFillClusters);
+  j["gap_fill_points"] = static_cast<double>(s.gapFillPoints);
+  j["gap_fill_rounds"] = s.gapFillRounds;
+  j["gap_fill_s"] = s.gapFillS;
+  j["gap_fill_skipped"] = static_cast<double>(s.gapFillSkipped);
   j["on_table"] = static_cast<double>(s.onTable);
   j["sampling_s"] = s.samplingS;
   j["exterior_s"] = s.exteriorS;
@@ -261,9 +272,12 @@ void printSummary(const core::ScanPlan& plan) {
   out += QString("  regions          %1 (%2 before splitting disconnected pieces)\n")
              .arg(s.regions)
              .arg(s.regionsBeforeSplit);
-  out += QString("  passes           %1 (beta %2 deg)\n")
+  out += QString("  passes           %1 (beta %2 deg): %3 adaptive-ROI, %4 over coverage gaps (%5 rounds)\n")
              .arg(s.patches)
-             .arg(c.toString(plan.params.patches.betaRad / kDeg, 'f', 1));
+             .arg(c.toString(plan.params.patches.betaRad / kDeg, 'f', 1))
+             .arg(s.patchesBeforeGapFill)
+             .arg(s.gapFillPatches)
+             .arg(s.gapFillRounds);
   out += QString("  optics           V_F %1 mm, V_D %2 mm, line rate %3 lines/s (max %4)\n")
              .arg(c.toString(o.fieldOfViewM() * 1e3, 'f', 3), c.toString(o.depthOfViewM() * 1e3, 'f', 4),
                   c.toString(o.lineRateHz(plan.params.patches.speedMps), 'f', 0),
@@ -271,6 +285,12 @@ void printSummary(const core::ScanPlan& plan) {
   out += QString("  coverage         %1 % of the exterior surface (%2 check points)\n")
              .arg(c.toString(s.coverage * 100.0, 'f', 2))
              .arg(plan.coverage.samples);
+  out += QString(
+             "  coverable        %1 % covered (%2 check points no camera can see at w; %3 on the table "
+             "excluded)\n")
+             .arg(c.toString(s.coverageOfCoverable * 100.0, 'f', 2))
+             .arg(plan.coverage.notVisible)
+             .arg(s.onTable);
   if (s.coverage < 1.0)
     out +=
         QString("    not covered    %1 outside every pass, %2 out of focus, %3 too oblique (check points)\n")
@@ -311,6 +331,9 @@ void addPlanOptions(QCommandLineParser& parser) {
       {"paper-split", "Split regions uniformly along x as the paper does (adaptive split otherwise)."});
   parser.addOption({"no-connectivity-split", "Keep regions that are not connected as one region."});
   parser.addOption({"no-2opt", "Keep the paper's nearest-neighbour order."});
+  parser.addOption(
+      {"no-gap-fill",
+       "Do not add passes over coverage gaps; re-plan with the uncovered check points instead."});
   parser.addOption({"working-distance", "Working distance w in mm; default 15.7.", "mm"});
   parser.addOption({"f-number", "Lens f-number (1.8 to 16); default 16.", "N"});
   parser.addOption({"focal-length", "Lens focal length in mm; default 16.", "mm"});

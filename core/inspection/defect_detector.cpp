@@ -67,6 +67,10 @@ DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy) 
     p.mergeRelative = 0.5;
     p.dustMaxExtentPx = 7;
     p.minEdgeStep = 6.0;
+    // Highlights measured 0.04-0.16 (mouse and bottle, elongated ones up to 0.16), dents 0.146 and more,
+    // scratches 0.337 and more (simulated scans, `bench detection --diagnose`).
+    p.minEdgeSharpness = 0.12;
+    p.minEdgeSharpnessElongated = 0.17;
   }
   if (preset == DetectorPreset::kBrightFieldPitting) {
     // Chosen by a sweep on BSData's 70 labelled images (no held-out split; see `bench detection`): pits are
@@ -86,6 +90,9 @@ DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy) 
     p.maxAreaPx = 3000.0;
     p.reportScratches = false;
     p.minAreaPx = 40.0;
+    // A pit is a breakout with a sharp rim; the grooves' reflections and soiling shade smoothly. 0.06 drops
+    // 27 of 314 false positives on BSData and no true pit (higher limits start losing pits).
+    p.minEdgeSharpness = 0.06;
     if (strategy == DetectorStrategy::kPaper) {
       // The paper's pipeline as published: only s; no class or size filter.
       p.minAreaPx = 30.0;
@@ -118,6 +125,10 @@ Result<void> validateParams(const DetectorParams& p) {
   if (!(p.mergeRelative >= 0.0 && p.mergeRelative <= 10.0)) return bad("mergeRelative must be in [0, 10]");
   if (p.dustMaxExtentPx < 0) return bad("dustMaxExtentPx must be >= 0");
   if (!(p.minEdgeStep >= 0.0 && p.minEdgeStep <= 255.0)) return bad("minEdgeStep must be in [0, 255]");
+  if (!(p.minEdgeSharpness >= 0.0 && p.minEdgeSharpness <= 10.0))
+    return bad("minEdgeSharpness must be in [0, 10]");
+  if (!(p.minEdgeSharpnessElongated >= 0.0 && p.minEdgeSharpnessElongated <= 10.0))
+    return bad("minEdgeSharpnessElongated must be in [0, 10]");
   if (std::isnan(p.mergeDistancePx)) return bad("mergeDistancePx must be a number");
   if (!(p.scratchElongation >= 1.0)) return bad("scratchElongation must be >= 1");
   if (!(p.pitSolidity >= 0.0 && p.pitSolidity <= 1.0)) return bad("pitSolidity must be in [0, 1]");
@@ -243,6 +254,47 @@ double edgeStep(const std::vector<std::vector<cv::Point>>& contours, int i, cons
   if (cv::countNonZero(outer) == 0) return 255.0;  // the region fills its surroundings: no edge to judge
   const cv::Mat patch = smooth8(roi);
   return cv::mean(patch, inner)[0] - cv::mean(patch, outer)[0];
+}
+
+// The 90th percentile of the gradient magnitude (Sobel, grey levels per pixel) of the smoothed image within
+// 2 px of region i's outline: how steep the region's edge is at its steepest parts (an arc of a dent may be
+// sharp on its rim side only, so not the mean).
+// The image's own borders are no edge of the region (a highlight cut by the frame would show its steep
+// flank there): band pixels within 3 px of the left / right border, and of the top / bottom when the window
+// holds the image's first / last row, are left out.
+double outlineGradient(const std::vector<std::vector<cv::Point>>& contours, int i, const cv::Rect& rect,
+                       const cv::Mat& smooth8, bool imageTop, bool imageBottom) {
+  constexpr int b = 3;  // 2 px band + 1 px for the Sobel kernel
+  const cv::Rect roi =
+      (rect + cv::Size(2 * b, 2 * b) - cv::Point(b, b)) & cv::Rect(0, 0, smooth8.cols, smooth8.rows);
+  cv::Mat region = cv::Mat::zeros(roi.size(), CV_8U);
+  cv::drawContours(region, contours, i, cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(), INT_MAX,
+                   cv::Point(-roi.x, -roi.y));
+  const cv::Mat se = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5));
+  cv::Mat grown, shrunk, band;
+  cv::dilate(region, grown, se);
+  cv::erode(region, shrunk, se, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(255));
+  cv::subtract(grown, shrunk, band);
+  cv::Mat gx, gy;
+  cv::Sobel(smooth8(roi), gx, CV_32F, 1, 0, 3, 1.0 / 8.0, 0.0, cv::BORDER_REPLICATE);
+  cv::Sobel(smooth8(roi), gy, CV_32F, 0, 1, 3, 1.0 / 8.0, 0.0, cv::BORDER_REPLICATE);
+  std::vector<float> g;
+  const int W = smooth8.cols, H = smooth8.rows;
+  for (int y = 0; y < roi.height; ++y) {
+    const int gy0 = roi.y + y;
+    if ((imageTop && gy0 < 3) || (imageBottom && gy0 >= H - 3)) continue;
+    const std::uint8_t* m = band.ptr<std::uint8_t>(y);
+    const float* a = gx.ptr<float>(y);
+    const float* c = gy.ptr<float>(y);
+    for (int x = 0; x < roi.width; ++x) {
+      const int gx0 = roi.x + x;
+      if (m[x] && gx0 >= 3 && gx0 < W - 3) g.push_back(std::sqrt(a[x] * a[x] + c[x] * c[x]));
+    }
+  }
+  if (g.empty()) return 0.0;
+  const size_t k = (g.size() * 9) / 10;
+  std::nth_element(g.begin(), g.begin() + static_cast<std::ptrdiff_t>(k), g.end());
+  return g[k];
 }
 
 std::vector<PixelPoint> toPoints(const std::vector<cv::Point>& c, int dy) {
@@ -499,6 +551,17 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
       const bool bright = smoothMean >= bg8.at<std::uint8_t>(ccy, ccx);
       if ((bright ? step : -step) < p.minEdgeStep) continue;  // shading, not a defect
     }
+    if (p.minEdgeSharpness > 0.0 && d.areaPx >= p.minAreaPx) {
+      d.edgeSharpness =
+          outlineGradient(contours, i, rect, smooth, windowY0 == 0, windowY0 + h >= imageHeight) /
+          std::max(1.0, d.contrast);
+      const cv::RotatedRect rr = cv::minAreaRect(contours[i]);
+      const double a = rr.size.width + 1.0, b = rr.size.height + 1.0;
+      const bool elongated = std::max(a, b) / std::min(a, b) >= p.scratchElongation;
+      const double limit =
+          elongated && p.minEdgeSharpnessElongated > 0.0 ? p.minEdgeSharpnessElongated : p.minEdgeSharpness;
+      if (d.edgeSharpness < limit) continue;  // a specular highlight, not a defect
+    }
     d.contour = toPoints(contours[i], windowY0);
     d.clipped = windowEndsEarly && rect.y + rect.height > h - ctx;
     out.push_back(std::move(d));
@@ -635,6 +698,7 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
       sumMean += d.meanIntensity * d.areaPx;
       sumContrast += d.contrast * d.areaPx;
       maxI = std::max(maxI, d.maxIntensity);
+      m.edgeSharpness = std::max(m.edgeSharpness, d.edgeSharpness);
       m.clipped = m.clipped || d.clipped;
       for (const auto& q : d.contour) pts.emplace_back(q.x, q.y);
     }

@@ -75,6 +75,10 @@ struct Detection {
   double elongation = 1.0;  ///< long / short side of the minimum-area rectangle (>= 1)
   double solidity = 1.0;    ///< region area / convex hull area, in (0, 1]
   bool clipped = false;     ///< streaming only: taller than the tile margin, cut at a tile border
+  /// Default strategy with DetectorParams::minEdgeSharpness set: the steepest grey-level gradient found near
+  /// the region's outline (90th percentile, grey levels per pixel) divided by its contrast; merged: the
+  /// largest of its fragments. 0 when not measured.
+  double edgeSharpness = 0.0;
 };
 
 /// Every knob of detection; a recipe stores one of these. Units: pixels and 8-bit grey levels (a Mono16 input
@@ -118,6 +122,19 @@ struct DetectorParams {
   /// Smoothed grey level just inside a region's outline minus just outside (3 px bands) below which the
   /// region is shading (a specular lobe crossing the threshold), not a defect with an edge; 0 = off.
   double minEdgeStep = 0.0;
+  /// Relative edge sharpness (Detection::edgeSharpness) below which a region is a specular highlight, not a
+  /// defect; 0 = off. A clean polished surface's highlight is the specular lobe imaged through a smoothly
+  /// curving normal: its grey level rises and falls gradually (a Gaussian of tens of pixels), so near its
+  /// outline the gradient is a small fraction of its contrast (~0.1-0.15). A defect changes the surface at a
+  /// boundary narrower than a pixel (scratch walls, a dent's rim, a pit's edge): only the optics and the
+  /// smoothing kernel spread that step, so the gradient near the outline reaches ~0.3 of the contrast
+  /// (a step blurred by sigma s peaks at contrast / (2.5 s)).
+  double minEdgeSharpness = 0.0;
+  /// The same for elongated regions (elongation >= scratchElongation); 0 = minEdgeSharpness. An elongated
+  /// defect is a scratch, whose walls are a step of its full contrast (~0.34 measured), or a dent cut by the
+  /// frame; a highlight on a curved part is elongated along the surface's lines of equal normal, so it is
+  /// the shape highlights take most, and a stricter limit costs no scratch.
+  double minEdgeSharpnessElongated = 0.0;
   double scratchElongation = 4.0;  ///< elongation at or above which a region is a scratch
   double pitSolidity = 0.7;        ///< solidity at or above which a compact region is a pit / dent
   bool reportDust = false;         ///< also report regions in [dustMinAreaPx, minAreaPx) as kDust

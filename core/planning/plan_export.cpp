@@ -341,6 +341,10 @@ std::string planToJson(const ScanPlan& plan) {
   j.key("two_opt").boolean(pp.tour.twoOpt);
   j.key("max_two_opt_passes").integer(pp.tour.maxTwoOptPasses);
   j.key("coverage_samples_per_point").integer(pp.coverageSamplesPerPoint);
+  j.key("coverage_rounds").integer(pp.coverageRounds);
+  j.key("gap_fill").boolean(pp.gapFill);
+  j.key("gap_neighbourhood_spacings").number(pp.gapNeighbourhoodSpacings);
+  j.key("gap_fill_max_patch_fraction").number(pp.gapFillMaxPatchFraction);
   j.endObject();
 
   j.key("stats").beginObject();
@@ -350,6 +354,14 @@ std::string planToJson(const ScanPlan& plan) {
   j.key("N_R_before_split").integer(static_cast<long long>(st.regionsBeforeSplit));
   j.key("patches").integer(static_cast<long long>(st.patches));
   j.key("coverage").number(st.coverage);
+  j.key("coverage_of_coverable").number(st.coverageOfCoverable);
+  j.key("coverage_rounds").integer(st.coverageRounds);
+  j.key("patches_before_gap_fill").integer(static_cast<long long>(st.patchesBeforeGapFill));
+  j.key("gap_fill_patches").integer(static_cast<long long>(st.gapFillPatches));
+  j.key("gap_fill_clusters").integer(static_cast<long long>(st.gapFillClusters));
+  j.key("gap_fill_points").integer(static_cast<long long>(st.gapFillPoints));
+  j.key("gap_fill_rounds").integer(st.gapFillRounds);
+  j.key("gap_fill_skipped").integer(static_cast<long long>(st.gapFillSkipped));
   j.key("path_length_m").number(st.pathLengthM);
   j.key("nn_path_length_m").number(st.nearestNeighbourPathLengthM);
   j.key("scan_time_s").number(st.scanTimeS);
@@ -367,6 +379,11 @@ std::string planToJson(const ScanPlan& plan) {
   j.key("fraction").number(plan.coverage.fraction);
   j.key("samples").integer(static_cast<long long>(plan.coverage.samples));
   j.key("uncovered_points").integer(static_cast<long long>(plan.coverage.uncovered.size()));
+  j.key("outside_every_pass").integer(static_cast<long long>(plan.coverage.outsideEveryPass));
+  j.key("out_of_focus").integer(static_cast<long long>(plan.coverage.outOfFocus));
+  j.key("too_oblique").integer(static_cast<long long>(plan.coverage.tooOblique));
+  j.key("not_visible").integer(static_cast<long long>(plan.coverage.notVisible));
+  j.key("coverable_fraction").number(plan.coverage.coverableFraction);
   j.endObject();
 
   const Segmentation& seg = plan.regions;

@@ -1,1 +1,2 @@
 # Further sources of core/planning (included from core/CMakeLists.txt).
+target_sources(specscan_core PRIVATE ${CMAKE_CURRENT_LIST_DIR}/gap_fill.h ${CMAKE_CURRENT_LIST_DIR}/gap_fill.cpp)

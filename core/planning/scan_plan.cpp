@@ -7,9 +7,11 @@
 #include <unordered_map>
 
 #include "core/common/log.h"
+#include "core/geometry/ray_caster.h"
 #include "core/geometry/voxel_key.h"
 #include "core/mesh/mesh_stats.h"
 #include "core/planning/coverage.h"
+#include "core/planning/gap_fill.h"
 #include "core/planning/normal_estimator.h"
 #include "core/planning/optics.h"
 
@@ -110,6 +112,93 @@ size_t addUncovered(const std::vector<Eigen::Vector3d>& points, const std::vecto
   return added;
 }
 
+// A dense sample (16 x the planning density) of the surface within `reach` of the gaps (indices into the
+// check points), with the mesh's normals and without the table contact. Gap passes are planned on it, so
+// they hold the surface around each gap at a finer resolution than any check sample, and a fresh sample finds
+// no sliver of it left over.
+Result<void> sampleAroundGaps(const Mesh& mesh, const SurfaceSamples& check,
+                              const std::vector<int>& checkExterior, const std::vector<int>& gaps,
+                              double reach, double spacing, double tableTolerance, uint64_t seed,
+                              std::vector<Eigen::Vector3d>& points, std::vector<Eigen::Vector3d>& normals) {
+  points.clear();
+  normals.clear();
+  if (gaps.empty() || !(reach > 0.0) || !(spacing > 0.0)) return {};
+  std::unordered_map<VoxelKey, std::vector<int>, VoxelKeyHash> grid;
+  for (int g : gaps) grid[voxelOf(check.points[checkExterior[g]], reach)].push_back(checkExterior[g]);
+  auto nearGap = [&](const Eigen::Vector3d& q) {
+    const VoxelKey k = voxelOf(q, reach);
+    for (int64_t dx = -1; dx <= 1; ++dx)
+      for (int64_t dy = -1; dy <= 1; ++dy)
+        for (int64_t dz = -1; dz <= 1; ++dz) {
+          const auto it = grid.find({k.x + dx, k.y + dy, k.z + dz});
+          if (it == grid.end()) continue;
+          for (int i : it->second)
+            if ((check.points[i] - q).squaredNorm() <= reach * reach) return true;
+        }
+    return false;
+  };
+  // The triangles under the exterior check points near a gap.
+  std::vector<char> marked(mesh.triangles.size(), 0);
+  for (int i : checkExterior)
+    if (!marked[check.triangles[i]] && nearGap(check.points[i])) marked[check.triangles[i]] = 1;
+  Mesh local;
+  local.vertices = mesh.vertices;
+  std::vector<int> original;
+  double area = 0.0;
+  for (size_t t = 0; t < mesh.triangles.size(); ++t)
+    if (marked[t]) {
+      local.triangles.push_back(mesh.triangles[t]);
+      original.push_back(static_cast<int>(t));
+      area += mesh.triangleArea(t);
+    }
+  if (local.triangles.empty()) return {};
+  const double fine = 0.25 * spacing;
+  SamplingParams sp;
+  sp.count = static_cast<size_t>(std::clamp(area / (fine * fine), 1.0, 1000000.0));
+  sp.seed = seed;
+  auto dense = sampleSurface(local, sp);
+  if (!dense) return Error(dense.error());
+  SurfaceSamples kept;
+  for (size_t i = 0; i < dense->size(); ++i)
+    if (nearGap(dense->points[i])) {
+      kept.points.push_back(dense->points[i]);
+      kept.triangles.push_back(original[dense->triangles[i]]);
+    }
+  std::vector<int> indices(kept.size());
+  std::iota(indices.begin(), indices.end(), 0);
+  dropTableContact(mesh, kept, tableTolerance, indices);
+  auto n = estimateNormals(mesh, kept, indices, NormalSource::kMeshInterpolated, 0, nullptr);
+  if (!n) return Error(n.error());
+  for (int i : indices) points.push_back(kept.points[i]);
+  normals = std::move(*n);
+  return {};
+}
+
+// Counts the uncovered check points that no pass can cover (the line of sight along the point's normal meets
+// the part within the working distance) and returns the others, the gaps a pass can close. Sets the
+// coverable fraction.
+std::vector<int> classifyVisibility(const RayCaster& caster, const std::vector<Eigen::Vector3d>& points,
+                                    const std::vector<Eigen::Vector3d>& normals, double workingDistance,
+                                    double spacing, Coverage& coverage) {
+  std::vector<int> gaps;
+  gaps.reserve(coverage.uncoveredIndices.size());
+  coverage.notVisible = 0;
+  // Start a little off the surface so the ray does not meet the point's own triangle (Embree is single
+  // precision); a hundredth of a sample spacing, at least 1 um.
+  const double tNear = std::max(1e-6, 0.01 * spacing);
+  for (int u : coverage.uncoveredIndices) {
+    if (caster.occluded(points[u], normals[u], tNear, workingDistance))
+      ++coverage.notVisible;
+    else
+      gaps.push_back(u);
+  }
+  const size_t covered = coverage.samples - coverage.uncoveredIndices.size();
+  const size_t coverable = coverage.samples - coverage.notVisible;
+  coverage.coverableFraction =
+      coverable > 0 ? static_cast<double>(covered) / static_cast<double>(coverable) : 1.0;
+  return gaps;
+}
+
 }  // namespace
 
 size_t automaticSampleCount(const Mesh& mesh, const CameraOptics& optics) {
@@ -164,6 +253,13 @@ Result<void> PlanParams::validate() const {
     return Error(ErrorCode::kInvalidArgument, "coverage needs at least 1 sample per point");
   if (coverageRounds < 1 || coverageRounds > 20)
     return Error(ErrorCode::kInvalidArgument, "coverage rounds must be between 1 and 20");
+  if (!(gapFillMaxPatchFraction >= 0.0) || !std::isfinite(gapFillMaxPatchFraction))
+    return Error(ErrorCode::kInvalidArgument, "the gap-fill pass budget must be a fraction >= 0, not " +
+                                                  std::to_string(gapFillMaxPatchFraction));
+  if (!(gapNeighbourhoodSpacings >= 0.0) || !(gapNeighbourhoodSpacings <= 100.0))
+    return Error(ErrorCode::kInvalidArgument,
+                 "the gap neighbourhood must be between 0 and 100 sample spacings, not " +
+                     std::to_string(gapNeighbourhoodSpacings));
   if (normals == NormalSource::kPcl && normalNeighbours < 3)
     return Error(ErrorCode::kInvalidArgument, "normal estimation needs at least 3 neighbours");
   const double rate = patches.optics.lineRateHz(patches.speedMps);
@@ -247,36 +343,37 @@ Result<ScanPlan> planScan(const Mesh& meshIn, const PlanParams& params, JobConte
   auto t4 = Clock::now();
   st.segmentationS = seconds(t3, t4);
 
-  // 5-8. Patches, tour and coverage. Coverage is measured on an independent, denser sample of the exterior
-  // surface. Where that sample finds surface no pass sees (the planning samples were too sparse to show how
-  // the surface bends between them), those points join the planning cloud and the passes are planned again;
+  // 5-8. Patches, coverage (+ gap passes) and tour. Coverage is measured on an independent, denser sample of
+  // the exterior surface. Where that sample finds surface no pass sees (between two passes' depth of view, at
+  // region borders where no pass is within beta, or where the planning samples were too sparse to show how
+  // the surface bends between them), the visible ones among those points get passes of their own (gap fill);
   // the next round measures on a fresh sample (another seed), so the figure reported never comes from points
   // the planner has seen.
   PatchPlanParams patchParams = params.patches;
   if (!(patchParams.sampleSpacingM > 0.0))
     patchParams.sampleSpacingM = std::sqrt(topo.areaM2 / static_cast<double>(st.sampled));
+  auto caster = RayCaster::build(mesh);
+  if (!caster) return Error(caster.error()).withContext("building the visibility check");
   const int rounds = std::max(1, params.coverageRounds);
   double patchesS = 0.0, tourS = 0.0, coverageS = 0.0;
+  bool replan = true;
   for (int round = 0; round < rounds; ++round) {
-    const double share = 0.45 / rounds;
+    const double share = 0.40 / rounds;
     const double base = 0.55 + round * share;
-    auto tp = Clock::now();
-    StageJob patchJob(job, base, base + 0.5 * share);
-    auto patches = planPatches(plan.points, plan.normals, plan.regions, patchParams, patchJob.get());
-    if (!patches) return Error(patches.error()).withContext("planning patches");
-    plan.patches = std::move(*patches);
-    if (plan.patches.empty()) return Error(ErrorCode::kEmpty, "no patch could be planned");
-    auto tt = Clock::now();
-    patchesS += seconds(tp, tt);
+    if (replan) {
+      auto tp = Clock::now();
+      StageJob patchJob(job, base, base + 0.5 * share);
+      auto patches = planPatches(plan.points, plan.normals, plan.regions, patchParams, patchJob.get());
+      if (!patches) return Error(patches.error()).withContext("planning patches");
+      plan.patches = std::move(*patches);
+      if (plan.patches.empty()) return Error(ErrorCode::kEmpty, "no patch could be planned");
+      st.patchesBeforeGapFill = plan.patches.size();
+      patchesS += seconds(tp, Clock::now());
+      replan = false;
+    }
 
-    StageJob tourJob(job, base + 0.5 * share, base + 0.6 * share);
-    auto tour = planTour(plan.patches, params.tour, tourJob.get());
-    if (!tour) return Error(tour.error()).withContext("ordering the passes");
-    plan.tour = std::move(*tour);
     auto tc = Clock::now();
-    tourS += seconds(tt, tc);
-
-    StageJob covJob(job, base + 0.6 * share, base + share);
+    StageJob covJob(job, base + 0.5 * share, base + 0.8 * share);
     SamplingParams cs;
     cs.count = st.sampled * static_cast<size_t>(params.coverageSamplesPerPoint);
     cs.seed = sampling.seed ^ (0xC0FFEEULL + static_cast<uint64_t>(round));
@@ -296,14 +393,75 @@ Result<ScanPlan> planScan(const Mesh& meshIn, const PlanParams& params, JobConte
     auto coverage = measureCoverage(coverPoints, *coverNormals, plan.patches, params.patches, covJob.get());
     if (!coverage) return Error(coverage.error()).withContext("measuring coverage");
     plan.coverage = std::move(*coverage);
+    const std::vector<int> gaps =
+        classifyVisibility(*caster, coverPoints, *coverNormals, params.patches.optics.workingDistanceM,
+                           patchParams.sampleSpacingM, plan.coverage);
     coverageS += seconds(tc, Clock::now());
     st.coverageRounds = round + 1;
-    if (plan.coverage.fraction >= 0.9999 || round + 1 == rounds) break;
-    const size_t added = addUncovered(coverPoints, *coverNormals, plan.coverage, params.segmentation.gammaRad,
-                                      patchParams.sampleSpacingM, plan);
-    st.addedPoints += added;
-    if (added == 0) break;
+    logDebug("coverage round " + std::to_string(round + 1) + ": " + std::to_string(plan.patches.size()) +
+             " passes, " + std::to_string(plan.coverage.uncoveredIndices.size()) + " of " +
+             std::to_string(plan.coverage.samples) + " check points uncovered (" +
+             std::to_string(plan.coverage.outsideEveryPass) + " outside, " +
+             std::to_string(plan.coverage.outOfFocus) + " out of focus, " +
+             std::to_string(plan.coverage.tooOblique) + " too oblique, " +
+             std::to_string(plan.coverage.notVisible) + " not visible)");
+    if (gaps.empty() || round + 1 == rounds) break;
+
+    auto tg = Clock::now();
+    if (params.gapFill) {
+      StageJob gapJob(job, base + 0.8 * share, base + share);
+      const auto budget = static_cast<size_t>(
+          std::floor(params.gapFillMaxPatchFraction * static_cast<double>(st.patchesBeforeGapFill)));
+      // The gaps first, then a dense sample of the surface around them.
+      const double reach = params.gapNeighbourhoodSpacings * patchParams.sampleSpacingM;
+      std::vector<Eigen::Vector3d> gapPoints, gapNormals, densePoints, denseNormals;
+      std::vector<int> gapIndices;
+      for (int g : gaps) {
+        gapIndices.push_back(static_cast<int>(gapPoints.size()));
+        gapPoints.push_back(coverPoints[g]);
+        gapNormals.push_back((*coverNormals)[g]);
+      }
+      if (auto ok = sampleAroundGaps(mesh, *coverSamples, *coverExterior, gaps, reach,
+                                     patchParams.sampleSpacingM, params.tableContactToleranceM,
+                                     sampling.seed ^ (0xF111ULL + static_cast<uint64_t>(round)), densePoints,
+                                     denseNormals);
+          !ok)
+        return Error(ok.error()).withContext("sampling around coverage gaps");
+      gapPoints.insert(gapPoints.end(), densePoints.begin(), densePoints.end());
+      gapNormals.insert(gapNormals.end(), denseNormals.begin(), denseNormals.end());
+      auto filled =
+          fillCoverageGaps(gapPoints, gapNormals, gapIndices, params.segmentation.gammaRad, reach,
+                           patchParams, plan.points, plan.normals, plan.regions, plan.patches, gapJob.get(),
+                           budget > st.gapFillPatches ? budget - st.gapFillPatches : 0);
+      if (!filled) return Error(filled.error()).withContext("filling coverage gaps");
+      const double dt = seconds(tg, Clock::now());
+      patchesS += dt;
+      st.gapFillS += dt;
+      st.gapFillPatches += filled->patches;
+      st.gapFillClusters += filled->clusters;
+      st.gapFillPoints += filled->points;
+      st.gapFillSkipped += filled->skippedGaps;
+      st.addedPoints += filled->points;
+      if (filled->patches == 0) break;
+      ++st.gapFillRounds;
+    } else {
+      const size_t added = addUncovered(coverPoints, *coverNormals, plan.coverage,
+                                        params.segmentation.gammaRad, patchParams.sampleSpacingM, plan);
+      st.addedPoints += added;
+      if (added == 0) break;
+      replan = true;
+    }
   }
+
+  {
+    auto tt = Clock::now();
+    StageJob tourJob(job, 0.95, 1.0);
+    auto tour = planTour(plan.patches, params.tour, tourJob.get());
+    if (!tour) return Error(tour.error()).withContext("ordering the passes");
+    plan.tour = std::move(*tour);
+    tourS += seconds(tt, Clock::now());
+  }
+  st.coverageOfCoverable = plan.coverage.coverableFraction;
   st.patches = plan.patches.size();
   st.patchesS = patchesS;
   st.tourS = tourS;

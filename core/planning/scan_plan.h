@@ -42,6 +42,17 @@ struct PlanParams {
   /// refinement). Each round measures on a fresh sample, so the reported coverage is never measured on
   /// points the planner used.
   int coverageRounds = 4;
+  /// After the adaptive-ROI passes, each round's uncovered check points that a camera can see (see
+  /// Coverage::notVisible) are clustered and get passes of their own (gap_fill.h), instead of joining the
+  /// planning cloud for a full re-plan (false: the re-plan of earlier versions).
+  bool gapFill = true;
+  /// Gap passes also take the check points within this many planning sample spacings of a gap, so they reach
+  /// over the surface around it.
+  double gapNeighbourhoodSpacings = 2.0;
+  /// Gap passes may add at most this fraction of the adaptive-ROI passes (all rounds together), so a mesh
+  /// with sharp edges or rough facets, where gaps need many tiny passes, keeps a plan of sensible size; the
+  /// gaps left out are counted (PlanStats::gapFillSkipped) and stay uncovered.
+  double gapFillMaxPatchFraction = 1.5;
   /// The part rests on the table at its lowest z (part frame +z up): surface within this distance of that
   /// plane, facing down (normal within 60 deg of -z), cannot be seen and is neither planned nor counted in
   /// the coverage. <= 0 keeps it.
@@ -63,6 +74,12 @@ struct Coverage {
   size_t outsideEveryPass = 0;  ///< not under any pass's line and travel
   size_t outOfFocus = 0;        ///< under a pass, but farther than V_D / 2 from its focal plane
   size_t tooOblique = 0;        ///< in focus under a pass, but its normal is beta or more off the camera axis
+  /// Of the uncovered points, those no pass of the method can cover: the line of sight along the point's
+  /// normal hits the part within the working distance w (a narrow concavity, a face turned towards another
+  /// part of the surface). Counted in the three reasons above too; excluded from coverableFraction.
+  size_t notVisible = 0;
+  /// Covered points over the points the method can cover (samples - notVisible); 1 when all are seen.
+  double coverableFraction = 0.0;
 };
 
 struct PlanStats {
@@ -76,8 +93,16 @@ struct PlanStats {
   double nearestNeighbourPathLengthM = 0.0;  ///< the same with the paper's nearest-neighbour order
   double scanTimeS = 0.0;                    ///< passes at v with run-up + transfers, trapezoidal profiles
   double coverage = 0.0;
-  int coverageRounds = 0;  ///< plan / measure rounds done
-  size_t addedPoints = 0;  ///< check points that joined the planning cloud between rounds
+  int coverageRounds = 0;            ///< plan / measure rounds done
+  size_t addedPoints = 0;            ///< check points that joined the planning cloud between rounds
+  double coverageOfCoverable = 0.0;  ///< Coverage::coverableFraction of the final round
+  size_t patchesBeforeGapFill = 0;   ///< passes of the adaptive-ROI stage alone
+  size_t gapFillPatches = 0;         ///< passes added over coverage gaps (all rounds)
+  size_t gapFillClusters = 0;        ///< gap regions they were planned from
+  size_t gapFillPoints = 0;          ///< check points those regions hold (part of addedPoints)
+  int gapFillRounds = 0;             ///< rounds that added gap passes
+  size_t gapFillSkipped = 0;         ///< gap check points left uncovered by the pass budget (all rounds)
+  double gapFillS = 0.0;             ///< time in the gap-fill stage (part of patchesS)
   double samplingS = 0.0, exteriorS = 0.0, normalsS = 0.0, segmentationS = 0.0, patchesS = 0.0, tourS = 0.0,
          coverageS = 0.0, totalS = 0.0;
 };

@@ -188,6 +188,9 @@ Result<void> readPlan(const json& obj, PlanParams& p, std::vector<std::string>* 
   SPECSCAN_TRY(r.number("transfer_speed_mps", p.transferSpeedMps));
   SPECSCAN_TRY(r.number("transfer_acceleration_mps2", p.transferAccelerationMps2));
   SPECSCAN_TRY(r.integer("coverage_rounds", p.coverageRounds));
+  SPECSCAN_TRY(r.boolean("gap_fill", p.gapFill));
+  SPECSCAN_TRY(r.number("gap_neighbourhood_spacings", p.gapNeighbourhoodSpacings));
+  SPECSCAN_TRY(r.number("gap_fill_max_patch_fraction", p.gapFillMaxPatchFraction));
   SPECSCAN_TRY(r.boolean("two_opt", p.tour.twoOpt));
   auto optics = r.object("optics");
   if (!optics) return optics.error();
@@ -231,6 +234,12 @@ Result<void> readDetection(const json& obj, DetectorParams& d, std::vector<std::
   SPECSCAN_TRY(r.number("min_contrast", d.minContrast));
   SPECSCAN_TRY(r.integer("closing_radius", d.closingRadius));
   SPECSCAN_TRY(r.number("merge_distance_px", d.mergeDistancePx));
+  SPECSCAN_TRY(r.integer("background_opening_cells", d.backgroundOpeningCells));
+  SPECSCAN_TRY(r.number("merge_relative", d.mergeRelative));
+  SPECSCAN_TRY(r.integer("dust_max_extent_px", d.dustMaxExtentPx));
+  SPECSCAN_TRY(r.number("min_edge_step", d.minEdgeStep));
+  SPECSCAN_TRY(r.number("min_edge_sharpness", d.minEdgeSharpness));
+  SPECSCAN_TRY(r.number("min_edge_sharpness_elongated", d.minEdgeSharpnessElongated));
   SPECSCAN_TRY(r.number("scratch_elongation", d.scratchElongation));
   SPECSCAN_TRY(r.number("pit_solidity", d.pitSolidity));
   SPECSCAN_TRY(r.boolean("report_dust", d.reportDust));
@@ -261,6 +270,9 @@ json planJson(const PlanParams& p) {
               {"transfer_speed_mps", p.transferSpeedMps},
               {"transfer_acceleration_mps2", p.transferAccelerationMps2},
               {"coverage_rounds", p.coverageRounds},
+              {"gap_fill", p.gapFill},
+              {"gap_neighbourhood_spacings", p.gapNeighbourhoodSpacings},
+              {"gap_fill_max_patch_fraction", p.gapFillMaxPatchFraction},
               {"two_opt", p.tour.twoOpt},
               {"optics",
                {{"focal_length_m", c.focalLengthM},
@@ -288,6 +300,12 @@ json detectionJson(const DetectorParams& d) {
               {"min_contrast", d.minContrast},
               {"closing_radius", d.closingRadius},
               {"merge_distance_px", d.mergeDistancePx},
+              {"background_opening_cells", d.backgroundOpeningCells},
+              {"merge_relative", d.mergeRelative},
+              {"dust_max_extent_px", d.dustMaxExtentPx},
+              {"min_edge_step", d.minEdgeStep},
+              {"min_edge_sharpness", d.minEdgeSharpness},
+              {"min_edge_sharpness_elongated", d.minEdgeSharpnessElongated},
               {"scratch_elongation", d.scratchElongation},
               {"pit_solidity", d.pitSolidity},
               {"report_dust", d.reportDust},
@@ -398,6 +416,12 @@ Result<void> validateRecipe(const Recipe& r) {
   SPECSCAN_TRY(positive("plan.transfer_acceleration_mps2", p.transferAccelerationMps2));
   if (p.coverageRounds < 1 || p.coverageRounds > 20)
     return fieldError("plan.coverage_rounds", "must be in [1, 20], got " + std::to_string(p.coverageRounds));
+  if (!(p.gapNeighbourhoodSpacings >= 0.0 && p.gapNeighbourhoodSpacings <= 100.0))
+    return fieldError("plan.gap_neighbourhood_spacings",
+                      "must be in [0, 100], got " + num(p.gapNeighbourhoodSpacings));
+  if (!(p.gapFillMaxPatchFraction >= 0.0 && p.gapFillMaxPatchFraction <= 100.0))
+    return fieldError("plan.gap_fill_max_patch_fraction",
+                      "must be in [0, 100], got " + num(p.gapFillMaxPatchFraction));
   const auto& c = p.patches.optics;
   SPECSCAN_TRY(positive("plan.optics.focal_length_m", c.focalLengthM));
   SPECSCAN_TRY(positive("plan.optics.f_number", c.fNumber));
@@ -440,6 +464,16 @@ Result<void> validateRecipe(const Recipe& r) {
   if (d.closingRadius < 0)
     return fieldError("detection.closing_radius", "must be >= 0, got " + std::to_string(d.closingRadius));
   if (!std::isfinite(d.mergeDistancePx)) return fieldError("detection.merge_distance_px", "must be finite");
+  if (d.backgroundOpeningCells < 0 || d.backgroundOpeningCells > 64)
+    return fieldError("detection.background_opening_cells",
+                      "must be in [0, 64], got " + std::to_string(d.backgroundOpeningCells));
+  SPECSCAN_TRY(inClosed("detection.merge_relative", d.mergeRelative, 0.0, 10.0));
+  if (d.dustMaxExtentPx < 0)
+    return fieldError("detection.dust_max_extent_px",
+                      "must be >= 0, got " + std::to_string(d.dustMaxExtentPx));
+  SPECSCAN_TRY(atLeast("detection.min_edge_step", d.minEdgeStep, 0.0));
+  SPECSCAN_TRY(inClosed("detection.min_edge_sharpness", d.minEdgeSharpness, 0.0, 10.0));
+  SPECSCAN_TRY(inClosed("detection.min_edge_sharpness_elongated", d.minEdgeSharpnessElongated, 0.0, 10.0));
   SPECSCAN_TRY(atLeast("detection.scratch_elongation", d.scratchElongation, 1.0));
   SPECSCAN_TRY(inClosed("detection.pit_solidity", d.pitSolidity, 0.0, 1.0));
   SPECSCAN_TRY(atLeast("detection.dust_min_area_px", d.dustMinAreaPx, 0.0));

@@ -246,10 +246,41 @@ class TestDefectDetector : public QObject {
     QVERIFY(qAbs(dets[0].box.x + dets[0].box.width / 2.0 - 750) < 4);
     DetectorParams noEdge = params(DetectorStrategy::kDefault);
     noEdge.minEdgeStep = 0.0;
+    QCOMPARE(static_cast<int>(detect(img, noEdge).size()), 1);  // the sharpness test rejects it as well
+    noEdge.minEdgeSharpness = 0.0;
+    noEdge.minEdgeSharpnessElongated = 0.0;
     QCOMPARE(static_cast<int>(detect(img, noEdge).size()), 2);
   }
 
+  void smoothHighlightIsRejectedSharpScratchKept() {
+    // An elongated specular glint (Gaussian, sigma 60 x 5 px, 120 grey levels: far steeper than the edge-step
+    // test tolerates) and a scratch 4 px wide of the same contrast and length with step walls.
+    Image img = darkSurface(1024, 512, 12);
+    for (int y = 0; y < 512; ++y)
+      for (int x = 0; x < 1024; ++x) {
+        const double dx = (x - 300.0) / 60.0, dy = (y - 150.0) / 5.0;
+        addAt(img, x, y, 120.0 * std::exp(-0.5 * (dx * dx + dy * dy)));
+        if (y >= 350 && y < 354 && x >= 600 && x < 840) addAt(img, x, y, 120.0);
+      }
+    const auto dets = detect(img, params(DetectorStrategy::kDefault));
+    QCOMPARE(static_cast<int>(dets.size()), 1);
+    QVERIFY(qAbs(dets[0].box.y - 350) <= 3);
+    QVERIFY(dets[0].edgeSharpness >= 0.3);
+    QCOMPARE(dets[0].defectClass, DefectClass::kScratch);
+    DetectorParams noSharpness = params(DetectorStrategy::kDefault);
+    noSharpness.minEdgeSharpness = 0.0;
+    noSharpness.minEdgeSharpnessElongated = 0.0;
+    QCOMPARE(static_cast<int>(detect(img, noSharpness).size()), 2);
+  }
+
   void newParametersAreValidated() {
+    DetectorParams s;
+    s.minEdgeSharpness = -0.1;
+    QCOMPARE(validateParams(s).error().code, ErrorCode::kInvalidArgument);
+    s = DetectorParams{};
+    s.minEdgeSharpnessElongated = std::nan("");
+    QCOMPARE(validateParams(s).error().code, ErrorCode::kInvalidArgument);
+    QCOMPARE(params(DetectorStrategy::kPaper).minEdgeSharpness, 0.0);
     DetectorParams e;
     e.minEdgeStep = -1.0;
     QCOMPARE(validateParams(e).error().code, ErrorCode::kInvalidArgument);

@@ -46,7 +46,11 @@ class TestReachability : public QObject {
     auto mesh = loadMesh("demo:mirror");
     QVERIFY2(mesh, mesh ? "" : mesh.error().toString().c_str());
     JobContext job;
-    auto plan = planScan(mesh->mesh, PlanParams{}, job);
+    // The adaptive-ROI passes alone (the figures below): gap-fill passes lie mostly on the far and low
+    // flanks.
+    PlanParams params;
+    params.gapFill = false;
+    auto plan = planScan(mesh->mesh, params, job);
     QVERIFY2(plan, plan ? "" : plan.error().toString().c_str());
     mirror_ = std::make_unique<ScanPlan>(std::move(*plan));
   }

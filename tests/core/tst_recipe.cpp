@@ -98,6 +98,20 @@ class TestRecipe : public QObject {
     QCOMPARE(b.depth.framesToAverage, 3);
     QCOMPARE(b.detection.strategy, DetectorStrategy::kPaper);
     QCOMPARE(b.detection.cannyLow, 40.0);
+    // The dark-field preset's tuning survives the file (every DetectorParams field is written).
+    const DetectorParams dark = detectorPreset(DetectorPreset::kDarkField, DetectorStrategy::kDefault);
+    Recipe withPreset = r;
+    withPreset.detection = dark;
+    withPreset.plan.gapFill = false;
+    auto presetBack = parseRecipe(recipeToJson(withPreset), "preset.json");
+    QVERIFY2(presetBack.ok(), presetBack.ok() ? "" : presetBack.error().toString().c_str());
+    QCOMPARE(presetBack->recipe.detection.minEdgeSharpness, dark.minEdgeSharpness);
+    QCOMPARE(presetBack->recipe.detection.minEdgeSharpnessElongated, dark.minEdgeSharpnessElongated);
+    QCOMPARE(presetBack->recipe.detection.backgroundOpeningCells, dark.backgroundOpeningCells);
+    QCOMPARE(presetBack->recipe.detection.mergeRelative, dark.mergeRelative);
+    QCOMPARE(presetBack->recipe.detection.dustMaxExtentPx, dark.dustMaxExtentPx);
+    QCOMPARE(presetBack->recipe.detection.minEdgeStep, dark.minEdgeStep);
+    QCOMPARE(presetBack->recipe.plan.gapFill, false);
     QCOMPARE(b.verdict.maxDefectsPerClass.at("pit"), 2);
     QCOMPARE(b.cellFile, std::string("cell.json"));
     // Text and hash are a fixed point of load -> save.
@@ -151,6 +165,21 @@ class TestRecipe : public QObject {
     QTest::newRow("rounds") << "plan.coverage_rounds"
                             << "0"
                             << "plan.coverage_rounds must be in [1, 20]";
+    QTest::newRow("gapFill") << "plan.gap_fill"
+                             << "1"
+                             << "plan.gap_fill must be true or false";
+    QTest::newRow("gapSpacings") << "plan.gap_neighbourhood_spacings"
+                                 << "-1"
+                                 << "plan.gap_neighbourhood_spacings must be in [0, 100]";
+    QTest::newRow("gapBudget") << "plan.gap_fill_max_patch_fraction"
+                               << "1000"
+                               << "plan.gap_fill_max_patch_fraction must be in [0, 100]";
+    QTest::newRow("sharpness") << "detection.min_edge_sharpness"
+                               << "-0.5"
+                               << "detection.min_edge_sharpness must be in [0, 10]";
+    QTest::newRow("opening") << "detection.background_opening_cells"
+                             << "100"
+                             << "detection.background_opening_cells must be in [0, 64]";
     QTest::newRow("twoOpt") << "plan.two_opt"
                             << "1"
                             << "plan.two_opt must be true or false";

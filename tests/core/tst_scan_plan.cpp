@@ -5,6 +5,7 @@
 #include <cmath>
 #include <thread>
 
+#include "core/common/log.h"
 #include "core/mesh/demo_parts.h"
 #include "core/mesh/mesh_loader.h"
 #include "core/planning/scan_plan.h"
@@ -46,7 +47,33 @@ void checkInvariants(const ScanPlan& plan) {
   for (int s : seen) QCOMPARE(s, 1);
   QVERIFY(plan.tour.transferM <= plan.tour.nearestNeighbourTransferM + 1e-9);
   QVERIFY(plan.stats.scanTimeS > 0);
+  // Coverage bookkeeping: the reasons add up, the uncoverable points are a subset of the uncovered ones.
+  const Coverage& c = plan.coverage;
+  QCOMPARE(c.outsideEveryPass + c.outOfFocus + c.tooOblique, c.uncoveredIndices.size());
+  QVERIFY(c.notVisible <= c.uncoveredIndices.size());
+  const size_t covered = c.samples - c.uncoveredIndices.size();
+  QVERIFY(std::abs(c.coverableFraction - static_cast<double>(covered) / (c.samples - c.notVisible)) < 1e-12);
+  QCOMPARE(plan.stats.coverageOfCoverable, c.coverableFraction);
+  if (p.gapFill) {
+    QCOMPARE(plan.stats.patches, plan.stats.patchesBeforeGapFill + plan.stats.gapFillPatches);
+    QVERIFY(plan.stats.gapFillPoints <= plan.stats.addedPoints);
+  }
 }
+
+// Prints the planner's per-round coverage lines into the test log.
+class RoundLog {
+ public:
+  RoundLog()
+      : id_(addLogSink([](const LogRecord& r) {
+          if (r.message.rfind("coverage round", 0) == 0) qInfo("  %s", r.message.c_str());
+        })) {
+    setLogLevel(LogLevel::kDebug);
+  }
+  ~RoundLog() { removeLogSink(id_); }
+
+ private:
+  int id_;
+};
 
 }  // namespace
 
@@ -55,23 +82,31 @@ class TestScanPlan : public QObject {
  private slots:
   void demoParts_data() {
     QTest::addColumn<QString>("part");
-    QTest::newRow("mirror") << "demo:mirror";
-    QTest::newRow("mouse") << "demo:mouse";
-    QTest::newRow("bottle") << "demo:bottle";
-    QTest::newRow("ycb-bottle") << "demo:ycb-bottle";
+    QTest::addColumn<double>("minCoverable");
+    // The figures reached at the defaults (4 coverage rounds: adaptive-ROI passes, then 3 gap fills).
+    QTest::newRow("mirror") << "demo:mirror" << 0.9993;
+    QTest::newRow("mouse") << "demo:mouse" << 0.9998;
+    QTest::newRow("bottle") << "demo:bottle" << 0.9998;
+    QTest::newRow("ycb-bottle") << "demo:ycb-bottle" << 0.9998;
   }
   void demoParts() {
     QFETCH(QString, part);
+    QFETCH(double, minCoverable);
     auto mesh = loadMesh(part.toStdString());
     QVERIFY(mesh.ok());
     JobContext job;
+    RoundLog log;
     auto plan = planScan(mesh->mesh, practical(), job);
     QVERIFY2(plan.ok(), plan.ok() ? "" : plan.error().toString().c_str());
     checkInvariants(*plan);
-    qInfo("%s: N_E %zu N_R %zu passes %zu coverage %.4f plan %.3f s scan %.0f s", qPrintable(part),
-          plan->stats.exterior, plan->stats.regions, plan->stats.patches, plan->stats.coverage,
-          plan->stats.totalS, plan->stats.scanTimeS);
-    QVERIFY2(plan->stats.coverage >= 0.95, qPrintable(QString::number(plan->stats.coverage)));
+    const auto& st = plan->stats;
+    qInfo(
+        "%s: N_E %zu N_R %zu passes %zu (%zu + %zu gap) coverage %.5f of coverable %.5f (%zu not visible) "
+        "plan %.3f s scan %.0f s",
+        qPrintable(part), st.exterior, st.regions, st.patches, st.patchesBeforeGapFill, st.gapFillPatches,
+        st.coverage, st.coverageOfCoverable, plan->coverage.notVisible, st.totalS, st.scanTimeS);
+    QVERIFY2(st.coverageOfCoverable >= minCoverable,
+             qPrintable(QString::number(st.coverageOfCoverable, 'f', 6)));
   }
   void papersOptics() {
     // The paper's cell at full aperture (V_D = 0.033 mm): the plan is valid, with many short passes.
@@ -93,20 +128,34 @@ class TestScanPlan : public QObject {
     struct M {
       const char* file;
       LengthUnit unit;
+      // The figure reached at the defaults (coverage of what a camera can see): the scanned meshes (fuze, the
+      // pepper) have rough facets where the gap-pass budget stops the fill.
+      double minCoverable;
     };
-    for (const M& m :
-         {M{"trimesh/unit_sphere.STL", LengthUnit::kInch}, M{"trimesh/capsule.obj", LengthUnit::kInch},
-          M{"trimesh/round.stl", LengthUnit::kMillimetre}, M{"trimesh/fuze.obj", LengthUnit::kMetre},
-          M{"tri_bell_pepper/yellow_bell_pepper_no_stem_low.gltf", LengthUnit::kMetre}}) {
+    for (const M& m : {M{"trimesh/unit_sphere.STL", LengthUnit::kInch, 0.9995},
+                       M{"trimesh/capsule.obj", LengthUnit::kInch, 0.9995},
+                       M{"trimesh/round.stl", LengthUnit::kMillimetre, 0.998},
+                       M{"trimesh/fuze.obj", LengthUnit::kMetre, 0.93},
+                       M{"tri_bell_pepper/yellow_bell_pepper_no_stem_low.gltf", LengthUnit::kMetre, 0.969}}) {
       MeshLoadOptions o;
       o.units = m.unit;
       auto mesh = loadMesh((root + m.file).toStdString(), o);
       QVERIFY(mesh.ok());
       JobContext job;
-      auto plan = planScan(mesh->mesh, practical(), job);
+      PlanParams p = practical();
+      p.sampling.count = 20000;  // bounded, so each mesh plans in about a second
+      auto plan = planScan(mesh->mesh, p, job);
       QVERIFY2(plan.ok(), qPrintable(QString(m.file) + ": " +
                                      (plan.ok() ? "" : QString::fromStdString(plan.error().toString()))));
       checkInvariants(*plan);
+      const auto& st = plan->stats;
+      qInfo(
+          "%s: passes %zu (%zu + %zu gap) coverage %.5f of coverable %.5f (%zu not visible of %zu) plan %.3f "
+          "s",
+          m.file, st.patches, st.patchesBeforeGapFill, st.gapFillPatches, st.coverage, st.coverageOfCoverable,
+          plan->coverage.notVisible, plan->coverage.samples, st.totalS);
+      QVERIFY2(st.coverageOfCoverable >= m.minCoverable,
+               qPrintable(QString("%1: %2").arg(m.file).arg(st.coverageOfCoverable, 0, 'f', 6)));
     }
     // An open mesh cannot be planned: the error says why.
     auto open = loadMesh((root + "trimesh/featuretype.STL").toStdString());
@@ -116,6 +165,24 @@ class TestScanPlan : public QObject {
     QVERIFY(!plan.ok());
     QCOMPARE(plan.error().code, ErrorCode::kInvalidArgument);
     QVERIFY(plan.error().message.find("open") != std::string::npos);
+  }
+  void gapFillOffReplans() {
+    // The re-plan of earlier versions stays available and keeps its invariants; gap fill covers more.
+    const Mesh m = makeMouseShell(48);
+    PlanParams p = practical();
+    p.sampling.count = 8000;
+    JobContext job;
+    auto fill = planScan(m, p, job);
+    p.gapFill = false;
+    auto replan = planScan(m, p, job);
+    QVERIFY(fill.ok() && replan.ok());
+    checkInvariants(*replan);
+    QCOMPARE(replan->stats.gapFillPatches, size_t(0));
+    QCOMPARE(replan->stats.patchesBeforeGapFill, replan->stats.patches);
+    qInfo("mouse 48: gap fill %zu passes coverage %.5f; re-plan %zu passes coverage %.5f",
+          fill->stats.patches, fill->stats.coverageOfCoverable, replan->stats.patches,
+          replan->stats.coverageOfCoverable);
+    QVERIFY(fill->stats.coverageOfCoverable >= replan->stats.coverageOfCoverable);
   }
   void sameSeedSamePlan() {
     const Mesh m = makeMouseShell(48);
@@ -127,6 +194,10 @@ class TestScanPlan : public QObject {
     QVERIFY(a->points == b->points);
     QVERIFY(a->regions.labels == b->regions.labels);
     QVERIFY(a->tour.order == b->tour.order);
+    QCOMPARE(a->stats.gapFillPatches, b->stats.gapFillPatches);
+    QCOMPARE(a->stats.patchesBeforeGapFill, b->stats.patchesBeforeGapFill);
+    QVERIFY(a->coverage.uncoveredIndices == b->coverage.uncoveredIndices);
+    QCOMPARE(a->stats.coverageOfCoverable, b->stats.coverageOfCoverable);
     for (size_t k = 0; k < a->patches.size(); ++k)
       QVERIFY(a->patches[k].T_part_cameraStart.matrix() == b->patches[k].T_part_cameraStart.matrix());
   }
@@ -184,6 +255,9 @@ class TestScanPlan : public QObject {
     p = practical();
     p.patches.speedMps = 2.0;  // 291 kHz line rate: above the camera's maximum
     expectBad(p, "line rate");
+    p = practical();
+    p.gapNeighbourhoodSpacings = -1;
+    expectBad(p, "negative gap neighbourhood");
     Mesh empty;
     QCOMPARE(planScan(empty, practical(), job).error().code, ErrorCode::kEmpty);
   }

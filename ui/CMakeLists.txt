@@ -2,7 +2,7 @@
 add_library(specscan_ui STATIC
   settings_keys.h
   main/app_translations.h main/app_translations.cpp
-  main/main_window.h main/main_window.cpp
+  main/main_window.h main/main_window.cpp main/main_window_records.cpp
   main/log_dock.h main/log_dock.cpp
   main/part_info_dock.h main/part_info_dock.cpp
   main/about_dialog.h main/about_dialog.cpp
@@ -16,7 +16,7 @@ add_library(specscan_ui STATIC
   plan/plan_job.h plan/plan_job.cpp
   plan/plan_dock.h plan/plan_dock.cpp
   plan/path_preview.h plan/path_preview.cpp
-  common/post_channel.h
+  common/post_channel.h common/access_check.h
   localise/localise_job.h localise/localise_job.cpp
   localise/localise_dock.h localise/localise_dock.cpp
   scan/tapped_line_camera.h scan/tapped_line_camera.cpp

@@ -96,6 +96,18 @@ QJsonObject outcomeJson(const devices::RunOutcome& o, const QString& db) {
   j["patches"] = o.patches;
   j["patches_done"] = o.patchesDone;
   j["patches_failed"] = o.patchesFailed;
+  j["patches_skipped"] = o.patchesSkipped;
+  // The passes not inspected because the robot cannot follow them where the part lies (skipped patches).
+  QJsonArray unreachable;
+  for (const devices::UnreachablePass& u : o.unreachable) {
+    QJsonObject e;
+    e["tour_index"] = u.tourIndex;
+    e["patch"] = u.patch;
+    e["fault"] = QString::fromStdString(u.fault);
+    e["message"] = QString::fromStdString(u.message);
+    unreachable.append(e);
+  }
+  j["unreachable"] = unreachable;
   j["defects"] = o.defects;
   j["verdict"] = core::verdictName(o.verdict);
   j["cycle_time_s"] = o.cycleTimeS;
@@ -135,6 +147,7 @@ int executeSimScan(const std::string& recipeJson, const SimScanSetup& setup, con
   devices::SimCellOptions simOptions;
   simOptions.seed = setup.seed;
   simOptions.robotTimeScale = setup.robotTimeScale;
+  simOptions.robotFastForward = setup.robotFastForward;
   for (const QString& inj : injects) {
     auto f = devices::parseSimFault(inj.toStdString());
     if (!f) return reportError(f.error());
@@ -174,6 +187,8 @@ int executeSimScan(const std::string& recipeJson, const SimScanSetup& setup, con
   config.frameLines = setup.frameLines;
   if (setup.localise) config.localiser = makeLocaliser(*cell, part, setup.seed);
   config.resumeResultId = resumeResultId;
+  config.skipUnreachable = setup.skipUnreachable;
+  config.runInfo.operatorName = setup.operatorName;
   config.runInfo.part.serialNumber = serial;
   config.runInfo.part.productId = recipe.partNumber;
   config.runInfo.recipe = {recipe.partNumber, recipe.version, core::recipeContentHash(recipe),
@@ -243,10 +258,14 @@ int executeSimScan(const std::string& recipeJson, const SimScanSetup& setup, con
     j["timings"] = timingsJson(outcome.timings);
     printJsonLine(j);
   } else {
-    std::printf("result %s: %s, verdict %s, %d of %d patches done (%d failed), %d defects, %.1f s\n",
-                outcome.resultId.c_str(), devices::runStageName(outcome.stage),
-                core::verdictName(outcome.verdict), outcome.patchesDone, outcome.patches,
-                outcome.patchesFailed, outcome.defects, outcome.cycleTimeS);
+    std::printf(
+        "result %s: %s, verdict %s, %d of %d patches done (%d failed, %d unreachable), %d defects, %.1f s\n",
+        outcome.resultId.c_str(), devices::runStageName(outcome.stage), core::verdictName(outcome.verdict),
+        outcome.patchesDone, outcome.patches, outcome.patchesFailed, outcome.patchesSkipped, outcome.defects,
+        outcome.cycleTimeS);
+    for (const devices::UnreachablePass& u : outcome.unreachable)
+      std::printf("not inspected: tour position %d (patch %d), %s: %s\n", u.tourIndex, u.patch,
+                  u.fault.c_str(), u.message.c_str());
     if (haveLocalisation) {
       std::printf("part pose: %s", outcome.localisation.c_str());
       if (outcome.localisation == "localised")
@@ -278,9 +297,11 @@ int executeSimScan(const std::string& recipeJson, const SimScanSetup& setup, con
   }
   if (outcome.verdict == core::Verdict::kPass) return kExitOk;
   if (outcome.verdict == core::Verdict::kFail) return kExitFail;
-  return reportError(core::makeError(core::ErrorCode::kDeviceError,
-                                     std::to_string(outcome.patchesFailed) +
-                                         " patches could not be scanned: no verdict (see the run's events)"));
+  return reportError(core::makeError(
+      core::ErrorCode::kDeviceError,
+      std::to_string(outcome.patchesFailed + outcome.patchesSkipped) + " patches could not be inspected (" +
+          std::to_string(outcome.patchesFailed) + " failed, " + std::to_string(outcome.patchesSkipped) +
+          " unreachable where the part lies): no verdict (see the run's events)"));
 }
 
 int runScan(const QStringList& arguments) {
@@ -297,7 +318,20 @@ int runScan(const QStringList& arguments) {
   parser.addOption({"seed", "Seed of the random defects and the camera noise.", "N", "1"});
   parser.addOption({"db", "Records database (default: " + defaultRecordsDb() + ").", "path"});
   parser.addOption({"max-patches", "Scan only the first N passes of the tour (a partial record).", "N", "0"});
-  parser.addOption({"coverage-rounds", "Planning rounds when no recipe is given (default 1).", "N", "1"});
+  const QString defaultRounds = QString::number(core::PlanParams{}.coverageRounds);
+  parser.addOption({"coverage-rounds",
+                    "Planning rounds (plan, measure coverage, gap-fill passes) when no recipe is given "
+                    "(default " +
+                        defaultRounds + ", as specscan-cli plan).",
+                    "N", defaultRounds});
+  parser.addOption({"operator", "Who starts the run, stored with it (default: the login name).", "name"});
+  parser.addOption({"unreachable",
+                    "Passes the robot cannot follow where the part lies: skip (record them as skipped, the "
+                    "default) or fail (refuse the run in preflight).",
+                    "skip|fail", "skip"});
+  parser.addOption({"robot-paced",
+                    "Simulated cell: pace every robot move in (scaled) real time instead of fast-forwarding "
+                    "the moves the run waits for."});
   parser.addOption({"inject",
                     "Test only: inject a simulated fault (protective-stop@patchN, camera-loss@patchN, "
                     "robot-disconnect@patchN, packet-loss@patchN, depth-missing). Repeatable.",
@@ -361,6 +395,15 @@ int runScan(const QStringList& arguments) {
   setup.robotTimeScale = parser.value("robot-time-scale").toDouble(&ok);
   if (!ok || !(setup.robotTimeScale >= 1 && setup.robotTimeScale <= 1e6))
     return reportUsageError("--robot-time-scale must be a number in [1, 1e6]");
+  const QString unreachable = parser.value("unreachable");
+  if (unreachable != "skip" && unreachable != "fail")
+    return reportUsageError("--unreachable must be skip or fail");
+  setup.skipUnreachable = unreachable == "skip";
+  setup.robotFastForward = !parser.isSet("robot-paced");
+  setup.operatorName = parser.isSet("operator") ? parser.value("operator").trimmed().toStdString()
+                                                : qEnvironmentVariable("USER").toStdString();
+  if (parser.isSet("operator") && setup.operatorName.empty())
+    return reportUsageError("--operator needs a name");
   const int rounds = parser.value("coverage-rounds").toInt(&ok);
   if (!ok || rounds < 1) return reportUsageError("--coverage-rounds must be a positive integer");
 

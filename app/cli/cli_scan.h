@@ -34,6 +34,9 @@ struct SimScanSetup {
   std::string imageFormat = "png";  ///< "png" or "pgm"
   int frameLines = 256;             ///< longest camera frame (ScanRunConfig::frameLines)
   double robotTimeScale = 50;       ///< SimCellOptions::robotTimeScale
+  bool robotFastForward = true;     ///< SimCellOptions::robotFastForward (false: --robot-paced)
+  bool skipUnreachable = true;      ///< ScanRunConfig::skipUnreachable (false: --unreachable fail)
+  std::string operatorName;         ///< who started the run (RunInfo::operatorName)
 };
 
 /// How executeSimScan prints: --json (one JSON object), --bench (the JSON object with the timing breakdown

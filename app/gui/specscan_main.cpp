@@ -20,10 +20,12 @@
 #include "ui/plan/plan_job.h"
 
 #include "core/common/log.h"
+#include "core/records/record_store.h"
 #include "core/version.h"
 #include "ui/main/app_translations.h"
 #include "ui/main/main_window.h"
 #include "ui/settings_keys.h"
+#include "ui/users/theme.h"
 #include "ui/views/part_view.h"
 
 namespace {
@@ -46,13 +48,17 @@ QLocale chooseLocale(int argc, char** argv) {
 }
 
 /// --bench-render: demo:mirror, a default plan (time from Plan to shown), a plan of `samples` points, then
-/// `frames` orbit frames; one JSON line on stdout; quits the application.
+/// `frames` orbit frames as during a mouse drag (level of detail) and a shorter orbit at full detail (the
+/// still frame after an interaction); one JSON line on stdout; quits the application. The worker's share
+/// of each plan (planning + preparing the view) is reported next to click-to-shown, so the rest is the GUI
+/// thread's (showing the plan, the first render, the dock's tables).
 void runRenderBenchmark(specscan::ui::MainWindow& window, int frames, int samples) {
   using specscan::ui::PlanParam;
   struct State {
     int phase = 0;
     QElapsedTimer clock;
     double defaultPlanS = 0;
+    double defaultWorkerS = 0;
     size_t defaultPatches = 0;
   };
   auto state = std::make_shared<State>();
@@ -74,6 +80,7 @@ void runRenderBenchmark(specscan::ui::MainWindow& window, int frames, int sample
         if (state->phase == 1) {
           state->defaultPlanS = static_cast<double>(state->clock.nsecsElapsed()) / 1e9;
           state->defaultPatches = window.currentPlan()->plan.stats.patches;
+          state->defaultWorkerS = window.currentPlan()->wallS;
           state->phase = 2;
           window.planDock()->setValue(PlanParam::kSamples, samples);
           state->clock.start();
@@ -83,21 +90,33 @@ void runRenderBenchmark(specscan::ui::MainWindow& window, int frames, int sample
         const double bigPlanS = static_cast<double>(state->clock.nsecsElapsed()) / 1e9;
         // Let the window show the plan once before measuring.
         QTimer::singleShot(200, &window, [&window, state, frames, bigPlanS] {
-          std::vector<double> ms = window.partView()->benchmarkOrbit(frames);
-          const double mean = ms.empty() ? 0.0 : std::accumulate(ms.begin(), ms.end(), 0.0) / ms.size();
-          std::sort(ms.begin(), ms.end());
-          const double p95 =
-              ms.empty() ? 0.0 : ms[std::min(ms.size() - 1, static_cast<size_t>(0.95 * ms.size()))];
+          auto summarise = [](std::vector<double> ms, double& mean, double& p95) {
+            mean = ms.empty() ? 0.0 : std::accumulate(ms.begin(), ms.end(), 0.0) / ms.size();
+            std::sort(ms.begin(), ms.end());
+            p95 = ms.empty() ? 0.0 : ms[std::min(ms.size() - 1, static_cast<size_t>(0.95 * ms.size()))];
+          };
+          const std::vector<double> ms = window.partView()->benchmarkOrbit(frames, true);
+          double mean = 0, p95 = 0;
+          summarise(ms, mean, p95);
+          // The full-detail frame is what the user sees once the view stops; fewer frames, as it is slow.
+          const std::vector<double> still =
+              window.partView()->benchmarkOrbit(std::max(4, frames / 10), false);
+          double stillMean = 0, stillP95 = 0;
+          summarise(still, stillMean, stillP95);
+          const double bigWorkerS = window.currentPlan()->wallS;
           const auto& s = window.currentPlan()->plan.stats;
           const QSize size = window.partView()->size() * window.devicePixelRatioF();
           std::printf(
               "{\"benchmark\":\"render\",\"part\":\"demo:mirror\",\"frames\":%zu,\"frame_ms_mean\":%.2f,"
               "\"frame_ms_p95\":%.2f,\"viewport\":[%d,%d],\"cloud_points\":%zu,\"patches\":%zu,\"regions\":%"
               "zu,"
-              "\"default_plan_patches\":%zu,\"default_plan_click_to_shown_s\":%.3f,\"big_plan_samples\":%zu,"
-              "\"big_plan_click_to_shown_s\":%.3f}\n",
+              "\"default_plan_patches\":%zu,\"default_plan_click_to_shown_s\":%.3f,"
+              "\"default_plan_worker_s\":%.3f,\"big_plan_samples\":%zu,"
+              "\"big_plan_click_to_shown_s\":%.3f,\"big_plan_worker_s\":%.3f,\"still_frames\":%zu,"
+              "\"still_frame_ms_mean\":%.2f,\"still_frame_ms_p95\":%.2f}\n",
               ms.size(), mean, p95, size.width(), size.height(), s.exterior, s.patches, s.regions,
-              state->defaultPatches, state->defaultPlanS, s.sampled, bigPlanS);
+              state->defaultPatches, state->defaultPlanS, state->defaultWorkerS, s.sampled, bigPlanS,
+              bigWorkerS, still.size(), stillMean, stillP95);
           std::fflush(stdout);
           QCoreApplication::exit(0);
         });
@@ -135,6 +154,7 @@ int main(int argc, char** argv) {
   const QLocale locale = chooseLocale(argc, argv);
   QLocale::setDefault(locale);
   specscan::ui::installTranslations(app, locale);
+  specscan::ui::applyTheme(specscan::ui::storedTheme());
 
   QCommandLineParser parser;
   parser.setApplicationDescription(QCoreApplication::translate(
@@ -176,6 +196,12 @@ int main(int argc, char** argv) {
   parser.addOption(benchOption);
   parser.addOption(benchSamplesOption);
   parser.addOption(simPartOption);
+  const QCommandLineOption recordsOption(
+      QStringLiteral("records"),
+      QCoreApplication::translate("main", "Records database (runs, reviews, accounts); default %1.")
+          .arg(QString::fromStdString(specscan::core::defaultRecordsPath())),
+      QCoreApplication::translate("main", "file"));
+  parser.addOption(recordsOption);
   if (!parser.parse(QCoreApplication::arguments())) {
     writeStderr(parser.errorText());
     writeStderr(parser.helpText());
@@ -225,7 +251,16 @@ int main(int argc, char** argv) {
     } else {
       specscan::core::logError("cell devices not available: " + devices.error().toString());
     }
+    const QString records = parser.isSet(recordsOption)
+                                ? parser.value(recordsOption)
+                                : QString::fromStdString(specscan::core::defaultRecordsPath());
+    if (const auto opened = window.setRecordsDatabase(records); !opened) {
+      specscan::core::logError("records database not available: " + opened.error().toString());
+    }
     window.show();
+    // First start: create the admin; later: who is at the cell. Not for the benchmark or without dialogs.
+    if (!parser.isSet(benchOption) && window.modalDialogsEnabled())
+      QTimer::singleShot(0, &window, [&window] { window.startLoginFlow(); });
     if (parser.isSet(benchOption)) {
       bool ok = false;
       const int frames = parser.value(benchOption).toInt(&ok);

@@ -336,6 +336,7 @@ std::vector<PreflightItem> ScanRun::preflight() {
   }
 
   const core::ScanPlan& plan = *config_.plan;
+  const int runPatches = runPatchCount();
   add("plan.valid", !plan.tour.order.empty() && plan.tour.reversed.size() == plan.tour.order.size(),
       "the plan has no passes", "plan the part again");
   const std::string hash = computePlanHash(config_.recipe, config_.cell);
@@ -344,32 +345,31 @@ std::vector<PreflightItem> ScanRun::preflight() {
           ", now " + hash.substr(0, 12) + ")",
       "plan the part again with the current recipe and cell");
 
-  // Reachability of every pass (run-up start and run-out end) with the nominal or localised part pose.
-  if (robotOk && items.back().ok) {
-    core::UrKinematics kin(devices_.robot->model(), config_.cell.T_flange_camera);
-    const double v = plan.params.patches.speedMps, a = plan.params.patches.accelerationMps2;
-    const double runUp = a > 0 ? v * v / (2 * a) : 0.0;
-    std::vector<int> unreachable;
-    const int n = outcome_.patches;
-    for (int k = 0; k < n; ++k) {
-      const Eigen::Isometry3d s = shiftAlongX(core::tourStartPose(plan.patches, plan.tour, k), -runUp);
-      const Eigen::Isometry3d e = shiftAlongX(core::tourEndPose(plan.patches, plan.tour, k), runUp);
-      if (!kin.nearestInverseTool(poseInBase(s), q) || !kin.nearestInverseTool(poseInBase(e), q))
-        unreachable.push_back(k);
+  // Reachability of every pass of the run, followed in joint space along the whole linear move
+  // (core::checkReachability), with the cell's nominal part pose; re-checked with the localised pose in
+  // run().
+  if (robotOk && items.back().ok && !plan.tour.order.empty()) {
+    if (auto r = checkPasses(config_.cell.T_base_part, q); !r) {
+      add("plan.reachable", false, r.error().toString(), "check the cell description and the plan");
+    } else {
+      const std::vector<UnreachablePass> bad = unreachablePasses();
+      const bool none = static_cast<int>(bad.size()) == runPatchCount();
+      const bool ok = bad.empty() || (config_.skipUnreachable && !none);
+      PreflightItem it{"plan.reachable", ok, bad.empty() ? std::string() : describeUnreachable(bad), ""};
+      if (!bad.empty())
+        it.action =
+            ok ? "they are recorded as skipped (not inspected); to inspect them re-place the part "
+                 "(the cell's part pose) or re-plan it"
+               : "re-place the part nearer the robot or turned (the cell's part pose), or re-plan it "
+                 "for this cell" +
+                     std::string(none ? "" : "; or allow skipping unreachable passes (partial record)");
+      items.push_back(std::move(it));
     }
-    std::string names;
-    for (size_t i = 0; i < unreachable.size() && i < 10; ++i)
-      names += (i ? ", " : "") + std::to_string(unreachable[i]);
-    if (unreachable.size() > 10) names += ", ...";
-    add("plan.reachable", unreachable.empty(),
-        std::to_string(unreachable.size()) + " passes are out of the robot's reach (tour positions " + names +
-            ")",
-        "check the part pose in the cell file or move the part closer to the robot");
   }
   if (cameraOk) {
     const LineCameraLimits lim = devices_.camera->limits();
     std::string bad;
-    for (int k = 0; k < outcome_.patches && bad.empty(); ++k) {
+    for (int k = 0; k < runPatches && bad.empty(); ++k) {
       const core::Patch& p = plan.patches[static_cast<size_t>(plan.tour.order[static_cast<size_t>(k)])];
       auto r = validateLineCameraConfig(
           passCameraConfig(p, lim, config_.recipe.camera.exposureS, config_.frameLines), lim);
@@ -390,6 +390,58 @@ std::vector<PreflightItem> ScanRun::preflight() {
     add("strobe.armed", e && h.lit && h.errors.empty(), why, "check the strobe controller and the light");
   }
   return items;
+}
+
+int ScanRun::runPatchCount() const {
+  const int total = static_cast<int>(config_.plan->tour.order.size());
+  return config_.maxPatches > 0 ? std::min(total, config_.maxPatches) : total;
+}
+
+core::Result<void> ScanRun::checkPasses(const Eigen::Isometry3d& T_base_part, const JointVector& home) {
+  reach_.clear();
+  const core::ScanPlan& plan = *config_.plan;
+  const size_t n = static_cast<size_t>(runPatchCount());
+  if (plan.tour.reversed.size() < n)
+    return core::makeError(core::ErrorCode::kInvalidArgument, "the plan's tour lacks its pass directions");
+  // Only what the check reads: the passes of this run, their patches, the speeds and the stats.
+  core::ScanPlan passes;
+  passes.params = plan.params;
+  passes.patches = plan.patches;
+  passes.stats = plan.stats;
+  passes.tour = plan.tour;
+  passes.tour.order.resize(n);
+  passes.tour.reversed.resize(n);
+  core::CellDescription cell = config_.cell;
+  cell.T_base_part = T_base_part;
+  core::ReachabilityParams params = config_.reachability;
+  params.home = home;
+  params.keepJointPaths = true;
+  core::JobContext job;
+  auto report = core::checkReachability(passes, cell, params, job);
+  if (!report) return core::Error(report.error()).withContext("checking the reachability of the passes");
+  reach_ = std::move(report->patches);
+  return {};
+}
+
+std::vector<UnreachablePass> ScanRun::unreachablePasses() const {
+  std::vector<UnreachablePass> out;
+  for (const core::PatchReachability& r : reach_)
+    if (!r.reachable) out.push_back({r.tourIndex, r.patch, core::reachFaultName(r.fault), r.message});
+  return out;
+}
+
+std::string ScanRun::describeUnreachable(const std::vector<UnreachablePass>& bad) const {
+  std::string names;
+  for (size_t i = 0; i < bad.size() && i < 20; ++i)
+    names += (i ? ", " : "") + std::to_string(bad[i].tourIndex);
+  if (bad.size() > 20) names += ", ...";
+  std::string text = std::to_string(bad.size()) + " of " + std::to_string(reach_.size()) +
+                     " passes are out of the robot's reach or cannot be followed where the part lies (tour "
+                     "positions " +
+                     names + ")";
+  for (size_t i = 0; i < bad.size() && i < 3; ++i) text += "; " + bad[i].fault + ": " + bad[i].message;
+  if (bad.size() > 3) text += "; ...";
+  return text;
 }
 
 core::Result<void> ScanRun::localise() {
@@ -429,13 +481,14 @@ core::Result<void> ScanRun::localise() {
   return {};
 }
 
-core::Result<void> ScanRun::moveTo(const Eigen::Isometry3d& T_base_tool, double v, double a, bool joint) {
+core::Result<void> ScanRun::moveTo(const Eigen::Isometry3d& T_base_tool, double v, double a, bool joint,
+                                   const JointVector* seed) {
   Robot& robot = *devices_.robot;
   if (joint) {
     auto st = robot.latestState();
     if (!st) return st.error();
     core::UrKinematics kin(robot.model(), robot.tcp());
-    auto ik = kin.nearestInverseTool(T_base_tool, st->q);
+    auto ik = kin.nearestInverseTool(T_base_tool, seed ? *seed : st->q);
     if (!ik) return ik.error();
     if (auto r = robot.moveJ(ik->q, v, a); !r) return r;
   } else {
@@ -532,12 +585,22 @@ ScanRun::PassResult ScanRun::scanPatch(int k, int attempt, core::PatchRecord& re
   record.startTimeUtc = core::utcNowIso();
   RunTimings& tm = outcome_.timings;
   const double tMove = wallNow();
-  if (auto r = moveTo(poseInBase(approach), 1.0, 1.4, true); !r) {
-    why = r.error().message;
-    lastError_ = r.error();
-    return isRefusedPath(r.error()) ? PassResult::kFailed : PassResult::kInterrupted;
-  }
-  if (auto r = moveTo(poseInBase(runUpStart), tv, ta, false); !r) {
+  // The joint configuration the reachability check followed this pass from: the approach is taken on
+  // its IK branch, so the linear moves start there and the controller's IK follows the checked path.
+  const JointVector* seed =
+      static_cast<size_t>(k) < reach_.size() && !reach_[static_cast<size_t>(k)].joints.empty()
+          ? &reach_[static_cast<size_t>(k)].joints.front()
+          : nullptr;
+  // Approach from behind the run-up start, then down to it; when that is refused before moving (the approach
+  // pose out of reach or on another IK branch), a joint move straight to the checked configuration.
+  auto approachPass = [&]() -> core::Result<void> {
+    auto r = moveTo(poseInBase(approach), 1.0, 1.4, true, seed);
+    if (r) r = moveTo(poseInBase(runUpStart), tv, ta, false);
+    if (r || !seed || !isRefusedPath(r.error())) return r;
+    if (auto m = devices_.robot->moveJ(*seed, 1.0, 1.4); !m) return m;
+    return devices_.robot->waitForMotion(config_.motionTimeoutS);
+  };
+  if (auto r = approachPass(); !r) {
     why = r.error().message;
     lastError_ = r.error();
     return isRefusedPath(r.error()) ? PassResult::kFailed : PassResult::kInterrupted;
@@ -719,10 +782,11 @@ void ScanRun::run() {
   progress_.patches = outcome_.patches;
   std::vector<core::PatchStatus> status(static_cast<size_t>(total), core::PatchStatus::kPending);
   auto countPatches = [&] {
-    outcome_.patchesDone = outcome_.patchesFailed = 0;
+    outcome_.patchesDone = outcome_.patchesFailed = outcome_.patchesSkipped = 0;
     for (int k = 0; k < outcome_.patches; ++k) {
       outcome_.patchesDone += status[static_cast<size_t>(k)] == core::PatchStatus::kDone;
       outcome_.patchesFailed += status[static_cast<size_t>(k)] == core::PatchStatus::kFailed;
+      outcome_.patchesSkipped += status[static_cast<size_t>(k)] == core::PatchStatus::kSkipped;
     }
   };
   auto fail = [&](const core::Error& e, RunStage endStage) {
@@ -741,6 +805,16 @@ void ScanRun::run() {
     setStage(endStage, e.message);
     outcome_.stage = endStage;
     outcome_.cycleTimeS = wallNow() - startWall_;
+  };
+
+  // A records write that failed (disk full, read-only, I/O): the patch's transaction rolled back; the
+  // message names the database and what to do.
+  auto storeError = [&](const core::Error& e, int k) {
+    core::Error out = e;
+    if (e.code == core::ErrorCode::kIoError)
+      out.message += "; free space on the disk holding " + store.path() +
+                     " (or make it writable), then resume the run: the patches stored so far are kept";
+    return out.withContext("storing patch " + std::to_string(k) + " in " + store.path());
   };
 
   // Record: a new run or the interrupted one.
@@ -791,6 +865,7 @@ void ScanRun::run() {
   setStage(RunStage::kPreflight);
   T_base_part_ = config_.cell.T_base_part;
   outcome_.preflight = preflight();
+  outcome_.unreachable = unreachablePasses();
   std::string failed;
   for (const PreflightItem& it : outcome_.preflight)
     if (!it.ok)
@@ -805,6 +880,26 @@ void ScanRun::run() {
   setStage(RunStage::kLocalise);
   if (auto r = localise(); !r) return fail(r.error(), RunStage::kAborted);
   progress_.localiseS = wallNow() - t1;
+  // The passes again with the pose the run scans with (a localised part may lie where other passes are out
+  // of reach); the robot has not moved since preflight.
+  if (!T_base_part_.isApprox(config_.cell.T_base_part, 1e-12)) {
+    auto st = devices_.robot->latestState();
+    if (!st) return fail(core::Error(st.error()).withContext("checking reachability"), RunStage::kFailed);
+    if (auto r = checkPasses(T_base_part_, st->q); !r) return fail(r.error(), RunStage::kAborted);
+    const std::vector<UnreachablePass> bad = unreachablePasses();
+    outcome_.unreachable = bad;
+    if (!bad.empty()) {
+      const bool none = static_cast<int>(bad.size()) == outcome_.patches;
+      if (!config_.skipUnreachable || none)
+        return fail(
+            core::makeError(core::ErrorCode::kDeviceError,
+                            "plan.reachable with the localised part pose: " + describeUnreachable(bad) +
+                                " (re-place the part nearer its nominal pose, or re-plan it)"),
+            RunStage::kAborted);
+      emitEvent(core::EventLevel::kWarning, "reachability",
+                "with the localised part pose " + describeUnreachable(bad) + "; they are skipped");
+    }
+  }
   auto caster = core::RayCaster::build(*config_.part);
   if (!caster) return fail(caster.error(), RunStage::kFailed);
   caster_.emplace(std::move(*caster));
@@ -836,6 +931,23 @@ void ScanRun::run() {
       progress_.scanS = wallNow() - t2;
     }
     reportProgress("patch " + std::to_string(k + 1) + " of " + std::to_string(outcome_.patches));
+    if (static_cast<size_t>(k) < reach_.size() && !reach_[static_cast<size_t>(k)].reachable) {
+      // Not inspected: a skipped patch whose message says why, in the record like any finished patch.
+      const core::PatchReachability& rr = reach_[static_cast<size_t>(k)];
+      core::PatchRecord skipped;
+      skipped.resultId = outcome_.resultId;
+      skipped.index = k;
+      skipped.status = core::PatchStatus::kSkipped;
+      skipped.message = std::string("unreachable (") + core::reachFaultName(rr.fault) + "): " + rr.message +
+                        "; not inspected";
+      skipped.startTimeUtc = skipped.endTimeUtc = core::utcNowIso();
+      if (auto w = store.recordPatch(skipped, {}, {}); !w)
+        return fail(storeError(w.error(), k), RunStage::kFailed);
+      status[static_cast<size_t>(k)] = core::PatchStatus::kSkipped;
+      emitEvent(core::EventLevel::kWarning, "unreachable",
+                "patch " + std::to_string(k) + " skipped: " + skipped.message);
+      continue;
+    }
     int attempt = 0;
     core::PatchRecord record;
     std::vector<core::ImageBlob> images;
@@ -881,8 +993,7 @@ void ScanRun::run() {
     // One transaction: image + defects + patch row, only now that they are complete.
     const double tStore = wallNow();
     if (auto w = store.recordPatch(record, images, defects); !w)
-      return fail(core::Error(w.error()).withContext("storing patch " + std::to_string(k)),
-                  RunStage::kFailed);
+      return fail(storeError(w.error(), k), RunStage::kFailed);
     status[static_cast<size_t>(k)] = record.status;
     allMapped.insert(allMapped.end(), mapped.begin(), mapped.end());
     ++scannedNow;
@@ -902,12 +1013,15 @@ void ScanRun::run() {
   for (const core::MappedDefect& m : outcome_.mergedDefects)
     vd.push_back({core::defectClassName(m.defectClass), m.sizeM * 1e3, m.score});
   countPatches();
+  // The kinematic model's time of the passes inspected (skipped ones take no robot time).
+  outcome_.modelScanTimeS = modelPerPatch * (outcome_.patches - outcome_.patchesSkipped);
   outcome_.defects = static_cast<int>(outcome_.mergedDefects.size());
   outcome_.verdict =
       core::partPasses(config_.recipe.verdict, vd) ? core::Verdict::kPass : core::Verdict::kFail;
   // A part with unscanned surface cannot pass.
   const bool partial = outcome_.patchesDone < total;
-  if (partial && outcome_.verdict == core::Verdict::kPass && outcome_.patchesFailed > 0)
+  if (partial && outcome_.verdict == core::Verdict::kPass &&
+      (outcome_.patchesFailed > 0 || outcome_.patchesSkipped > 0))
     outcome_.verdict = core::Verdict::kUndecided;
   outcome_.cycleTimeS = wallNow() - startWall_;
   emitEvent(core::EventLevel::kInfo, "verdict",

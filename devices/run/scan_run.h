@@ -3,8 +3,12 @@
 // store in one transaction, so a crash or a fault at any moment loses nothing that was stored.
 //
 // Stages: preflight -> localise -> scan (per patch, tour order) -> finish (merge, verdict, close the record).
-// Frames: the plan is in the part frame; T_base_camera = T_base_part x T_part_camera (paper eq. 15) with the
-// robot's TCP set to the camera (T_flange_camera of the cell). Metres, radians, seconds.
+// Reachability: every pass of the run is followed in joint space by core::checkReachability (preflight with
+// the nominal part pose, again after localisation with the localised one); unreachable passes are recorded as
+// skipped patches with the reason (or fail preflight, ScanRunConfig::skipUnreachable), and each reachable
+// pass is approached in the joint configuration the check followed, so the controller stays on that IK
+// branch. Frames: the plan is in the part frame; T_base_camera = T_base_part x T_part_camera (paper eq. 15)
+// with the robot's TCP set to the camera (T_flange_camera of the cell). Metres, radians, seconds.
 //
 // Thread-safety: ScanRun runs on its own std::thread; pause(), resume(), stop(), abort(), stage() and
 // progress() may be called from any thread. The callbacks (onProgress, onEvent, beforePass, passStarted) run
@@ -27,6 +31,7 @@
 #include "core/inspection/defect_detector.h"
 #include "core/inspection/defect_mapping.h"
 #include "core/inspection/streaming_detector.h"
+#include "core/kinematics/reachability.h"
 #include "core/mesh/mesh.h"
 #include "core/planning/scan_plan.h"
 #include "core/records/recipe.h"
@@ -128,7 +133,20 @@ struct ScanRunConfig {
   /// Localisation: with a localiser, the depth frame is localised; without, the cell's nominal T_base_part is
   /// used and recorded as "nominal" (a depth frame is still captured to check the camera works).
   LocaliserFn localiser;
-  int maxPatches = 0;                     ///< scan only the first N patches of the tour (0 = all); partial
+  int maxPatches = 0;  ///< scan only the first N patches of the tour (0 = all); partial
+  /// Passes the robot cannot follow where the part lies (core::checkReachability over this run's passes:
+  /// inverse kinematics along the whole linear move with run-up and run-out, joint limits, singularities,
+  /// joint flips, link collisions with the table and each other).
+  /// true: each is stored as a kSkipped patch whose message names the reason (event "unreachable"), the
+  /// reachable passes are scanned, the record is partial and the part cannot pass (undecided, unless its
+  /// defects fail it); preflight's plan.reachable lists them as a warning and fails only when no pass is
+  /// reachable. false: plan.reachable fails naming them (re-place the part or re-plan). Default true: the
+  /// record says exactly which areas were not inspected, and a part with uninspected areas never passes.
+  bool skipUnreachable = true;
+  /// The reachability check's settings (sampling step, joint-flip step, clearances, link volumes). `home` is
+  /// replaced by the robot's joints when the check runs, so the first pass's IK branch is the one nearest
+  /// the robot.
+  core::ReachabilityParams reachability;
   int maxRetries = 2;                     ///< camera rescans of a patch before it is marked failed
   double maxMissingLineFraction = 0.001;  ///< lost lines above this fraction of a frame -> rescan
   double reconnectTimeoutS = 10;          ///< wall seconds of reconnect attempts before giving up
@@ -162,6 +180,14 @@ struct RunTimings {
   double megapixels = 0;    ///< pixels acquired, millions
 };
 
+/// A pass of the run the robot cannot follow where the part lies (ScanRunConfig::skipUnreachable).
+struct UnreachablePass {
+  int tourIndex = 0;
+  int patch = 0;      ///< index into plan.patches
+  std::string fault;  ///< core::reachFaultName(): "no_ik", "joint_flip", "table_collision", ...
+  std::string message;
+};
+
 /// The end of a run.
 struct RunOutcome {
   std::string resultId;
@@ -170,17 +196,22 @@ struct RunOutcome {
   int patches = 0;      ///< in this run (maxPatches applied)
   int patchesDone = 0;  ///< status done
   int patchesFailed = 0;
-  int defects = 0;  ///< after merging across patches
+  int patchesSkipped = 0;  ///< status skipped (unreachable where the part lies)
+  int defects = 0;         ///< after merging across patches
   double cycleTimeS = 0;
   std::string localisation;                                       ///< "nominal", "localised"
   Eigen::Isometry3d T_base_part = Eigen::Isometry3d::Identity();  ///< the pose the run scanned with
   PartPose localised;  ///< the localiser's result (localisation == "localised")
-  /// The kinematic model's time of the patches of this run (the plan's scan time per pass x patches).
+  /// The kinematic model's time of the patches of this run (the plan's scan time per pass x patches, the
+  /// skipped unreachable ones not counted once the run has finished).
   double modelScanTimeS = 0;
   int planPasses = 0;        ///< passes of the whole tour
   double planScanTimeS = 0;  ///< the kinematic model's time of the whole tour
   RunTimings timings;
   std::vector<PreflightItem> preflight;
+  /// Passes of this run found unreachable (with the pose scanned with); skipped or, with skipUnreachable
+  /// false, the reason preflight failed.
+  std::vector<UnreachablePass> unreachable;
   std::optional<core::Error> error;  ///< why kFailed / kAborted
   std::vector<core::MappedDefect> mergedDefects;
 };
@@ -232,7 +263,16 @@ class ScanRun {
   PassResult scanPatch(int k, int attempt, core::PatchRecord& record, std::vector<core::ImageBlob>& images,
                        std::vector<core::DefectRecord>& defects, std::vector<core::MappedDefect>& mapped,
                        std::string& why);
-  core::Result<void> moveTo(const Eigen::Isometry3d& T_base_tool, double v, double a, bool joint);
+  /// joint: moveJ to the IK solution nearest `seed` (the robot's joints when null).
+  core::Result<void> moveTo(const Eigen::Isometry3d& T_base_tool, double v, double a, bool joint,
+                            const JointVector* seed = nullptr);
+  /// core::checkReachability over the passes of this run with the part at T_base_part, starting from the
+  /// robot's joints `home`; fills reach_ (one entry per tour position of the run).
+  core::Result<void> checkPasses(const Eigen::Isometry3d& T_base_part, const JointVector& home);
+  /// The unreachable passes of reach_ as outcome entries, and one text naming them (for messages).
+  std::vector<UnreachablePass> unreachablePasses() const;
+  std::string describeUnreachable(const std::vector<UnreachablePass>& passes) const;
+  int runPatchCount() const;
   /// After a motion / device error: pauses for safety stops, reconnects lost devices. OK = try again.
   core::Result<void> recover(const core::Error& error);
   core::Result<void> reconnect(Device& device);
@@ -258,7 +298,8 @@ class ScanRun {
   RunProgress progress_;
   RunOutcome outcome_;
   Eigen::Isometry3d T_base_part_ = Eigen::Isometry3d::Identity();
-  std::vector<double> passTimesS_;  ///< kinematic model per tour position
+  std::vector<double> passTimesS_;              ///< kinematic model per tour position
+  std::vector<core::PatchReachability> reach_;  ///< per tour position of the run (empty: not checked)
   double startWall_ = 0;
   core::Error lastError_;
   std::optional<core::RayCaster> caster_;

@@ -39,6 +39,7 @@ core::Result<std::unique_ptr<SimCell>> SimCell::create(const core::CellDescripti
   SimRobotOptions ro;
   ro.model = cell.robotModel;
   ro.timeScale = options.robotTimeScale;
+  ro.fastForwardWaits = options.robotFastForward;
   ro.T_flange_tool = cell.T_flange_camera;
   sim->robot = std::make_shared<SimRobot>(ro);
   sim->strobe = std::make_shared<SimStrobe>();

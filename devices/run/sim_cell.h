@@ -40,6 +40,10 @@ struct SimCellOptions {
   /// moves (about 1 s simulated) take ~20 ms of wall time. Faster scales cost more CPU in timed waits than
   /// they save (measured: 400 spends ~3x the system time of 50 and slows the camera's rendering).
   double robotTimeScale = 50;
+  /// SimRobotOptions::fastForwardWaits: the moves the run waits for (approach, run-up, the end of a pass)
+  /// take no wall time beyond their ticks' computation; the pass itself runs paced at robotTimeScale while
+  /// the camera renders it, so faults scheduled mid-pass still hit a moving robot. False: every tick paced.
+  bool robotFastForward = true;
   uint64_t seed = 1;  ///< camera noise and packet loss
   int renderThreads = 2;
   std::vector<SimFault> faults;

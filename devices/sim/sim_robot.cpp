@@ -155,6 +155,11 @@ bool SimRobot::busyLocked() const {
   return pending_ != nullptr || motion_ != nullptr;
 }
 
+bool SimRobot::racingLocked() const {
+  // Also after the motion ended until its final state was delivered (finished_ < ended_): waiters wake then.
+  return options_.fastForwardWaits && waiters_ > 0 && (busyLocked() || finished_ != ended_);
+}
+
 Result<void> SimRobot::checkCommandableLocked() const {
   if (!connected_) {
     return makeError(
@@ -273,9 +278,11 @@ Result<void> SimRobot::waitForMotion(double timeoutS) {
   std::unique_lock<std::mutex> lock(mutex_);
   const std::uint64_t target = commanded_;
   const auto timeout = std::chrono::duration<double>(std::max(0.0, timeoutS));
-  if (!motionDone_.wait_for(lock, timeout, [&] { return finished_ >= target; })) {
-    return makeError(ErrorCode::kTimeout, fmt("motion still running after %.3f s", timeoutS));
-  }
+  ++waiters_;
+  if (options_.fastForwardWaits) wake_.notify_all();  // stop pacing: the motion runs to its end at once
+  const bool done = motionDone_.wait_for(lock, timeout, [&] { return finished_ >= target; });
+  --waiters_;
+  if (!done) return makeError(ErrorCode::kTimeout, fmt("motion still running after %.3f s", timeoutS));
   return lastOutcome_;
 }
 
@@ -585,9 +592,10 @@ void SimRobot::run() {
   while (!quit_) {
     const auto due = wallStart + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
                                      static_cast<double>(paced + 1) * wallPeriod));
-    if (wake_.wait_until(lock, due, [&] { return quit_; })) break;
+    if (wake_.wait_until(lock, due, [&] { return quit_ || racingLocked(); }) && quit_) break;
     const auto nowWall = Clock::now();
-    if (nowWall - due > std::chrono::milliseconds(100)) {  // far behind (loaded machine): do not race
+    if (racingLocked() || nowWall - due > std::chrono::milliseconds(100)) {
+      // Fast-forwarding a waited-for motion, or far behind (loaded machine): pacing restarts from now.
       wallStart = nowWall;
       paced = 0;
     } else {

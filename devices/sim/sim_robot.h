@@ -30,6 +30,13 @@ struct SimRobotOptions {
   /// Simulated seconds per wall-clock second (> 0): 20 runs a 2 s move in 0.1 s. state.time and all
   /// timing figures are in simulated time.
   double timeScale = 1;
+  /// "As fast as possible" while someone waits: when a thread is blocked in waitForMotion() on a motion,
+  /// the ticks run back to back without pacing (simulated time races ahead of timeScale until the motion
+  /// has ended), then pacing resumes from that moment. The tick sequence and every state are the same as
+  /// paced (only the wall time between ticks changes), so a simulated scan does not wait for the robot's
+  /// moves; faults scheduled in simulated time still land on their tick. The CLI's simulated cell and the
+  /// benches use it; the GUI keeps the paced (watchable) motion.
+  bool fastForwardWaits = false;
   /// Deceleration of stop() and of safety stops: leading joint (rad/s^2) for moveJ, tool (m/s^2) for moveL.
   /// The profile's own deceleration is used when it is larger.
   double stopJointDeceleration = 6;
@@ -48,6 +55,7 @@ struct SimRobotOptions {
 /// Simulated robot. Timing model (all in simulated time, tick period dt = statePeriodS()):
 ///   * The thread advances simulated time in ticks of exactly dt (state.time = k dt) and paces them to the
 ///     wall clock divided by timeScale (best effort: when it falls far behind, it does not race to catch up).
+///     With fastForwardWaits, ticks are not paced while a thread waits in waitForMotion() for a motion.
 ///   * A command accepted between ticks starts at the next tick: that state still shows the start joints
 ///     with moving = true; the first state with moving = false is at or just after start + duration
 ///     (duration of core::planMoveJ for moveJ; for moveL the same trapezoid over the straight-line distance
@@ -135,6 +143,7 @@ class SimRobot final : public Robot {
   void applyProtectiveStopLocked(const std::string& reason);
   double effectiveScalingLocked() const;
   bool busyLocked() const;
+  bool racingLocked() const;  // fastForwardWaits and a waiter on a motion: tick without pacing
   void recordLocked();
 
   const SimRobotOptions options_;
@@ -156,6 +165,7 @@ class SimRobot final : public Robot {
   std::uint64_t commanded_ = 0;  // motions accepted
   std::uint64_t ended_ = 0;      // motions ended in the simulation
   std::uint64_t finished_ = 0;   // ... and their final state delivered to subscribers (waitForMotion)
+  int waiters_ = 0;              // threads in waitForMotion()
   core::Result<void> lastOutcome_;
   double speedSlider_ = 1;
   bool reduced_ = false;

@@ -9,6 +9,7 @@
 #include <optional>
 #include <thread>
 
+#include "core/kinematics/reachability.h"
 #include "core/mesh/mesh_loader.h"
 #include "core/planning/scan_plan.h"
 #include "core/records/record_store.h"
@@ -137,6 +138,34 @@ std::unique_ptr<Harness> makeHarness(const std::string& part, int maxPatches,
   return h;
 }
 
+// Reachability settings under which some, but not all, of the first `n` passes count as unreachable (a
+// stricter joint-flip step than the cell's): found on the plan itself, so the test does not depend on how
+// the planner lays out the passes.
+std::optional<core::ReachabilityParams> paramsWithSomeUnreachable(const PartData& d, int n,
+                                                                  int& unreachable) {
+  core::ScanPlan first;
+  first.params = d.plan->params;
+  first.patches = d.plan->patches;
+  first.stats = d.plan->stats;
+  first.tour = d.plan->tour;
+  first.tour.order.resize(static_cast<size_t>(n));
+  first.tour.reversed.resize(static_cast<size_t>(n));
+  core::CellDescription cell;
+  for (double step = 0.05; step > 1e-4; step *= 0.7) {
+    core::ReachabilityParams p;
+    p.home = devices::SimRobotOptions{}.qInitial;
+    p.maxJointStepRad = step;
+    core::JobContext job;
+    auto r = core::checkReachability(first, cell, p, job);
+    if (!r) return std::nullopt;
+    if (r->unreachable > 0 && r->reachable > 0) {
+      unreachable = static_cast<int>(r->unreachable);
+      return p;
+    }
+  }
+  return std::nullopt;
+}
+
 void verifyRecord(Harness& h, const devices::RunOutcome& o) {
   auto integrity = h.store->checkIntegrity();
   QVERIFY(integrity);
@@ -186,6 +215,198 @@ class TestScanRun : public QObject {
     QCOMPARE(detail->summary.state, core::RunState::kCompleted);
     QVERIFY(detail->summary.partial);  // 3 of the tour's patches
     QCOMPARE(detail->summary.patchesDone, 3);
+  }
+
+  void longerScanOfEachDemoPartCompletes_data() {
+    QTest::addColumn<QString>("part");
+    QTest::newRow("mirror") << "demo:mirror";
+    QTest::newRow("mouse") << "demo:mouse";
+    QTest::newRow("bottle") << "demo:bottle";
+  }
+  void longerScanOfEachDemoPartCompletes() {
+    // The whole tour passes preflight (every pass followed in joint space with the nominal pose; the
+    // unreachable ones are named and will be skipped), and the first passes are scanned with the robot
+    // agreeing with the check: every pass is done or skipped as unreachable, none refused mid-run.
+    QFETCH(QString, part);
+    auto whole = makeHarness(part.toStdString(), 0);
+    devices::ScanRun check(whole->sim->devices(), whole->config);
+    int unreachable = -1;
+    for (const auto& item : check.preflight()) {
+      QVERIFY2(item.ok, (item.check + ": " + item.message).c_str());
+      if (item.check == "plan.reachable") {
+        unreachable = item.message.empty() ? 0 : std::stoi(item.message);
+      }
+    }
+    const size_t passes = partData(part.toStdString()).plan->tour.order.size();
+    qInfo("%s: %d of %zu passes unreachable in the default cell", qPrintable(part), unreachable, passes);
+    QVERIFY(unreachable >= 0);
+    QVERIFY(unreachable < static_cast<int>(passes));
+
+    auto h = makeHarness(part.toStdString(), 12);
+    h->config.localiser = cellLocaliser(h->config.cell, h->config.part);
+    if (part == "demo:bottle") h->config.localiser = {};  // round: its yaw is not observable (app/cli)
+    devices::ScanRun run(h->sim->devices(), h->config);
+    QVERIFY(run.start());
+    const auto o = run.wait();
+    QVERIFY2(o.stage == devices::RunStage::kCompleted, o.error ? o.error->toString().c_str() : "");
+    QCOMPARE(o.patchesDone + o.patchesFailed + o.patchesSkipped, 12);
+    QCOMPARE(o.patchesFailed, 0);
+    QVERIFY(o.patchesDone >= 1);
+    QCOMPARE(static_cast<int>(o.unreachable.size()), o.patchesSkipped);
+    if (o.patchesSkipped > 0) QCOMPARE(o.verdict == core::Verdict::kPass, false);
+    verifyRecord(*h, o);
+  }
+
+  void unreachablePassesAreSkippedAndRecorded() {
+    const PartData& d = partData("demo:mirror");
+    int expected = 0;
+    auto params = paramsWithSomeUnreachable(d, 6, expected);
+    QVERIFY2(params, "no joint-flip step splits the first passes");
+    auto h = makeHarness("demo:mirror", 6);
+    h->config.reachability = *params;
+    devices::ScanRun run(h->sim->devices(), h->config);
+    QVERIFY(run.start());
+    const auto o = run.wait();
+    QVERIFY2(o.stage == devices::RunStage::kCompleted, o.error ? o.error->toString().c_str() : "");
+    QCOMPARE(o.patchesSkipped, expected);
+    QCOMPARE(static_cast<int>(o.unreachable.size()), expected);
+    QCOMPARE(o.patchesDone, 6 - expected);
+    QVERIFY(o.verdict != core::Verdict::kPass);  // areas not inspected: the part cannot pass
+    QVERIFY(h->hasEvent("unreachable"));
+    bool warned = false;
+    for (const auto& item : o.preflight)
+      if (item.check == "plan.reachable") {
+        QVERIFY(item.ok);  // a warning: the rest is scanned
+        warned = item.message.find("tour positions") != std::string::npos;
+      }
+    QVERIFY(warned);
+    auto detail = h->store->loadRun(o.resultId);
+    QVERIFY(detail);
+    QVERIFY(detail->summary.partial);
+    int skipped = 0;
+    for (const auto& p : detail->patches)
+      if (p.status == core::PatchStatus::kSkipped) {
+        ++skipped;
+        QVERIFY2(p.message.find("unreachable (joint_flip)") != std::string::npos, p.message.c_str());
+      }
+    QCOMPARE(skipped, expected);
+    verifyRecord(*h, o);
+
+    // Not allowed to skip: preflight fails naming the passes and what to do; nothing moves.
+    auto strict = makeHarness("demo:mirror", 6);
+    strict->config.reachability = *params;
+    strict->config.skipUnreachable = false;
+    devices::ScanRun refused(strict->sim->devices(), strict->config);
+    QVERIFY(refused.start());
+    const auto r = refused.wait();
+    QCOMPARE(r.stage, devices::RunStage::kAborted);
+    QVERIFY(r.error);
+    QVERIFY2(r.error->message.find("plan.reachable") != std::string::npos, r.error->message.c_str());
+    QVERIFY(r.error->message.find("joint_flip") != std::string::npos);
+    QVERIFY(r.error->message.find("re-place the part") != std::string::npos);
+  }
+
+  void databaseFullFailsCleanlyAndResumes() {
+    // The records disk "fills up" after two patches (the database capped at its size then): the run fails
+    // naming it, nothing stored is damaged or lost, and after space is freed the run resumes to the end.
+    constexpr int kPatches = 30;
+    auto h = makeHarness("demo:mirror", kPatches);
+    std::atomic<bool> capped{false};
+    auto store = h->store;
+    std::string resultId;
+    h->config.onProgress = [&capped, &resultId, store](const devices::RunProgress& p) {
+      if (p.stage != devices::RunStage::kScanning || p.patchesDone < 2 || capped.exchange(true)) return;
+      (void)store->setMaxPageCount(1);  // SQLite keeps the current size: no page more
+      // Another writer takes what room is left in the pages (as a disk fills up).
+      auto runs = store->listRuns();
+      if (!runs || runs->empty()) return;
+      resultId = runs->front().resultId;
+      for (size_t len : {2000, 200, 20})
+        while (store->appendEvent(resultId, core::EventLevel::kInfo, "fill", std::string(len, 'x')))
+          ;
+    };
+    devices::ScanRun run(h->sim->devices(), h->config);
+    QVERIFY(run.start());
+    const auto o = run.wait();
+    QVERIFY(capped);
+    QCOMPARE(o.stage, devices::RunStage::kFailed);
+    QVERIFY(o.error);
+    QVERIFY2(o.error->message.find("full") != std::string::npos, o.error->toString().c_str());
+    QCOMPARE(o.error->code, core::ErrorCode::kIoError);
+    qInfo("%s", o.error->toString().c_str());
+    auto integrity = h->store->checkIntegrity();
+    QVERIFY(integrity);
+    QVERIFY2(integrity->ok(),
+             integrity->integrityErrors.empty() ? "" : integrity->integrityErrors[0].c_str());
+    auto detail = h->store->loadRun(o.resultId);
+    QVERIFY(detail);
+    QCOMPARE(detail->summary.state, core::RunState::kProcessing);  // resumable
+    int done = 0;
+    for (const auto& p : detail->patches) done += p.status == core::PatchStatus::kDone;
+    QVERIFY2(done >= 2 && done < kPatches, std::to_string(done).c_str());
+    auto images = h->store->verifyImages(o.resultId);
+    QVERIFY(images);
+    QVERIFY(images->ok());
+    QCOMPARE(images->checked, done);
+
+    QVERIFY(h->store->setMaxPageCount(1LL << 30));  // space freed
+    auto h2 = makeHarness("demo:mirror", kPatches);
+    h2->config.store = h->store;
+    h2->config.resumeResultId = o.resultId;
+    devices::ScanRun again(h2->sim->devices(), h2->config);
+    QVERIFY(again.start());
+    const auto o2 = again.wait();
+    QVERIFY2(o2.stage == devices::RunStage::kCompleted, o2.error ? o2.error->toString().c_str() : "");
+    QCOMPARE(o2.patchesDone + o2.patchesSkipped, kPatches);
+    QCOMPARE(o2.patchesFailed, 0);
+    auto after = h->store->loadRun(o.resultId);
+    QVERIFY(after);
+    QCOMPARE(after->summary.state, core::RunState::kCompleted);
+    verifyRecord(*h, o2);
+  }
+
+  void reconnectGiveUpFailsAndResumes() {
+    // The line camera is lost on pass 1 and stays off past the reconnect timeout: the run ends failed with
+    // the cause, the finished pass is kept, and the run resumes once the camera is back.
+    auto h = makeHarness("demo:mirror", 3, {{devices::SimFault::Kind::kCameraLoss, 1}});
+    h->config.reconnectTimeoutS = 1.0;
+    auto hook = h->config.passStarted;
+    auto camera = h->sim->camera;
+    h->config.passStarted = [hook, camera](const devices::PassSetup& s) {
+      if (s.tourIndex == 1) camera->setConnectFailure(true);  // the cable stays unplugged
+      hook(s);
+    };
+    devices::ScanRun run(h->sim->devices(), h->config);
+    QVERIFY(run.start());
+    const auto o = run.wait();
+    QCOMPARE(o.stage, devices::RunStage::kFailed);
+    QVERIFY(o.error);
+    QVERIFY2(o.error->message.find("gave up reconnecting line camera") != std::string::npos,
+             o.error->toString().c_str());
+    QVERIFY(h->hasEvent("disconnect"));
+    auto detail = h->store->loadRun(o.resultId);
+    QVERIFY(detail);
+    QCOMPARE(detail->summary.state, core::RunState::kProcessing);
+    bool recorded = false;
+    for (const auto& e : detail->events)
+      recorded |= e.kind == "error" && e.message.find("gave up reconnecting") != std::string::npos;
+    QVERIFY(recorded);
+    QCOMPARE(detail->patches[0].status, core::PatchStatus::kDone);
+    QVERIFY(detail->patches[1].status == core::PatchStatus::kPending ||
+            detail->patches[1].status == core::PatchStatus::kScanning);
+    QCOMPARE(o.patchesDone, 1);
+    verifyRecord(*h, o);
+
+    camera->setConnectFailure(false);
+    auto h2 = makeHarness("demo:mirror", 3);
+    h2->config.store = h->store;
+    h2->config.resumeResultId = o.resultId;
+    devices::ScanRun again(h2->sim->devices(), h2->config);
+    QVERIFY(again.start());
+    const auto o2 = again.wait();
+    QVERIFY2(o2.stage == devices::RunStage::kCompleted, o2.error ? o2.error->toString().c_str() : "");
+    QCOMPARE(o2.patchesDone, 3);
+    verifyRecord(*h, o2);
   }
 
   void protectiveStopPausesAndRescans() {

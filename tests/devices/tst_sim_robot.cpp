@@ -492,6 +492,45 @@ class TestSimRobot : public QObject {
     QCOMPARE(robot.latestState()->safetyMode, SafetyMode::kNormal);
   }
 
+  void fastForwardWhileWaited() {
+    // Paced at 1x a 2-3 s move would take 2-3 s of wall time; waited for with fastForwardWaits it takes
+    // only its ticks' computation, and the states are the ones the paced robot publishes.
+    SimRobotOptions o;
+    o.timeScale = 1;
+    o.fastForwardWaits = true;
+    SimRobot fast(o);
+    QVERIFY(fast.connect().ok());
+    Recorder rec(fast);
+    const core::JointVector q0 = fast.latestState()->q;
+    const core::JointVector q1 = moveTarget(q0);
+    const double expected = core::planMoveJ(q0, q1, core::JointMotionLimits::uniform(1.0, 1.4)).durationS;
+    QVERIFY(expected > 1.5);
+    const auto t0 = std::chrono::steady_clock::now();
+    QVERIFY(fast.moveJ(q1, 1.0, 1.4).ok());
+    QVERIFY(fast.waitForMotion(30).ok());
+    const double wallS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const auto motion = motionStates(rec.states());
+    const double observed = observedDuration(motion);
+    qInfo("fast-forward moveJ: %.3f s simulated in %.3f s wall (%.0fx)", observed, wallS, observed / wallS);
+    QVERIFY2(wallS < 0.5 * expected, std::to_string(wallS).c_str());
+    QVERIFY(std::abs(observed - expected) <= fast.statePeriodS() + 1e-9);
+    QVERIFY((motion.back().q - q1).norm() < 1e-12);
+    for (size_t i = 1; i < motion.size(); ++i)  // every tick, none skipped
+      QVERIFY(std::abs(motion[i].time - motion[i - 1].time - fast.statePeriodS()) < 1e-9);
+    // Not waited for: paced again (simulated time advances at about the wall clock).
+    const double s0 = fast.simulatedTimeS();
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    const double advanced = fast.simulatedTimeS() - s0;
+    QVERIFY2(advanced < 1.0, std::to_string(advanced).c_str());
+    // Faults still land on their simulated time: a protective stop 0.3 s into a waited-for move ends it.
+    QVERIFY(fast.moveJ(q0, 1.0, 1.4).ok());
+    fast.injectProtectiveStop(fast.simulatedTimeS() + 0.3, "test stop");
+    const auto stopped = fast.waitForMotion(30);
+    QVERIFY(!stopped.ok());
+    QCOMPARE(stopped.error().code, core::ErrorCode::kDeviceError);
+    QCOMPARE(fast.latestState()->safetyMode, SafetyMode::kProtectiveStop);
+  }
+
   void tcpOffsetAndUnsubscribe() {
     SimRobot robot(fastOptions());
     QVERIFY(robot.connect().ok());

@@ -1,11 +1,17 @@
-// The Localise and Scan stages as an operator meets them on the simulated cell: plan demo:mirror, place the
-// part at an offset, localise it and accept the pose, scan three passes with random defects (progress, live
-// image, defect markers), and stop a scan mid-run without the event loop ever blocking. Needs an X display
-// with OpenGL (run under xvfb-run).
+// The Localise, Scan and Review stages as the cell's users meet them on the simulated cell: the first start
+// creates the admin; plan demo:mirror, place the part at an offset, localise it and accept the pose, scan
+// three passes with random defects (progress, live image, defect markers); review the recorded run with the
+// keyboard (decisions stored with user and time, markers in the 3D view follow the selection), find it in
+// the history and the statistics; an operator's recipe save is refused and audited; and stop a scan mid-run
+// without the event loop ever blocking. Needs an X display with OpenGL (run under xvfb-run).
+#include <QAction>
+#include <QBuffer>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QFileInfo>
 #include <QGraphicsView>
 #include <QLabel>
+#include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
@@ -20,12 +26,19 @@
 #include <memory>
 
 #include "app/gui/sim_cell.h"
+#include "core/records/record_store.h"
+#include "core/users/user_store.h"
+#include "ui/history/history_page.h"
+#include "ui/history/statistics_page.h"
 #include "ui/localise/localise_dock.h"
 #include "ui/main/main_window.h"
 #include "ui/plan/plan_dock.h"
 #include "ui/plan/plan_job.h"
+#include "ui/review/review_page.h"
 #include "ui/scan/line_image_view.h"
 #include "ui/scan/scan_dock.h"
+#include "ui/users/access_control.h"
+#include "ui/users/recipe_actions.h"
 #include "ui/views/part_view.h"
 
 using specscan::ui::MainWindow;
@@ -75,6 +88,57 @@ struct Heartbeat {
   }
 };
 
+/// A finished run of two defects on one dark image, written through the store as the scan run writes it:
+/// for the review when the few passes the test scans found no defect.
+std::string recordRunWithDefects(specscan::core::RecordStore& store) {
+  specscan::core::RunInfo info;
+  info.part = {"REVIEW-1", "LOT-1", "demo:mirror"};
+  info.softwareVersion = "test";
+  info.simulated = true;
+  info.patchCount = 1;
+  info.operatorName = "admin";
+  auto id = store.beginRun(info);
+  if (!id) qFatal("%s", id.error().toString().c_str());
+  QImage img(400, 300, QImage::Format_Grayscale8);
+  img.fill(18);
+  const QRect scratch(60, 40, 60, 5), pit(220, 150, 9, 9);
+  QPainter painter(&img);
+  painter.fillRect(scratch, QColor(230, 230, 230));
+  painter.fillRect(pit, QColor(200, 200, 200));
+  painter.end();
+  QByteArray bytes;
+  QBuffer buffer(&bytes);
+  buffer.open(QIODevice::WriteOnly);
+  img.save(&buffer, "PNG");
+  specscan::core::ImageBlob blob;
+  blob.bytes.assign(bytes.begin(), bytes.end());
+  blob.width = img.width();
+  blob.height = img.height();
+  std::vector<specscan::core::DefectRecord> defects(2);
+  const QRect boxes[2] = {scratch, pit};
+  for (int i = 0; i < 2; ++i) {
+    auto& d = defects[i];
+    d.imageIndex = 0;
+    d.boxX = boxes[i].x();
+    d.boxY = boxes[i].y();
+    d.boxWidth = boxes[i].width();
+    d.boxHeight = boxes[i].height();
+    d.hasPosition = true;
+    d.position = Eigen::Vector3d(0.01 * i, 0.0, 0.04);
+    d.defectClass = i == 0 ? "scratch" : "pit";
+    d.sizeMm = i == 0 ? 4.0 : 0.6;
+    d.score = 0.9;
+  }
+  specscan::core::PatchRecord patch;
+  patch.resultId = *id;
+  if (auto r = store.recordPatch(patch, {blob}, defects); !r) qFatal("%s", r.error().toString().c_str());
+  if (auto r =
+          store.finishRun(*id, specscan::core::RunState::kCompleted, specscan::core::Verdict::kFail, 3.0);
+      !r)
+    qFatal("%s", r.error().toString().c_str());
+  return *id;
+}
+
 }  // namespace
 
 class TestLocaliseScan : public QObject {
@@ -86,6 +150,9 @@ class TestLocaliseScan : public QObject {
   void scanIsDisabledUntilThePoseIsAccepted();
   void localisesAPlacedPart();
   void scansThreePasses();
+  void reviewsTheScannedRunWithTheKeyboard();
+  void historyAndStatisticsShowTheRun();
+  void operatorCannotSaveARecipe();
   void stopMidScanPausesAndAbortEnds();
   void cleanupTestCase();
 
@@ -112,7 +179,14 @@ void TestLocaliseScan::initTestCase() {
   window_->setDevices(*devices);
   window_->show();
   QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+  window_->setPasswordCost(specscan::core::PasswordCost::minimal());
+  const auto opened = window_->setRecordsDatabase(tmp_.path() + QStringLiteral("/records.db"));
+  QVERIFY2(opened, opened ? "" : opened.error().toString().c_str());
   QVERIFY(window_->scanDock()->storePath().startsWith(tmp_.path()));
+  specscan::ui::AccessControl* access = window_->accessControl();
+  QVERIFY(access->needsFirstAdmin());
+  access->createFirstAdmin(QStringLiteral("admin"), QStringLiteral("correct-horse-7"));
+  QVERIFY(waitFor([&] { return access->loggedIn(); }, kTimeoutMs));
 
   QSignalSpy loaded(window_.get(), &MainWindow::partLoaded);
   window_->openSource(QStringLiteral("demo:mirror"));
@@ -250,6 +324,111 @@ void TestLocaliseScan::scansThreePasses() {
   }
   QTest::qWait(300);
   QVERIFY(window_->grab().save(outputDir() + QStringLiteral("/stage_4_scan.png")));
+}
+
+void TestLocaliseScan::reviewsTheScannedRunWithTheKeyboard() {
+  QVERIFY(!window_->lastRunId().isEmpty());
+  window_->setStage(Stage::kReview);
+  specscan::ui::ReviewPage* review = window_->reviewPage();
+  QVERIFY(window_->reviewTabs()->isVisible());
+  QVERIFY(window_->partView()->isVisible());  // the 3D view stays beside the review
+  QVERIFY(waitFor([&] { return review->isOpen() && !review->isBusy(); }, kTimeoutMs));
+  QCOMPARE(review->resultId(), window_->lastRunId());
+  qInfo("review of %s: %d flagged defects", qPrintable(review->resultId()), review->itemCount());
+  if (review->itemCount() == 0) {
+    // Three passes of a 2,000-pass tour often see no defect: nothing to decide, the review is complete.
+    QVERIFY(review->progressText().contains(QLatin1String("0")));
+    const QString id = QString::fromStdString(recordRunWithDefects(*window_->records()));
+    review->openRun(id, false);
+    QVERIFY(waitFor([&] { return review->resultId() == id && review->isOpen() && !review->isBusy(); },
+                    kTimeoutMs));
+  }
+  QVERIFY(review->itemCount() > 0);
+  int withPosition = 0;
+  for (const auto& m : review->markers()) withPosition += m.hasPosition ? 1 : 0;
+  QCOMPARE(window_->partView()->overlayPointCount(OverlayLayer::kDefects), withPosition);
+
+  // A accepts the first defect: stored with the user and a UTC time, and the gallery moves on.
+  const long long first = review->defectIdAt(0);
+  review->moveTo(0);
+  QSignalSpy stored(review, &specscan::ui::ReviewPage::decisionStored);
+  QTest::keyClick(review, Qt::Key_A);
+  QVERIFY(waitFor([&] { return !stored.isEmpty(); }, kTimeoutMs));
+  auto rows = window_->records()->reviewsOf(first);
+  QVERIFY(rows.ok());
+  QCOMPARE(rows->size(), size_t(1));
+  QCOMPARE(rows->back().review.user, std::string("admin"));
+  QCOMPARE(rows->back().review.decision, specscan::core::ReviewDecision::kAccept);
+  QVERIFY(QString::fromStdString(rows->back().timeUtc).endsWith(QLatin1Char('Z')));
+  // Changing the decision appends a row.
+  review->moveTo(0);
+  stored.clear();
+  QTest::keyClick(review, Qt::Key_U);
+  QVERIFY(waitFor([&] { return !stored.isEmpty(); }, kTimeoutMs));
+  rows = window_->records()->reviewsOf(first);
+  QCOMPARE(rows->size(), size_t(2));
+
+  // The current defect's marker is highlighted in the 3D view; picking in the view selects in the gallery.
+  review->moveTo(0);
+  if (review->markers().front().hasPosition) {
+    QVERIFY(waitFor([&] { return window_->partView()->highlightedDefect() >= 0; }, 5000));
+  }
+  if (review->itemCount() > 1 && withPosition > 1) {
+    emit window_->partView()->defectPicked(1);
+    QVERIFY(review->currentIndex() >= 0);
+  }
+  QTest::qWait(300);
+  QVERIFY(window_->grab().save(outputDir() + QStringLiteral("/stage_5_review.png")));
+}
+
+void TestLocaliseScan::historyAndStatisticsShowTheRun() {
+  specscan::ui::HistoryPage* history = window_->historyPage();
+  QSignalSpy refreshed(history, &specscan::ui::HistoryPage::refreshed);
+  history->refresh();
+  QVERIFY(waitFor([&] { return !refreshed.isEmpty(); }, kTimeoutMs));
+  QVERIFY(history->rowCount() >= 1);
+  QVERIFY(history->selectResultId(window_->lastRunId()));
+  window_->reviewTabs()->setCurrentWidget(history);
+  specscan::ui::StatisticsPage* stats = window_->statisticsPage();
+  QSignalSpy statsDone(stats, &specscan::ui::StatisticsPage::refreshed);
+  stats->refresh();
+  QVERIFY(waitFor([&] { return !statsDone.isEmpty(); }, kTimeoutMs));
+  QVERIFY(stats->snapshot().stats.runs >= 1);
+  QTest::qWait(200);
+  QVERIFY(window_->grab().save(outputDir() + QStringLiteral("/stage_5_history.png")));
+  window_->reviewTabs()->setCurrentWidget(stats);
+  QTest::qWait(200);
+  QVERIFY(window_->grab().save(outputDir() + QStringLiteral("/stage_5_statistics.png")));
+  window_->reviewTabs()->setCurrentWidget(window_->reviewPage());
+}
+
+void TestLocaliseScan::operatorCannotSaveARecipe() {
+  specscan::ui::AccessControl* access = window_->accessControl();
+  const auto created = access->store()->createUser(access->session(), "olga", specscan::core::Role::kOperator,
+                                                   "olga-pass-123");
+  QVERIFY2(created, created ? "" : created.error().toString().c_str());
+  access->logout();
+  QVERIFY(!access->loggedIn());
+  access->login(QStringLiteral("olga"), QStringLiteral("olga-pass-123"));
+  QVERIFY(waitFor([&] { return access->loggedIn(); }, kTimeoutMs));
+  // Hidden for the operator ...
+  auto* save = window_->findChild<QAction*>(QStringLiteral("saveRecipeAction"));
+  QVERIFY(save && !save->isVisible());
+  // ... and refused where it is carried out, with nothing written and the refusal audited.
+  const QString path = tmp_.path() + QStringLiteral("/operator_recipe.json");
+  QVERIFY(!window_->recipeActions()->saveTo(path, QStringLiteral("4711-22")));
+  QTest::qWait(200);
+  QVERIFY(!QFileInfo::exists(path));
+  auto audit = window_->records()->auditLog();
+  QVERIFY(audit.ok());
+  bool denied = false;
+  for (const auto& row : *audit)
+    denied = denied || (row.audit.action == "permission.denied" && row.audit.user == "olga");
+  QVERIFY(denied);
+  // Back to the admin for the rest.
+  access->logout();
+  access->login(QStringLiteral("admin"), QStringLiteral("correct-horse-7"));
+  QVERIFY(waitFor([&] { return access->loggedIn(); }, kTimeoutMs));
 }
 
 void TestLocaliseScan::stopMidScanPausesAndAbortEnds() {

@@ -20,6 +20,7 @@
 #include <QtTest>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <memory>
 
 #include "devices/sim/sim_robot.h"
@@ -69,6 +70,8 @@ class TestPlanStage : public QObject {
   void plansDemoMirrorInTheBackground();
   void viewShowsRegionColours();
   void pickingAPatchShowsItsNumbers();
+  void defectMarkersHighlightPickAndRecolour();
+  void dragShowsTheLevelOfDetailThenFullDetail();
   void parameterEditsUndoAndRedo();
   void lineRateAboveTheCameraMaximumIsRed();
   void eventLoopTurnsWhilePlanningOneMillionPoints();
@@ -188,6 +191,88 @@ void TestPlanStage::pickingAPatchShowsItsNumbers() {
   QVERIFY(info);
   QVERIFY2(info->text().contains(QLatin1String("Patch")) || info->text().contains(QLatin1String("Region")),
            qPrintable(info->text()));
+}
+
+void TestPlanStage::defectMarkersHighlightPickAndRecolour() {
+  using specscan::ui::OverlayLayer;
+  using specscan::ui::PartView;
+  PartView* view = window_->partView();
+  const auto& points = window_->currentPlan()->plan.points;
+  QVERIFY(points.size() > 100);
+  // Four defects, the second one without a position: indices stay those given to prepareOverlay.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<Eigen::Vector3d> defects = {points[10], Eigen::Vector3d(nan, 0.0, 0.0),
+                                                points[points.size() / 2], points[points.size() - 10]};
+  const std::vector<QRgb> classColours = {
+      PartView::defectClassColour(0).rgb(), PartView::defectClassColour(1).rgb(),
+      PartView::defectClassColour(2).rgb(), PartView::defectClassColour(3).rgb()};
+  view->setOverlay(OverlayLayer::kDefects, PartView::prepareOverlay(defects, classColours));
+  view->setOverlayVisible(OverlayLayer::kDefects, true);
+  QCOMPARE(view->overlayPointCount(OverlayLayer::kDefects), 3);
+
+  // Highlight and focus defect 2: it moves to the middle of the view, yellow, with its ring.
+  view->setHighlightedDefect(2);
+  QCOMPARE(view->highlightedDefect(), 2);
+  view->focusPoint(defects[2]);
+  QTest::qWait(100);  // the view renders at the next event-loop turn
+  const QImage frame = view->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+  frame.save(outputDir() + QStringLiteral("/defect_highlight.png"));
+  const QPoint centre(frame.width() / 2, frame.height() / 2);
+  const int reach = static_cast<int>(40 * view->devicePixelRatioF());
+  int yellow = 0;
+  for (int y = centre.y() - reach; y <= centre.y() + reach; ++y) {
+    for (int x = centre.x() - reach; x <= centre.x() + reach; ++x) {
+      if (!frame.rect().contains(x, y)) continue;
+      const QRgb c = frame.pixel(x, y);
+      if (qRed(c) > 200 && qGreen(c) > 180 && qBlue(c) < 120) ++yellow;
+    }
+  }
+  qInfo("%d highlight-yellow pixels around the focused defect", yellow);
+  QVERIFY(yellow > 50);
+
+  // A click on the marker picks it (before the plan layers under it).
+  QSignalSpy picked(view, &PartView::defectPicked);
+  QSignalSpy patch(view, &PartView::patchPicked);
+  QWidget* gl = view->renderWidget();
+  QTest::mousePress(gl, Qt::LeftButton, Qt::NoModifier, gl->rect().center());
+  QTest::mouseRelease(gl, Qt::LeftButton, Qt::NoModifier, gl->rect().center());
+  QCOMPARE(picked.size(), 1);
+  QCOMPARE(picked.first().first().toInt(), 2);
+  QVERIFY(patch.isEmpty());
+
+  // Recolour by review decision without rebuilding: wrong sizes are refused, the highlight stays.
+  QVERIFY(!view->setOverlayColours(OverlayLayer::kDefects, {qRgb(0, 200, 0)}));
+  QVERIFY(!view->setOverlayColours(OverlayLayer::kBoundaryAfter, {}));  // none shown
+  QVERIFY(view->setOverlayColours(OverlayLayer::kDefects,
+                                  {qRgb(0, 160, 0), qRgb(0, 160, 0), qRgb(120, 120, 120), qRgb(0, 160, 0)}));
+  QCOMPARE(view->overlayPointCount(OverlayLayer::kDefects), 3);
+  QCOMPARE(view->highlightedDefect(), 2);
+
+  // Unknown and negative indices, a non-finite focus: nothing shown, no crash.
+  view->setHighlightedDefect(99);
+  view->grabFramebuffer();
+  view->clearHighlightedDefect();
+  QCOMPARE(view->highlightedDefect(), -1);
+  view->focusPoint(Eigen::Vector3d(nan, nan, nan));
+  view->setOverlay(OverlayLayer::kDefects, nullptr);
+  QCOMPARE(view->overlayPointCount(OverlayLayer::kDefects), 0);
+  view->setOverlayVisible(OverlayLayer::kDefects, false);
+  view->resetCamera();
+}
+
+void TestPlanStage::dragShowsTheLevelOfDetailThenFullDetail() {
+  specscan::ui::PartView* view = window_->partView();
+  QWidget* gl = view->renderWidget();
+  const QPoint p = gl->rect().center() + QPoint(40, 30);
+  QTest::mousePress(gl, Qt::LeftButton, Qt::NoModifier, p);
+  QVERIFY(view->isInteracting());  // the trackball's StartInteraction: the level of detail
+  QTest::mouseRelease(gl, Qt::LeftButton, Qt::NoModifier, p);
+  QVERIFY(waitFor([&] { return !view->isInteracting(); }, 2000));
+  // The benchmark's interactive orbit ends on a full-detail frame too.
+  const std::vector<double> ms = view->benchmarkOrbit(4, true);
+  QCOMPARE(ms.size(), size_t{4});
+  QVERIFY(!view->isInteracting());
+  view->resetCamera();
 }
 
 void TestPlanStage::parameterEditsUndoAndRedo() {

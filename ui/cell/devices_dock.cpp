@@ -11,6 +11,7 @@
 #include <QSlider>
 #include <QTimer>
 #include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
 #include <cmath>
 
 #include "core/common/log.h"
@@ -99,9 +100,21 @@ void DevicesDock::buildUi() {
             tr("Unlock the protective stop only after the cause has been removed and the cell is clear. "
                "Unlock now?"));
         if (answer != QMessageBox::Yes) return;
+        if (const auto allowed = checkAccess(access_, core::Permission::kRecoverProtectiveStop,
+                                             tr("unlock the protective stop"));
+            !allowed) {
+          core::logWarning("protective stop unlock refused: " + allowed.error().message);
+          QMessageBox::warning(this, tr("Unlock Protective Stop"),
+                               QString::fromStdString(allowed.error().message));
+          return;
+        }
         core::logWarning("protective stop unlocked by the operator");
-        const auto r = status_->devices().robot->unlockProtectiveStop();
-        if (!r) core::logWarning("unlock protective stop: " + r.error().toString());
+        // The controller round trip (Dashboard) may take a while: off the GUI thread.
+        auto robot = status_->devices().robot;
+        QtConcurrent::run([robot] {
+          const auto r = robot->unlockProtectiveStop();
+          if (!r) core::logWarning("unlock protective stop: " + r.error().toString());
+        });
       });
       form->addRow(unlockButton_);
     } else if (kind == DeviceKind::kLineCamera) {

@@ -3,6 +3,8 @@
 
 #include <QDockWidget>
 
+#include "ui/common/access_check.h"
+
 class QLabel;
 class QPushButton;
 class QSlider;
@@ -25,6 +27,9 @@ class DevicesDock : public QDockWidget {
 
   /// The text of a device's state line (for tests), index as DeviceKind.
   QString stateText(int kind) const;
+  /// The permission check of the protective-stop unlock (kRecoverProtectiveStop: engineers); empty =
+  /// allowed. Connect / Reconnect stays open to operators: bringing a dropped device back is routine.
+  void setAccessCheck(AccessCheck check) { access_ = std::move(check); }
 
  protected:
   void changeEvent(QEvent* event) override;
@@ -35,6 +40,7 @@ class DevicesDock : public QDockWidget {
   void refreshStatic();
 
   CellStatus* status_ = nullptr;
+  AccessCheck access_;
   QLabel* titles_[4] = {};
   QLabel* states_[4] = {};
   QLabel* details_[4] = {};

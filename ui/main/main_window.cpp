@@ -20,9 +20,11 @@
 #include <QProgressBar>
 #include <QScreen>
 #include <QSettings>
+#include <QSplitter>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QStyle>
+#include <QTabWidget>
 #include <QToolBar>
 #include <QToolButton>
 #include <QUndoStack>
@@ -117,23 +119,19 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   centralLayout->setSpacing(0);
   header_ = new CellHeader(cellStatus_, central);
   centralLayout->addWidget(header_);
-  pages_ = new QStackedWidget(central);
+  // Part, Plan, Localise and Scan show the 3D view alone; Review puts the review, history and statistics
+  // pages beside it (the 3D view stays where it is: a VTK widget is never re-parented).
+  auto* split = new QSplitter(Qt::Horizontal, central);
+  split->setObjectName(QStringLiteral("centralSplitter"));
+  split->setChildrenCollapsible(false);
+  pages_ = new QStackedWidget(split);
   pages_->setObjectName(QStringLiteral("stagePages"));
   view_ = new PartView(pages_);
   pages_->addWidget(view_);
-  // Part, Plan, Localise and Scan share the 3D view; Review keeps its checklist page.
-  for (int i = 2; i < 3; ++i) {
-    auto* page = new QLabel(pages_);
-    page->setObjectName(QStringLiteral("stagePage%1").arg(i + 2));
-    page->setAlignment(Qt::AlignCenter);
-    page->setWordWrap(true);
-    page->setTextFormat(Qt::RichText);
-    page->setMargin(40);
-    pages_->addWidget(page);
-    stagePages_ << page;
-  }
-  centralLayout->addWidget(pages_, 1);
+  split->addWidget(pages_);
+  centralLayout->addWidget(split, 1);
   setCentralWidget(central);
+  centralSplit_ = split;
   job_ = new MeshLoadJob(this);
   planJob_ = new PlanJob(this);
   undo_ = new QUndoStack(this);
@@ -143,6 +141,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   createMenus();
   createDocks();
   createWorkflow();
+  createRecordsUi(centralSplit_);
   createStatusBar();
   retranslateUi();
   rebuildRecentMenu();
@@ -192,7 +191,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   updateViewForStage();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  releaseRecords();
+}
 
 void MainWindow::createActions() {
   openAction_ = new QAction(this);
@@ -314,6 +315,7 @@ void MainWindow::createStatusBar() {
   statusBar()->addPermanentWidget(cancelButton_);
   statusBar()->addPermanentWidget(cellLabel_);
   statusBar()->addPermanentWidget(partLabel_);
+  statusBar()->addPermanentWidget(userLabel_);
 }
 
 void MainWindow::retranslateUi() {
@@ -373,6 +375,7 @@ void MainWindow::retranslateUi() {
   aboutAction_->setText(tr("&About SpecScan"));
   aboutQtAction_->setText(tr("About &Qt"));
   progress_->setToolTip(tr("Loading progress"));
+  retranslateRecordsUi();
   updatePartLabel();
   updateTitle();
   setCellFile(cellFile_);
@@ -401,7 +404,7 @@ void MainWindow::restoreLayout() {
   const int saved = settings.value(QLatin1String(settings_keys::kStage), 0).toInt();
   stage_ = static_cast<Stage>(std::clamp(saved, 0, kStageCount - 1));
   stageActions_[static_cast<int>(stage_)]->setChecked(true);
-  pages_->setCurrentIndex(stage_ == Stage::kReview ? 1 : 0);
+  reviewTabs_->setVisible(stage_ == Stage::kReview);
   if (stageStates_[static_cast<int>(stage_)].isEmpty() ||
       !restoreState(stageStates_[static_cast<int>(stage_)], settings_keys::kMainWindowStateVersion)) {
     applyStageDefaults(stage_);
@@ -453,12 +456,13 @@ void MainWindow::setStage(Stage stage) {
   stageStates_[static_cast<int>(stage_)] = saveState(settings_keys::kMainWindowStateVersion);
   stage_ = stage;
   stageActions_[static_cast<int>(stage)]->setChecked(true);
-  pages_->setCurrentIndex(stage == Stage::kReview ? 1 : 0);
+  reviewTabs_->setVisible(stage == Stage::kReview);
   const QByteArray& saved = stageStates_[static_cast<int>(stage)];
   if (saved.isEmpty() || !restoreState(saved, settings_keys::kMainWindowStateVersion))
     applyStageDefaults(stage);
   updateStagePages();
   updateViewForStage();
+  if (stage == Stage::kReview) onReviewStageEntered();
   emit stageChanged(static_cast<int>(stage));
 }
 
@@ -586,22 +590,18 @@ void MainWindow::updatePlanAvailability() {
 }
 
 void MainWindow::updateStagePages() {
-  if (stagePages_.isEmpty() || !planDock_) return;
-  auto item = [](bool ok, const QString& text) {
-    return QStringLiteral("<tr><td style='padding-right:8px'>%1</td><td>%2</td></tr>")
-        .arg(ok ? QStringLiteral("✔") : QStringLiteral("✖"), text);
-  };
-  const QString notYet =
-      tr("This stage is not available in this version of SpecScan yet; nothing is "
-         "simulated in its place.");
-  stagePages_[0]->setText(
-      QStringLiteral("<h2>%1</h2><p>%2</p><table align='center'>%3</table><p style='color:gray'>%4</p>")
-          .arg(tr("Review"), tr("Available when:"), item(false, tr("a scan has been recorded")), notYet));
+  if (!reviewTabs_) return;
+  const int reviewStage = static_cast<int>(Stage::kReview);
+  if (stageActions_.size() > reviewStage)
+    stageActions_[reviewStage]->setToolTip(
+        records_ ? tr("Review the detections, browse the history and the statistics (Ctrl+5)")
+                 : tr("Review (Ctrl+5): no records database is open"));
 }
 
 void MainWindow::updateViewForStage() {
   if (!localiseDock_) return;
-  const bool cellStage = stage_ == Stage::kLocalise || stage_ == Stage::kScan;
+  // Plan layers would hide the cell's overlays and the defect markers under patch outlines.
+  const bool cellStage = stage_ == Stage::kLocalise || stage_ == Stage::kScan || stage_ == Stage::kReview;
   view_->setPlanLayersSuppressed(cellStage);
   localiseDock_->setOverlaysShown(stage_ == Stage::kLocalise);
   view_->setOverlayVisible(OverlayLayer::kDefects, stage_ == Stage::kScan || stage_ == Stage::kReview);

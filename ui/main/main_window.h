@@ -8,6 +8,8 @@
 #include <memory>
 
 #include "core/cell/cell_description.h"
+#include "core/common/result.h"
+#include "core/users/user_store.h"
 
 class QAction;
 class QLabel;
@@ -19,15 +21,24 @@ class QActionGroup;
 class QStackedWidget;
 class QUndoStack;
 class QDockWidget;
+class QSplitter;
+class QTabWidget;
 
 namespace specscan::core {
 struct Error;
-}
+class RecordStore;
+class UserStore;
+}  // namespace specscan::core
 
 // Nested form on purpose: Qt 5 lupdate does not understand "namespace a::b {" and would lose tr() contexts.
 namespace specscan {
 namespace ui {
 
+class AccessControl;
+class HistoryPage;
+class RecipeActions;
+class ReviewPage;
+class StatisticsPage;
 class CellHeader;
 class CellStatus;
 class DevicesDock;
@@ -117,6 +128,25 @@ class MainWindow : public QMainWindow {
   /// The dock layout as built, before any saved state was applied (View > Reset Layout returns to it).
   QByteArray defaultState() const { return defaultState_; }
 
+  /// Opens the records database (runs, reviews, accounts; created when missing) that the Scan, Review,
+  /// History and Statistics stages and the accounts use. Until it is called the Review stage has nothing
+  /// to show and nobody can log in. Errors name the file.
+  core::Result<void> setRecordsDatabase(const QString& path);
+  QString recordsDatabase() const { return recordsPath_; }
+  std::shared_ptr<core::RecordStore> records() const { return records_; }
+  /// Password hashing cost for accounts opened by later setRecordsDatabase() calls (tests: minimal()).
+  void setPasswordCost(const core::PasswordCost& cost) { passwordCost_ = cost; }
+  /// The start-up flow: the first start creates the admin, later starts ask for a login (modal dialogs).
+  void startLoginFlow();
+  AccessControl* accessControl() const { return access_; }
+  RecipeActions* recipeActions() const { return recipes_; }
+  ReviewPage* reviewPage() const { return review_; }
+  HistoryPage* historyPage() const { return history_; }
+  StatisticsPage* statisticsPage() const { return statistics_; }
+  QTabWidget* reviewTabs() const { return reviewTabs_; }
+  /// Result id of the last run the Scan stage recorded in this session; empty when none.
+  QString lastRunId() const { return lastRunId_; }
+
  signals:
   void partLoaded(const QString& source);
   /// message: the core Error's toString() (technical, untranslated).
@@ -165,6 +195,15 @@ class MainWindow : public QMainWindow {
   void onPlanFailed(const core::Error& error);
   void onPatchPicked(int patch);
   void onRegionPicked(int region);
+  void createRecordsUi(QSplitter* central);
+  void retranslateRecordsUi();
+  void onSessionChanged();
+  void updateReviewMarkers();
+  void releaseRecords();
+  void onReviewStageEntered();
+  void showLogin();
+  void showUsers();
+  void showSettings();
 
   PartView* view_ = nullptr;
   LogDock* logDock_ = nullptr;
@@ -181,7 +220,30 @@ class MainWindow : public QMainWindow {
   QMenu* editMenu_ = nullptr;
   QMenu* layersMenu_ = nullptr;
   QStackedWidget* pages_ = nullptr;
-  QList<QLabel*> stagePages_;
+  QSplitter* centralSplit_ = nullptr;
+  bool reviewSplitSized_ = false;
+  QTabWidget* reviewTabs_ = nullptr;
+  ReviewPage* review_ = nullptr;
+  HistoryPage* history_ = nullptr;
+  StatisticsPage* statistics_ = nullptr;
+  AccessControl* access_ = nullptr;
+  RecipeActions* recipes_ = nullptr;
+  std::shared_ptr<core::RecordStore> records_;
+  std::unique_ptr<core::UserStore> users_;
+  core::PasswordCost passwordCost_;
+  QString recordsPath_;
+  QString lastRunId_;
+  QList<long long> reviewMarkerIds_;  ///< defect id of each marker of the defects overlay (Review stage)
+  QMenu* toolsMenu_ = nullptr;
+  QAction* openRecipeAction_ = nullptr;
+  QAction* saveRecipeAction_ = nullptr;
+  QAction* saveRecipeAsAction_ = nullptr;
+  QAction* loginAction_ = nullptr;
+  QAction* logoutAction_ = nullptr;
+  QAction* usersAction_ = nullptr;
+  QAction* settingsAction_ = nullptr;
+  QAction* userGuideAction_ = nullptr;
+  QLabel* userLabel_ = nullptr;
   CellStatus* cellStatus_ = nullptr;
   CellHeader* header_ = nullptr;
   DevicesDock* devicesDock_ = nullptr;

@@ -173,6 +173,8 @@ void ScanController::start(ScanRequest request) {
       config.store = sharedStore;
       config.maxPatches = request.maxPatches;
       config.runInfo.part.serialNumber = request.serial;
+      config.runInfo.part.lotNumber = request.lot;
+      config.runInfo.operatorName = request.operatorName;
       config.runInfo.part.productId = request.recipe.partNumber;
       config.runInfo.recipe = {request.recipe.partNumber, request.recipe.version,
                                core::recipeContentHash(request.recipe), core::recipeToJson(request.recipe)};

@@ -36,10 +36,12 @@ struct ScanRequest {
   std::shared_ptr<const core::Mesh> part;      ///< part frame, m
   std::shared_ptr<const core::ScanPlan> plan;  ///< part frame
   core::CellDescription cell;                  ///< nominal poses
-  devices::PartPose pose;  ///< the localisation the operator accepted (T_base_part in m, quality)
-  QString storePath;       ///< records database
-  int maxPatches = 0;      ///< 0 = every pass of the tour
-  std::string serial;      ///< serial number the record is filed under
+  devices::PartPose pose;    ///< the localisation the operator accepted (T_base_part in m, quality)
+  QString storePath;         ///< records database
+  int maxPatches = 0;        ///< 0 = every pass of the tour
+  std::string serial;        ///< serial number the record is filed under
+  std::string lot;           ///< lot number (may be empty)
+  std::string operatorName;  ///< who started the scan (stored with the run)
   bool simulated = false;
 };
 

@@ -10,6 +10,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLineEdit>
 #include <QLocale>
 #include <QProgressBar>
 #include <QPushButton>
@@ -97,10 +98,18 @@ ScanDock::ScanDock(PartView* view, LiveImageDock* live, QWidget* parent)
   seed_->setObjectName(QStringLiteral("scanSeed"));
   seed_->setRange(1, 999999);
   seed_->setValue(1);
+  serial_ = new QLineEdit(setupGroup_);
+  serial_->setObjectName(QStringLiteral("scanSerial"));
+  serial_->setMaxLength(64);
+  lot_ = new QLineEdit(setupGroup_);
+  lot_->setObjectName(QStringLiteral("scanLot"));
+  lot_->setMaxLength(64);
   dbValue_ = new QLabel(setupGroup_);
   dbValue_->setObjectName(QStringLiteral("recordsDatabase"));
   dbValue_->setWordWrap(true);
   dbValue_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  setupForm_->addRow(new QLabel(setupGroup_), serial_);
+  setupForm_->addRow(new QLabel(setupGroup_), lot_);
   setupForm_->addRow(new QLabel(setupGroup_), passes_);
   setupForm_->addRow(new QLabel(setupGroup_), defects_);
   setupForm_->addRow(new QLabel(setupGroup_), seed_);
@@ -227,7 +236,7 @@ void ScanDock::setDevices(const CellDevices& devices) {
     passes_->setValue(sim ? kSimulatedDefaultPasses : 0);
     passesTouched_ = false;
   }
-  updateButtons();
+  retranslateUi();  // the serial's placeholder depends on the cell
 }
 
 void ScanDock::setPart(std::shared_ptr<const core::Mesh> mesh, const QString& source) {
@@ -282,14 +291,50 @@ QString ScanDock::unavailableReason() const {
   return QString();
 }
 
+void ScanDock::setSerial(const QString& serial, const QString& lot) {
+  serial_->setText(serial);
+  lot_->setText(lot);
+}
+
+QString ScanDock::serial() const {
+  return serial_->text().trimmed();
+}
+
+void ScanDock::showRefusal(const QString& title, const QString& message) {
+  fault_->setText(QStringLiteral("<b>%1</b><br>%2").arg(title, message.toHtmlEscaped()));
+  fault_->setVisible(true);
+}
+
 void ScanDock::startScan() {
   if (isRunning() || !unavailableReason().isEmpty()) return;
+  const bool simulated = static_cast<bool>(devices_.simulation.scanCell);
+  QString serial = serial_->text().trimmed();
+  if (serial.isEmpty() && !simulated) {
+    showRefusal(tr("Enter the part's serial number"),
+                tr("Every record is filed under the serial number of the part on the table."));
+    serial_->setFocus();
+    return;
+  }
+  if (serial.isEmpty())
+    serial = QStringLiteral("SIM-%1").arg(
+        QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz")));
+  if (const auto allowed =
+          checkAccess(access_, core::Permission::kRunScan, tr("start a scan of %1").arg(serial));
+      !allowed) {
+    showRefusal(tr("Scan refused"), QString::fromStdString(allowed.error().message));
+    return;
+  }
   core::Recipe recipe;
-  recipe.partNumber = source_.toStdString();
-  recipe.cad.reference = source_.toStdString();
-  recipe.plan = planParams_;
-  recipe.detection = core::detectorPreset(core::DetectorPreset::kDarkField, core::DetectorStrategy::kDefault);
-  recipe.camera.exposureS = 100e-6;  // the simulator's reference exposure
+  if (recipe_) {
+    recipe = *recipe_;
+  } else {
+    recipe.partNumber = source_.toStdString();
+    recipe.cad.reference = source_.toStdString();
+    recipe.detection =
+        core::detectorPreset(core::DetectorPreset::kDarkField, core::DetectorStrategy::kDefault);
+    recipe.camera.exposureS = 100e-6;  // the simulator's reference exposure
+  }
+  recipe.plan = planParams_;  // the plan being scanned was made with the Plan dock's parameters
   if (auto v = core::validateRecipe(recipe); !v) {
     fault_->setText(QStringLiteral("<b>%1</b><br>%2")
                         .arg(tr("The scan settings are not valid"),
@@ -305,10 +350,10 @@ void ScanDock::startScan() {
   request.pose = *pose_;
   request.storePath = storePath_;
   request.maxPatches = passes_->value();
-  request.serial = QStringLiteral("GUI-%1")
-                       .arg(QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz")))
-                       .toStdString();
-  request.simulated = static_cast<bool>(devices_.simulation.scanCell);
+  request.serial = serial.toStdString();
+  request.lot = lot_->text().trimmed().toStdString();
+  request.operatorName = operator_.toStdString();
+  request.simulated = simulated;
   if (devices_.simulation.scanCell) {
     SimScanRequest sim;
     sim.part = mesh_;
@@ -462,6 +507,7 @@ void ScanDock::showOutcome(const devices::RunOutcome& o) {
                 o.resultId);
   updateButtons();
   emit scanFinished();
+  if (!o.resultId.empty()) emit runRecorded(QString::fromStdString(o.resultId));
 }
 
 void ScanDock::updateButtons() {
@@ -474,6 +520,8 @@ void ScanDock::updateButtons() {
   resumeButton_->setEnabled(paused);
   stopButton_->setEnabled(running && !paused);
   abortButton_->setEnabled(running);
+  serial_->setEnabled(!running);
+  lot_->setEnabled(!running);
   passes_->setEnabled(!running);
   defects_->setEnabled(!running);
   seed_->setEnabled(!running);
@@ -484,10 +532,15 @@ void ScanDock::updateButtons() {
 void ScanDock::retranslateUi() {
   setWindowTitle(tr("Scan"));
   setupGroup_->setTitle(tr("Run"));
-  const QString labels[4] = {tr("Passes to scan"), tr("Random defects"), tr("Seed"), tr("Records")};
-  QWidget* fields[4] = {passes_, defects_, seed_, dbValue_};
-  for (int i = 0; i < 4; ++i)
+  const QString labels[6] = {tr("Serial number"),  tr("Lot"),  tr("Passes to scan"),
+                             tr("Random defects"), tr("Seed"), tr("Records")};
+  QWidget* fields[6] = {serial_, lot_, passes_, defects_, seed_, dbValue_};
+  for (int i = 0; i < 6; ++i)
     if (auto* label = qobject_cast<QLabel*>(setupForm_->labelForField(fields[i]))) label->setText(labels[i]);
+  serial_->setPlaceholderText(static_cast<bool>(devices_.simulation.scanCell) ? tr("SIM-<time> if empty")
+                                                                              : tr("required"));
+  serial_->setToolTip(tr("The serial number of the part on the table; the record is filed under it."));
+  lot_->setToolTip(tr("The production lot of the part (optional)."));
   passes_->setSpecialValueText(tr("All"));
   passes_->setToolTip(tr("Scan only the first passes of the tour (a partial record). 0 scans all of them."));
   defects_->setToolTip(tr("Simulated cell: defects placed at random on the simulated part."));

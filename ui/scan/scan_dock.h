@@ -11,10 +11,13 @@
 #include "core/cell/cell_description.h"
 #include "core/mesh/mesh.h"
 #include "core/planning/scan_plan.h"
+#include "core/records/recipe.h"
 #include "ui/cell/cell_status.h"
+#include "ui/common/access_check.h"
 #include "ui/scan/scan_controller.h"
 
 class QLabel;
+class QLineEdit;
 class QProgressBar;
 class QPushButton;
 class QSpinBox;
@@ -56,6 +59,17 @@ class ScanDock : public QDockWidget {
   void setPassesToScan(int passes);
   int passesToScan() const;
   void setRandomDefects(int count, int seed);
+  /// The part's serial and lot number the record is filed under. On a real cell a serial is required; on
+  /// the simulated cell an empty serial becomes "SIM-<UTC time>".
+  void setSerial(const QString& serial, const QString& lot = QString());
+  QString serial() const;
+  /// Who starts scans (stored with the run); empty = unknown.
+  void setOperatorName(const QString& name) { operator_ = name; }
+  /// The permission check run when Scan is pressed (core::Permission::kRunScan); empty = allowed.
+  void setAccessCheck(AccessCheck check) { access_ = std::move(check); }
+  /// The recipe the scan uses (its detection, camera and verdict settings, filed under its part number and
+  /// version); none = the window's ad-hoc settings (the part source as the part number, version 0).
+  void setRecipe(const std::optional<core::Recipe>& recipe) { recipe_ = recipe; }
 
   void startScan();
   void pause();
@@ -70,6 +84,8 @@ class ScanDock : public QDockWidget {
  signals:
   void scanStarted();
   void scanFinished();
+  /// A run ended with a record (completed, aborted or failed after it began): its result id.
+  void runRecorded(const QString& resultId);
 
  protected:
   void changeEvent(QEvent* event) override;
@@ -77,6 +93,7 @@ class ScanDock : public QDockWidget {
  private:
   void retranslateUi();
   void updateButtons();
+  void showRefusal(const QString& title, const QString& message);
   void showPreflight(const std::vector<devices::PreflightItem>& items);
   void showProgress(const devices::RunProgress& progress);
   void showEvent(const devices::RunEvent& event);
@@ -94,6 +111,11 @@ class ScanDock : public QDockWidget {
   bool planStale_ = false;
   std::optional<devices::PartPose> pose_;
   QString storePath_;
+  QString operator_;
+  AccessCheck access_;
+  std::optional<core::Recipe> recipe_;
+  QLineEdit* serial_ = nullptr;
+  QLineEdit* lot_ = nullptr;
   bool passesTouched_ = false;
 
   QLabel* availability_ = nullptr;

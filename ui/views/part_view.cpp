@@ -11,8 +11,11 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCellPicker.h>
+#include <vtkCoordinate.h>
+#include <vtkDataArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkIntArray.h>
+#include <vtkInteractorStyle.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkLightKit.h>
 #include <vtkMath.h>
@@ -44,6 +47,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <random>
 #include <unordered_set>
 
 // Nested form on purpose: Qt 5 lupdate does not understand "namespace a::b {" and would lose tr() contexts.
@@ -60,6 +65,9 @@ class PartView::Prepared {
 class PartView::PreparedPlan {
  public:
   vtkSmartPointer<vtkPolyData> layers[kPlanLayerCount];
+  /// The level of detail drawn while the user drags: a fixed random subset of a large point layer (null
+  /// where the layer is small enough to draw in full).
+  vtkSmartPointer<vtkPolyData> lod[kPlanLayerCount];
   struct Label {
     Eigen::Vector3d positionMm;
     int number = 0;
@@ -79,6 +87,65 @@ namespace {
 constexpr double kMmPerMetre = 1000.0;
 // Normals are split across edges sharper than this so flanges and mounting faces keep crisp edges.
 constexpr double kFeatureAngleDeg = 35.0;
+// Point layers above this many points get a level of detail of kLodPoints for interaction: about what a
+// software OpenGL (Mesa llvmpipe) draws within a frame budget of 33 ms next to the part.
+constexpr vtkIdType kLodThreshold = 120000;
+constexpr vtkIdType kLodPoints = 80000;
+// The full detail comes back this long after the last interaction (a burst of wheel steps stays cheap).
+constexpr int kStillDelayMs = 150;
+// Defect markers: point size in px (times the device pixel ratio); the highlighted one grows to this.
+constexpr double kDefectMarkerPx = 13.0;
+constexpr double kHighlightMarkerPx = 22.0;
+constexpr double kHighlightRingPx = 19.0;
+
+/// A fixed random subset (seeded: the same every time) of at most `maxPoints` points of a cloud made of one
+/// vertex cell per point, with every point and cell array carried along. Null when the cloud is small.
+vtkSmartPointer<vtkPolyData> decimatedCloud(vtkPolyData* full, vtkIdType maxPoints) {
+  if (!full || full->GetNumberOfPoints() <= kLodThreshold || full->GetNumberOfPolys() > 0 ||
+      full->GetNumberOfLines() > 0 || full->GetNumberOfVerts() != full->GetNumberOfPoints())
+    return nullptr;
+  const vtkIdType n = full->GetNumberOfPoints();
+  const vtkIdType m = std::min(n, maxPoints);
+  std::vector<vtkIdType> order(static_cast<size_t>(n));
+  std::iota(order.begin(), order.end(), vtkIdType{0});
+  std::mt19937_64 rng(0x5EC5CA9ULL);
+  for (vtkIdType i = 0; i < m; ++i) {  // partial Fisher-Yates: the first m are a uniform random subset
+    const auto j = static_cast<vtkIdType>(i + static_cast<vtkIdType>(rng() % static_cast<uint64_t>(n - i)));
+    std::swap(order[static_cast<size_t>(i)], order[static_cast<size_t>(j)]);
+  }
+  order.resize(static_cast<size_t>(m));
+  std::sort(order.begin(), order.end());
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataType(full->GetPoints()->GetDataType());
+  points->SetNumberOfPoints(m);
+  vtkNew<vtkCellArray> verts;
+  verts->AllocateExact(m, m);
+  for (vtkIdType j = 0; j < m; ++j) {
+    points->SetPoint(j, full->GetPoint(order[static_cast<size_t>(j)]));
+    verts->InsertNextCell(1, &j);
+  }
+  out->SetPoints(points);
+  out->SetVerts(verts);
+  // Cell i is vertex i in these clouds, so point and cell arrays take the same subset.
+  auto copyArrays = [&](vtkFieldData* from, vtkFieldData* to) {
+    for (int a = 0; a < from->GetNumberOfArrays(); ++a) {
+      vtkDataArray* src = from->GetArray(a);
+      if (!src || src->GetNumberOfTuples() != n) continue;
+      vtkSmartPointer<vtkDataArray> dst = vtkSmartPointer<vtkDataArray>::Take(src->NewInstance());
+      dst->SetName(src->GetName());
+      dst->SetNumberOfComponents(src->GetNumberOfComponents());
+      dst->SetNumberOfTuples(m);
+      for (vtkIdType j = 0; j < m; ++j) dst->SetTuple(j, order[static_cast<size_t>(j)], src);
+      to->AddArray(dst);
+    }
+  };
+  copyArrays(full->GetPointData(), out->GetPointData());
+  copyArrays(full->GetCellData(), out->GetCellData());
+  if (vtkDataArray* scalars = full->GetCellData()->GetScalars())
+    out->GetCellData()->SetActiveScalars(scalars->GetName());
+  return out;
+}
 
 void styleAxisCaption(vtkCaptionActor2D* caption, double r, double g, double b) {
   vtkTextProperty* text = caption->GetCaptionTextProperty();
@@ -187,6 +254,8 @@ std::shared_ptr<const PartView::PreparedPlan> PartView::preparePlan(const core::
       b.tag(region >= 0 ? regionColour(region) : QColor(128, 128, 128), region);
     }
     out->layers[static_cast<int>(PlanLayer::kRegions)] = b.finish();
+    out->lod[static_cast<int>(PlanLayer::kRegions)] =
+        decimatedCloud(out->layers[static_cast<int>(PlanLayer::kRegions)], kLodPoints);
   }
   {  // patches: outline + arrow along the travel direction
     LayerBuilder b;
@@ -257,6 +326,8 @@ std::shared_ptr<const PartView::PreparedPlan> PartView::preparePlan(const core::
       b.tag(heat[0], 0);
     }
     out->layers[static_cast<int>(PlanLayer::kCoverage)] = b.finish();
+    out->lod[static_cast<int>(PlanLayer::kCoverage)] =
+        decimatedCloud(out->layers[static_cast<int>(PlanLayer::kCoverage)], kLodPoints);
   }
   // The cell, in the part frame.
   out->T_part_base = cell.T_base_part.inverse();
@@ -286,7 +357,10 @@ std::shared_ptr<const PartView::PreparedPlan> PartView::preparePlan(const core::
 
 struct PartView::PreparedOverlay {
   vtkSmartPointer<vtkPolyData> polyData;  // mm, part frame, RGB point colours in "colours"
+  vtkSmartPointer<vtkPolyData> lod;       // subset drawn while the user drags (null: small overlay)
   int count = 0;
+  std::vector<int> sourceIndex;  // shown point -> index into the points given to prepareOverlay
+  int sourceCount = 0;           // number of points given to prepareOverlay
 };
 
 struct PartView::Impl {
@@ -308,6 +382,9 @@ struct PartView::Impl {
   // Plan layers: one mapper and actor each.
   vtkNew<vtkPolyDataMapper> layerMappers[kPlanLayerCount];
   vtkNew<vtkActor> layerActors[kPlanLayerCount];
+  // Level of detail of the large point layers, shown instead of the full layer while interacting.
+  vtkNew<vtkPolyDataMapper> lodMappers[kPlanLayerCount];
+  vtkNew<vtkActor> lodActors[kPlanLayerCount];
   bool layerOn[kPlanLayerCount] = {true, true, false, false, false, true, true};
   std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> tourLabels;
   std::shared_ptr<const PreparedPlan> plan;
@@ -321,7 +398,22 @@ struct PartView::Impl {
   // Localise / Scan overlays: one mapper and actor each.
   vtkNew<vtkPolyDataMapper> overlayMappers[kOverlayLayerCount];
   vtkNew<vtkActor> overlayActors[kOverlayLayerCount];
+  vtkNew<vtkPolyDataMapper> overlayLodMappers[kOverlayLayerCount];
+  vtkNew<vtkActor> overlayLodActors[kOverlayLayerCount];
   std::shared_ptr<const PreparedOverlay> overlays[kOverlayLayerCount];
+  // The highlighted defect: a bigger marker in the highlight colour and a screen-space ring over it.
+  int highlightedDefect = -1;
+  vtkNew<vtkPolyData> highlightGeometry;
+  vtkNew<vtkPolyDataMapper> highlightMapper;
+  vtkNew<vtkActor> highlightActor;
+  vtkNew<vtkPolyData> ringGeometry;
+  vtkNew<vtkActor2D> ringShadow;
+  vtkNew<vtkActor2D> ring;
+  // Interaction: level of detail on while the user drags or zooms, full detail again after kStillDelayMs.
+  bool interacting = false;
+  QTimer* stillTimer = nullptr;
+  vtkNew<vtkCallbackCommand> interactionCallback;
+  double lastScaleBar[4] = {-1.0, -1.0, -1.0, -1.0};  // left, right, y, dpr of the built scale bar
   bool overlayOn[kOverlayLayerCount] = {true, true, true, true, true};
   bool planSuppressed = false;
   bool renderPending = false;
@@ -329,10 +421,23 @@ struct PartView::Impl {
   bool pressed = false;
 
   void applyLayerVisibility() {
-    for (int k = 0; k < kPlanLayerCount; ++k)
-      layerActors[k]->SetVisibility(plan != nullptr && layerOn[k] && !planSuppressed);
-    for (int k = 0; k < kOverlayLayerCount; ++k)
-      overlayActors[k]->SetVisibility(overlays[k] != nullptr && overlays[k]->count > 0 && overlayOn[k]);
+    for (int k = 0; k < kPlanLayerCount; ++k) {
+      const bool on = plan != nullptr && layerOn[k] && !planSuppressed;
+      const bool lod = interacting && plan != nullptr && plan->lod[k] != nullptr;
+      layerActors[k]->SetVisibility(on && !lod);
+      lodActors[k]->SetVisibility(on && lod);
+    }
+    for (int k = 0; k < kOverlayLayerCount; ++k) {
+      const bool on = overlays[k] != nullptr && overlays[k]->count > 0 && overlayOn[k];
+      const bool lod = interacting && on && overlays[k]->lod != nullptr;
+      overlayActors[k]->SetVisibility(on && !lod);
+      overlayLodActors[k]->SetVisibility(on && lod);
+    }
+    const bool highlight = highlightGeometry->GetNumberOfPoints() > 0 &&
+                           overlayActors[static_cast<int>(OverlayLayer::kDefects)]->GetVisibility();
+    highlightActor->SetVisibility(highlight);
+    ring->SetVisibility(highlight);
+    ringShadow->SetVisibility(highlight);
     // The tube filter has nothing to draw until the path preview has posed the arm.
     if (robotSkeleton->GetNumberOfPoints() < 2)
       layerActors[static_cast<int>(PlanLayer::kRobot)]->SetVisibility(false);
@@ -345,6 +450,93 @@ struct PartView::Impl {
 
   static void onRenderStart(vtkObject*, unsigned long, void* clientData, void*) {
     static_cast<Impl*>(clientData)->updateScaleBar();
+  }
+
+  /// The interactor style's StartInteractionEvent / EndInteractionEvent (mouse drag, wheel step).
+  static void onInteraction(vtkObject*, unsigned long event, void* clientData, void*) {
+    auto* self = static_cast<Impl*>(clientData);
+    if (event == vtkCommand::StartInteractionEvent) {
+      self->stillTimer->stop();
+      self->setInteracting(true);
+    } else if (event == vtkCommand::EndInteractionEvent) {
+      self->stillTimer->start(kStillDelayMs);
+    }
+  }
+
+  /// Swaps between the level of detail and the full view; renders nothing itself.
+  void setInteracting(bool on) {
+    if (interacting == on) return;
+    interacting = on;
+    // FXAA is a full-screen pass: worth it on a still frame, not while the view moves.
+    renderer->SetUseFXAA(!on);
+    applyLayerVisibility();
+  }
+
+  /// Shows the full detail (the still timer's job, or before a pick); renders at once if asked.
+  void endInteraction(bool renderNow) {
+    stillTimer->stop();
+    if (!interacting) return;
+    setInteracting(false);
+    if (renderNow) {
+      render();
+      widget->update();
+    }
+  }
+
+  /// Places the highlight (bigger marker + ring) on the highlighted defect, or hides it.
+  void updateHighlight() {
+    highlightGeometry->Initialize();
+    const auto& o = overlays[static_cast<int>(OverlayLayer::kDefects)];
+    int shown = -1;
+    if (o && highlightedDefect >= 0) {
+      const auto it = std::find(o->sourceIndex.begin(), o->sourceIndex.end(), highlightedDefect);
+      if (it != o->sourceIndex.end()) shown = static_cast<int>(it - o->sourceIndex.begin());
+    }
+    if (shown >= 0) {
+      double p[3];
+      o->polyData->GetPoint(shown, p);
+      vtkNew<vtkPoints> pts;
+      pts->InsertNextPoint(p);
+      vtkNew<vtkCellArray> verts;
+      const vtkIdType id = 0;
+      verts->InsertNextCell(1, &id);
+      highlightGeometry->SetPoints(pts);
+      highlightGeometry->SetVerts(verts);
+      ring->GetPositionCoordinate()->SetValue(p);
+      ringShadow->GetPositionCoordinate()->SetValue(p);
+    }
+    highlightGeometry->Modified();
+    applyLayerVisibility();
+  }
+
+  /// The defect marker under display pixel (x, y) (device pixels, origin bottom left): the one nearest the
+  /// camera among those whose marker disc contains the pixel; -1 when none or the overlay is hidden. Screen
+  /// space, so a marker hidden behind the part is picked too (the markers are few and drawn large).
+  int defectAt(double x, double y) {
+    const int k = static_cast<int>(OverlayLayer::kDefects);
+    const auto& o = overlays[k];
+    if (!o || !overlayActors[k]->GetVisibility() || o->count == 0) return -1;
+    const double dpr = widget ? widget->devicePixelRatioF() : 1.0;
+    const double radius = (kDefectMarkerPx / 2.0 + 3.0) * dpr;
+    int best = -1;
+    double bestDepth = 2.0;
+    vtkPoints* pts = o->polyData->GetPoints();
+    for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i) {
+      double p[3];
+      pts->GetPoint(i, p);
+      renderer->SetWorldPoint(p[0], p[1], p[2], 1.0);
+      renderer->WorldToDisplay();
+      double d[3];
+      renderer->GetDisplayPoint(d);
+      if (d[2] < 0.0 || d[2] > 1.0) continue;  // outside the clipping range
+      if (std::hypot(d[0] - x, d[1] - y) <= radius && d[2] < bestDepth) {
+        bestDepth = d[2];
+        best = static_cast<int>(i);
+      }
+    }
+    return best >= 0 && static_cast<size_t>(best) < o->sourceIndex.size()
+               ? o->sourceIndex[static_cast<size_t>(best)]
+               : -1;
   }
 
   // The scale bar shows a round length at the focal plane, about a sixth of the view wide.
@@ -378,6 +570,14 @@ struct PartView::Impl {
     const double left = right - lengthPx;
     const double y = 22.0 * dpr;
     const double tick = 5.0 * dpr;
+    // Rebuilt only when it changes: a Modified() geometry every frame would re-upload it every frame.
+    if (std::abs(left - lastScaleBar[0]) < 0.5 && std::abs(right - lastScaleBar[1]) < 0.5 &&
+        std::abs(y - lastScaleBar[2]) < 1e-9 && std::abs(dpr - lastScaleBar[3]) < 1e-9)
+      return;
+    lastScaleBar[0] = left;
+    lastScaleBar[1] = right;
+    lastScaleBar[2] = y;
+    lastScaleBar[3] = dpr;
     vtkNew<vtkPoints> points;
     points->InsertNextPoint(left, y, 0);
     points->InsertNextPoint(right, y, 0);
@@ -453,7 +653,11 @@ std::shared_ptr<const PartView::Prepared> PartView::prepare(const core::Mesh& me
 }
 
 QSurfaceFormat PartView::defaultSurfaceFormat() {
-  return QVTKOpenGLNativeWidget::defaultFormat();
+  QSurfaceFormat format = QVTKOpenGLNativeWidget::defaultFormat();
+  // No multisampled default framebuffer: FXAA smooths the edges, and multisampling is what makes a frame
+  // expensive under a software OpenGL.
+  format.setSamples(0);
+  return format;
 }
 
 PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>()) {
@@ -468,6 +672,7 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
   // software OpenGL (Mesa llvmpipe), where multisampled framebuffers dominate the frame time.
   d_->window->SetMultiSamples(0);
   d_->renderer->UseFXAAOn();
+  d_->renderer->UseDepthPeelingOff();  // the one translucent layer (table plane) blends in one pass
   layout->addWidget(d_->widget, 0, 0);
 
   // Qt, not VTK, draws the placeholder: VTK's built-in font has no CJK glyphs.
@@ -475,11 +680,12 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
   d_->placeholder->setObjectName(QStringLiteral("partPlaceholder"));
   d_->placeholder->setAlignment(Qt::AlignCenter);
   d_->placeholder->setWordWrap(true);
-  d_->placeholder->setMinimumWidth(520);  // without it the grid cell squeezes the text into a narrow column
+  // Fills the view and wraps to its width (no minimum width of its own, so it never widens the window).
+  d_->placeholder->setMargin(40);
   d_->placeholder->setAttribute(Qt::WA_TransparentForMouseEvents);
   d_->placeholder->setStyleSheet(
       QStringLiteral("QLabel { color: #f2f3f5; font-size: 12pt; background: transparent; }"));
-  layout->addWidget(d_->placeholder, 0, 0, Qt::AlignCenter);
+  layout->addWidget(d_->placeholder, 0, 0);
   d_->legend = new QLabel(this);
   d_->legend->setObjectName(QStringLiteral("planLegend"));
   d_->legend->setAttribute(Qt::WA_TransparentForMouseEvents);
@@ -526,8 +732,21 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
     vtkProperty* p = a->GetProperty();
     const auto layer = static_cast<PlanLayer>(k);
     if (layer == PlanLayer::kRegions || layer == PlanLayer::kCoverage) {
-      p->SetPointSize(3.0F);
+      // Plain unlit vertices; 1 M of them at 2 px stay affordable under a software OpenGL.
+      p->SetPointSize(static_cast<float>(2.0 * devicePixelRatioF()));
       p->LightingOff();
+      vtkPolyDataMapper* lm = d_->lodMappers[k];
+      lm->SetScalarModeToUseCellData();
+      lm->SetColorModeToDirectScalars();
+      lm->ScalarVisibilityOn();
+      vtkActor* la = d_->lodActors[k];
+      la->SetMapper(lm);
+      la->PickableOff();
+      la->SetVisibility(false);
+      // The subset is sparser: slightly bigger points keep the surface looking filled while it moves.
+      la->GetProperty()->SetPointSize(static_cast<float>(3.0 * devicePixelRatioF()));
+      la->GetProperty()->LightingOff();
+      r->AddActor(la);
     } else if (layer == PlanLayer::kCell) {
       p->SetAmbient(0.25);
     } else if (layer == PlanLayer::kRobot) {
@@ -557,7 +776,7 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
   d_->marker3d->PickableOff();
   r->AddActor(d_->marker3d);
   // Overlays: the cloud as small points, boundaries and defects as shaded spheres, the plane translucent.
-  const double pointSizes[kOverlayLayerCount] = {2.0, 1.0, 4.0, 4.0, 13.0};
+  const double pointSizes[kOverlayLayerCount] = {2.0, 1.0, 4.0, 4.0, kDefectMarkerPx};
   for (int k = 0; k < kOverlayLayerCount; ++k) {
     vtkMapper* m = d_->overlayMappers[k];
     m->SetScalarModeToUsePointFieldData();
@@ -574,6 +793,60 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
     if (k == static_cast<int>(OverlayLayer::kDefects)) a->GetProperty()->LightingOn();
     a->SetVisibility(false);
     r->AddActor(a);
+    vtkMapper* lm = d_->overlayLodMappers[k];
+    lm->SetScalarModeToUsePointFieldData();
+    lm->SelectColorArray("colours");
+    lm->SetColorModeToDirectScalars();
+    lm->ScalarVisibilityOn();
+    vtkActor* la = d_->overlayLodActors[k];
+    la->SetMapper(lm);
+    la->PickableOff();
+    la->SetProperty(a->GetProperty());
+    la->SetVisibility(false);
+    r->AddActor(la);
+  }
+  // The highlighted defect: a bigger, shaded marker in highlight yellow over the class-coloured one, and a
+  // dark-edged yellow ring in screen space (drawn over everything, so it shows even behind the part).
+  d_->highlightMapper->SetInputData(d_->highlightGeometry);
+  d_->highlightMapper->ScalarVisibilityOff();
+  d_->highlightActor->SetMapper(d_->highlightMapper);
+  d_->highlightActor->PickableOff();
+  d_->highlightActor->GetProperty()->SetColor(1.0, 0.92, 0.23);
+  d_->highlightActor->GetProperty()->SetPointSize(
+      static_cast<float>(kHighlightMarkerPx * devicePixelRatioF()));
+  d_->highlightActor->GetProperty()->SetRenderPointsAsSpheres(true);
+  d_->highlightActor->SetVisibility(false);
+  r->AddActor(d_->highlightActor);
+  {
+    vtkNew<vtkPoints> pts;
+    vtkNew<vtkCellArray> lines;
+    const int segments = 48;
+    const double radius = kHighlightRingPx * devicePixelRatioF();
+    std::vector<vtkIdType> ids;
+    for (int i = 0; i <= segments; ++i) {
+      const double a = 2.0 * vtkMath::Pi() * i / segments;
+      ids.push_back(pts->InsertNextPoint(radius * std::cos(a), radius * std::sin(a), 0.0));
+    }
+    lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    d_->ringGeometry->SetPoints(pts);
+    d_->ringGeometry->SetLines(lines);
+  }
+  vtkActor2D* rings[2] = {d_->ringShadow, d_->ring};
+  for (int i = 0; i < 2; ++i) {
+    vtkNew<vtkPolyDataMapper2D> ringMapper;
+    ringMapper->SetInputData(d_->ringGeometry);
+    ringMapper->ScalarVisibilityOff();
+    rings[i]->SetMapper(ringMapper);
+    rings[i]->GetPositionCoordinate()->SetCoordinateSystemToWorld();
+    rings[i]->GetProperty()->SetLineWidth(static_cast<float>((i == 0 ? 5.0 : 2.5) * devicePixelRatioF()));
+    if (i == 0) {
+      rings[i]->GetProperty()->SetColor(0.10, 0.10, 0.12);
+    } else {
+      rings[i]->GetProperty()->SetColor(1.0, 0.92, 0.23);
+    }
+    rings[i]->PickableOff();
+    rings[i]->SetVisibility(false);
+    r->AddActor2D(rings[i]);
   }
   d_->actor->PickableOff();
   d_->picker->SetTolerance(0.004);
@@ -600,6 +873,16 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
   vtkRenderWindowInteractor* interactor = d_->widget->interactor();
   vtkNew<vtkInteractorStyleTrackballCamera> style;
   interactor->SetInteractorStyle(style);
+  // Aim for 30 frames/s while moving (read by VTK's own LOD props), take any time for the still frame.
+  interactor->SetDesiredUpdateRate(30.0);
+  interactor->SetStillUpdateRate(0.001);
+  d_->stillTimer = new QTimer(this);
+  d_->stillTimer->setSingleShot(true);
+  connect(d_->stillTimer, &QTimer::timeout, this, [this] { d_->endInteraction(true); });
+  d_->interactionCallback->SetClientData(d_.get());
+  d_->interactionCallback->SetCallback(&Impl::onInteraction);
+  style->AddObserver(vtkCommand::StartInteractionEvent, d_->interactionCallback);
+  style->AddObserver(vtkCommand::EndInteractionEvent, d_->interactionCallback);
 
   d_->axes->SetShaftTypeToCylinder();
   d_->axes->SetCylinderRadius(0.03);
@@ -617,8 +900,11 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
 }
 
 PartView::~PartView() {
-  // The observer holds a raw pointer to Impl; detach it before Impl goes.
+  // The observers hold a raw pointer to Impl; detach them before Impl goes.
   d_->renderer->RemoveObserver(d_->startCallback);
+  if (vtkInteractorObserver* style = d_->widget->interactor()->GetInteractorStyle())
+    style->RemoveObserver(d_->interactionCallback);
+  d_->stillTimer->stop();
   d_->marker->SetEnabled(0);
 }
 
@@ -671,6 +957,7 @@ void PartView::showPlan(std::shared_ptr<const PreparedPlan> plan) {
   for (int k = 0; k < kPlanLayerCount; ++k) {
     if (k == static_cast<int>(PlanLayer::kRobot)) continue;
     d_->layerMappers[k]->SetInputData(p ? p->layers[k].Get() : nullptr);
+    d_->lodMappers[k]->SetInputData(p ? p->lod[k].Get() : nullptr);
   }
   d_->robotSkeleton->Initialize();
   d_->markerGeometry->Initialize();
@@ -713,9 +1000,12 @@ std::shared_ptr<const PartView::PreparedOverlay> PartView::prepareOverlay(
   rgb->SetName("colours");
   rgb->SetNumberOfComponents(3);
   const bool perPoint = colours.size() == pointsM.size();
+  out->sourceCount = static_cast<int>(pointsM.size());
+  out->sourceIndex.reserve(pointsM.size());
   for (size_t i = 0; i < pointsM.size(); ++i) {
     const Eigen::Vector3d& p = pointsM[i];
     if (!p.allFinite()) continue;
+    out->sourceIndex.push_back(static_cast<int>(i));
     points->InsertNextPoint(p.x() * kMmPerMetre, p.y() * kMmPerMetre, p.z() * kMmPerMetre);
     const QRgb c = perPoint ? colours[i] : qRgb(170, 174, 180);
     const unsigned char v[3] = {static_cast<unsigned char>(qRed(c)), static_cast<unsigned char>(qGreen(c)),
@@ -740,6 +1030,7 @@ std::shared_ptr<const PartView::PreparedOverlay> PartView::prepareOverlay(
   }
   out->polyData->GetPointData()->AddArray(rgb);
   out->count = static_cast<int>(n);
+  if (!polygon) out->lod = decimatedCloud(out->polyData, kLodPoints);
   return out;
 }
 
@@ -760,7 +1051,65 @@ void PartView::setOverlay(OverlayLayer layer, std::shared_ptr<const PreparedOver
   const int k = static_cast<int>(layer);
   d_->overlays[k] = std::move(overlay);
   d_->overlayMappers[k]->SetInputData(d_->overlays[k] ? d_->overlays[k]->polyData.Get() : nullptr);
+  d_->overlayLodMappers[k]->SetInputData(d_->overlays[k] ? d_->overlays[k]->lod.Get() : nullptr);
+  if (layer == OverlayLayer::kDefects) d_->updateHighlight();
   d_->applyLayerVisibility();
+  d_->scheduleRender();
+}
+
+bool PartView::setOverlayColours(OverlayLayer layer, const std::vector<QRgb>& colours) {
+  const int k = static_cast<int>(layer);
+  const std::shared_ptr<const PreparedOverlay> old = d_->overlays[k];
+  if (!old || colours.size() != static_cast<size_t>(old->sourceCount)) return false;
+  auto out = std::make_shared<PreparedOverlay>(*old);  // shares the index maps
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetName("colours");
+  rgb->SetNumberOfComponents(3);
+  rgb->SetNumberOfTuples(static_cast<vtkIdType>(old->sourceIndex.size()));
+  for (size_t i = 0; i < old->sourceIndex.size(); ++i) {
+    const QRgb c = colours[static_cast<size_t>(old->sourceIndex[i])];
+    const unsigned char v[3] = {static_cast<unsigned char>(qRed(c)), static_cast<unsigned char>(qGreen(c)),
+                                static_cast<unsigned char>(qBlue(c))};
+    rgb->SetTypedTuple(static_cast<vtkIdType>(i), v);
+  }
+  out->polyData = vtkSmartPointer<vtkPolyData>::New();
+  out->polyData->ShallowCopy(old->polyData);     // the same points and cells
+  out->polyData->GetPointData()->AddArray(rgb);  // replaces "colours" in the copy only
+  // A large cloud's subset takes the new colours too (rebuilt: the same seed picks the same points).
+  if (old->lod) out->lod = decimatedCloud(out->polyData, kLodPoints);
+  d_->overlays[k] = std::move(out);
+  d_->overlayMappers[k]->SetInputData(d_->overlays[k]->polyData);
+  d_->overlayLodMappers[k]->SetInputData(d_->overlays[k]->lod);
+  d_->applyLayerVisibility();
+  d_->scheduleRender();
+  return true;
+}
+
+void PartView::setHighlightedDefect(int index) {
+  d_->highlightedDefect = index >= 0 ? index : -1;
+  d_->updateHighlight();
+  d_->scheduleRender();
+}
+
+void PartView::clearHighlightedDefect() {
+  setHighlightedDefect(-1);
+}
+
+int PartView::highlightedDefect() const {
+  return d_->highlightedDefect;
+}
+
+void PartView::focusPoint(const Eigen::Vector3d& pointPartM) {
+  if (!pointPartM.allFinite()) return;
+  vtkCamera* camera = d_->renderer->GetActiveCamera();
+  double focal[3], position[3];
+  camera->GetFocalPoint(focal);
+  camera->GetPosition(position);
+  const Eigen::Vector3d target = mm(pointPartM);
+  const Eigen::Vector3d offset(position[0] - focal[0], position[1] - focal[1], position[2] - focal[2]);
+  camera->SetFocalPoint(target.x(), target.y(), target.z());
+  camera->SetPosition(target.x() + offset.x(), target.y() + offset.y(), target.z() + offset.z());
+  d_->renderer->ResetCameraClippingRange();
   d_->scheduleRender();
 }
 
@@ -844,11 +1193,21 @@ void PartView::setPreviewCamera(const Eigen::Isometry3d* T_part_camera) {
   d_->widget->update();  // coalesced: one render per paint, however often the preview ticks
 }
 
-std::vector<double> PartView::benchmarkOrbit(int frames) {
+bool PartView::isInteracting() const {
+  return d_->interacting;
+}
+
+std::vector<double> PartView::benchmarkOrbit(int frames, bool interactive) {
   std::vector<double> ms;
   if (frames <= 0) return ms;
   vtkCamera* camera = d_->renderer->GetActiveCamera();
   vtkRenderWindow* window = d_->widget->renderWindow();
+  d_->endInteraction(false);
+  // As the trackball style does on a button press: the level of detail, the interactive update rate.
+  if (interactive) {
+    d_->setInteracting(true);
+    window->SetDesiredUpdateRate(d_->widget->interactor()->GetDesiredUpdateRate());
+  }
   window->Render();
   QElapsedTimer timer;
   for (int i = 0; i < frames; ++i) {
@@ -859,12 +1218,18 @@ std::vector<double> PartView::benchmarkOrbit(int frames) {
     window->WaitForCompletion();
     ms.push_back(static_cast<double>(timer.nsecsElapsed()) / 1.0e6);
   }
+  if (interactive) {
+    window->SetDesiredUpdateRate(d_->widget->interactor()->GetStillUpdateRate());
+    d_->endInteraction(true);
+  }
   d_->widget->update();
   return ms;
 }
 
 bool PartView::eventFilter(QObject* watched, QEvent* event) {
-  if (watched == d_->widget && d_->plan) {
+  const bool defectsShown = d_->overlays[static_cast<int>(OverlayLayer::kDefects)] != nullptr &&
+                            d_->overlayActors[static_cast<int>(OverlayLayer::kDefects)]->GetVisibility() != 0;
+  if (watched == d_->widget && (d_->plan || defectsShown)) {
     if (event->type() == QEvent::MouseButtonPress) {
       auto* e = static_cast<QMouseEvent*>(event);
       if (e->button() == Qt::LeftButton) {
@@ -879,7 +1244,12 @@ bool PartView::eventFilter(QObject* watched, QEvent* event) {
         const int* size = d_->renderer->GetRenderWindow()->GetSize();
         const double x = e->pos().x() * dpr;
         const double y = size[1] - 1 - e->pos().y() * dpr;
-        if (d_->picker->Pick(x, y, 0.0, d_->renderer) && d_->picker->GetCellId() >= 0) {
+        // Pick on what a still frame shows (the press switched to the level of detail).
+        d_->endInteraction(false);
+        const int defect = d_->defectAt(x, y);
+        if (defect >= 0) {
+          emit defectPicked(defect);
+        } else if (d_->plan && d_->picker->Pick(x, y, 0.0, d_->renderer) && d_->picker->GetCellId() >= 0) {
           vtkActor* actor = d_->picker->GetActor();
           vtkDataSet* picked = d_->picker->GetDataSet();
           auto* ids = picked ? vtkIntArray::SafeDownCast(picked->GetCellData()->GetArray("id")) : nullptr;

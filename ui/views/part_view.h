@@ -42,7 +42,10 @@ constexpr int kOverlayLayerCount = 5;
 
 /// Shows one part with a calm grey-blue metallic look on a grey gradient, an axes orientation marker
 /// (bottom left) and a scale bar (bottom right). Everything inside is in millimetres.
-/// GUI thread only, except prepare(), which any thread may call.
+/// While the user drags or zooms, large point layers (the region and coverage clouds, the depth cloud) are
+/// drawn as a fixed random subset built on the worker (level of detail) and anti-aliasing is off, so a frame
+/// stays cheap under a software OpenGL; the full detail is drawn again 150 ms after the interaction ends.
+/// GUI thread only, except the static prepare functions, which any thread may call.
 class PartView : public QWidget {
   Q_OBJECT
 
@@ -67,7 +70,8 @@ class PartView : public QWidget {
   class PreparedOverlay;
   /// Builds an overlay from points in the part frame (metres) with one colour each (`colours` empty: all
   /// grey; otherwise the same size as `pointsM`). polygon = true joins the points into one filled polygon
-  /// (the table plane). Pure and thread-safe: call it on a worker.
+  /// (the table plane). Non-finite points are left out, but indices (defectPicked, setHighlightedDefect,
+  /// setOverlayColours) stay those of `pointsM`. Pure and thread-safe: call it on a worker.
   static std::shared_ptr<const PreparedOverlay> prepareOverlay(const std::vector<Eigen::Vector3d>& pointsM,
                                                                const std::vector<QRgb>& colours,
                                                                bool polygon = false);
@@ -99,6 +103,23 @@ class PartView : public QWidget {
   int overlayPointCount(OverlayLayer layer) const;
   void setOverlayVisible(OverlayLayer layer, bool visible);
   bool overlayVisible(OverlayLayer layer) const;
+  /// Recolours the shown overlay of `layer` without rebuilding its geometry (e.g. defect markers by review
+  /// decision): `colours` in the order of the points given to prepareOverlay, one per point. Cheap (one
+  /// colour array, the points and cells are shared). False, and nothing changes, when no overlay is shown
+  /// or the sizes differ.
+  bool setOverlayColours(OverlayLayer layer, const std::vector<QRgb>& colours);
+
+  /// Emphasises marker `index` of the kDefects overlay (index into the points given to prepareOverlay): the
+  /// marker grows and turns highlight yellow, and a ring drawn on top circles it, so it shows without colour
+  /// alone and even behind the part. Kept across setOverlay / setOverlayColours; shows nothing while the
+  /// overlay is hidden or lacks the index. A negative index clears it.
+  void setHighlightedDefect(int index);
+  void clearHighlightedDefect();
+  /// The highlighted defect's index, -1 when none.
+  int highlightedDefect() const;
+  /// Turns the camera's focal point to `pointPartM` (part frame, m), keeping the view direction and distance
+  /// (no zoom jump), e.g. to bring the highlighted defect into the middle of the view. Non-finite: ignored.
+  void focusPoint(const Eigen::Vector3d& pointPartM);
   /// Hides the plan layers without changing their View > Layers state (the Localise and Scan stages).
   void setPlanLayersSuppressed(bool suppressed);
 
@@ -108,8 +129,11 @@ class PartView : public QWidget {
   void setPreviewCamera(const Eigen::Isometry3d* T_part_camera);
 
   /// Orbits the camera once around the part in `frames` steps, rendering each, and returns each frame's
-  /// render time in ms (GPU finished). For the render benchmark.
-  std::vector<double> benchmarkOrbit(int frames);
+  /// render time in ms (GPU finished). interactive = true renders the frames as during a mouse drag (level
+  /// of detail, then one still frame at the end, not counted), false at full detail. For the benchmark.
+  std::vector<double> benchmarkOrbit(int frames, bool interactive = false);
+  /// True while the level of detail of an interaction is shown.
+  bool isInteracting() const;
 
   /// Frames the whole part (isometric, from the front-right-top).
   void resetCamera();
@@ -127,6 +151,9 @@ class PartView : public QWidget {
   /// A click (no drag) on a patch outline / frustum / tour, or on a point of the region cloud.
   void patchPicked(int patch);
   void regionPicked(int region);
+  /// A click on a marker of the kDefects overlay (while it is shown); `index` into the points given to
+  /// prepareOverlay. Takes precedence over the plan layers under the same pixel.
+  void defectPicked(int index);
   /// A click on empty space.
   void pickCleared();
 

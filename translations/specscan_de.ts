@@ -4,7 +4,7 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/specscan_main.cpp" line="+140"/>
+        <location filename="../app/gui/specscan_main.cpp" line="+160"/>
         <source>SpecScan: robotic line-scan inspection of glossy free-form parts.</source>
         <translation>SpecScan: robotergestützte Zeilenkamera-Inspektion glänzender Freiformteile.</translation>
     </message>
@@ -35,11 +35,12 @@
     </message>
     <message>
         <location line="+2"/>
+        <location line="+25"/>
         <source>file</source>
         <translation>datei</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="-22"/>
         <source>Render benchmark: open demo:mirror, plan it, orbit the camera for the given number of frames and print one JSON line.</source>
         <translation>Render-Benchmark: demo:mirror öffnen, planen, die Kamera für die angegebene Anzahl Bilder um das Teil kreisen lassen und eine JSON-Zeile ausgeben.</translation>
     </message>
@@ -69,7 +70,12 @@
         <translation>Netz</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+8"/>
+        <source>Records database (runs, reviews, accounts); default %1.</source>
+        <translation>Datensatz-Datenbank (Läufe, Sichtprüfungen, Konten); Standard %1.</translation>
+    </message>
+    <message>
+        <location line="+16"/>
         <source>Only one mesh can be opened at a time.</source>
         <translation>Es kann nur ein Netz gleichzeitig geöffnet werden.</translation>
     </message>
@@ -89,7 +95,7 @@
         <translation>SpecScan</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+35"/>
         <source>--bench-render needs a positive number of frames.</source>
         <translation>--bench-render braucht eine positive Anzahl Bilder.</translation>
     </message>
@@ -143,21 +149,80 @@
     </message>
 </context>
 <context>
+    <name>specscan::ui::AccessControl</name>
+    <message>
+        <location filename="../ui/users/access_control.cpp" line="+50"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <location line="+13"/>
+        <source>No user accounts are available: the records database is not open.</source>
+        <translation>Keine Benutzerkonten verfügbar: Die Datensatz-Datenbank ist nicht geöffnet.</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Permission denied: no user accounts are available to allow “%1”.</source>
+        <translation>Zugriff verweigert: Es sind keine Benutzerkonten verfügbar, die „%1“ erlauben könnten.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Permission denied: %1 may not %2 (needs the permission “%3”).</source>
+        <translation>Zugriff verweigert: %1 darf nicht %2 (erfordert die Berechtigung „%3“).</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Permission denied: log in to %1.</source>
+        <translation>Zugriff verweigert: Melden Sie sich an, um Folgendes zu tun: %1.</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Operator</source>
+        <translation>Bediener</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Engineer</source>
+        <translation>Ingenieur</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Admin</source>
+        <translation>Administrator</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The account is locked until %1 after too many wrong passwords. An admin can unlock it.</source>
+        <translation>Das Konto ist nach zu vielen falschen Passwörtern bis %1 gesperrt. Ein Administrator kann es entsperren.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Wrong user name or password.</source>
+        <translation>Falscher Benutzername oder falsches Passwort.</translation>
+    </message>
+</context>
+<context>
     <name>specscan::ui::CellHeader</name>
     <message>
-        <location filename="../ui/cell/cell_header.cpp" line="+40"/>
-        <location line="+50"/>
+        <location filename="../ui/cell/cell_header.cpp" line="+134"/>
+        <location line="+72"/>
         <source>Disconnected</source>
         <translation>Getrennt</translation>
     </message>
     <message>
-        <location line="-48"/>
-        <location line="+143"/>
+        <location line="-70"/>
+        <location line="+161"/>
         <source>Connecting</source>
         <translation>Verbinde</translation>
     </message>
     <message>
-        <location line="-141"/>
+        <location line="-159"/>
         <source>Connected</source>
         <translation>Verbunden</translation>
     </message>
@@ -173,12 +238,12 @@
     </message>
     <message>
         <location line="+2"/>
-        <location line="+58"/>
+        <location line="+80"/>
         <source>Unknown</source>
         <translation>Unbekannt</translation>
     </message>
     <message>
-        <location line="-52"/>
+        <location line="-74"/>
         <source>Normal</source>
         <translation>Normal</translation>
     </message>
@@ -244,6 +309,41 @@
     </message>
     <message>
         <location line="+6"/>
+        <source>System e-stop</source>
+        <translation>System-Not-Halt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Robot e-stop</source>
+        <translation>Roboter-Not-Halt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Violation</source>
+        <translation>Verletzung</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Validate joints</source>
+        <translation>Gelenke prüfen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Auto safeguard stop</source>
+        <translation>Auto-Schutzstopp</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Enabling stop</source>
+        <translation>Zustimmstopp</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Undefined</source>
+        <translation>Undefiniert</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>No controller</source>
         <translation>Keine Steuerung</translation>
     </message>
@@ -288,7 +388,7 @@
         <translation>Firmware-Aktualisierung</translation>
     </message>
     <message>
-        <location line="+54"/>
+        <location line="+50"/>
         <source>NO CELL</source>
         <translation>KEINE ZELLE</translation>
     </message>
@@ -353,29 +453,34 @@
         <translation>Sicherheit: %1</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+5"/>
+        <source>Robot safety mode: %1</source>
+        <translation>Sicherheitsmodus des Roboters: %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>EMERGENCY STOP</source>
         <translation>NOT-HALT</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>PROTECTIVE STOP</source>
         <translation>SCHUTZSTOPP</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>No stop</source>
         <translation>Kein Stopp</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>%1
 A protective stop is never reset automatically: remove the cause, then unlock it deliberately in the Devices panel.</source>
         <translation>%1
 Ein Schutzstopp wird nie automatisch zurückgesetzt: Ursache beseitigen, dann bewusst im Bereich Geräte entriegeln.</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>Remote</source>
         <translation>Fernsteuerung</translation>
     </message>
@@ -396,8 +501,13 @@ Ein Schutzstopp wird nie automatisch zurückgesetzt: Ursache beseitigen, dann be
     </message>
     <message>
         <location line="+2"/>
-        <source>Speed %1 %</source>
-        <translation>Geschwindigkeit %1 %</translation>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Speed %1</source>
+        <translation>Geschwindigkeit %1</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -415,37 +525,49 @@ Ein Schutzstopp wird nie automatisch zurückgesetzt: Ursache beseitigen, dann be
         <translation>Kein Roboterzustand: der Roboter ist nicht verbunden.</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Control: —</source>
         <translation>Steuerung: —</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Speed —</source>
         <translation>Geschwindigkeit —</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
+        <location line="+2"/>
         <source>Robot</source>
         <translation>Roboter</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-2"/>
         <source>Line camera</source>
         <translation>Zeilenkamera</translation>
     </message>
     <message>
         <location line="+0"/>
+        <location line="+2"/>
         <source>Light</source>
         <translation>Beleuchtung</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-2"/>
         <source>Depth camera</source>
         <translation>Tiefenkamera</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+2"/>
+        <source>Line</source>
+        <translation>Zeile</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Depth</source>
+        <translation>Tiefe</translation>
+    </message>
+    <message>
+        <location line="+19"/>
         <source>Not configured</source>
         <translation>Nicht konfiguriert</translation>
     </message>
@@ -455,7 +577,7 @@ Ein Schutzstopp wird nie automatisch zurückgesetzt: Ursache beseitigen, dann be
         <translation>Nächster Schritt: %1</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+7"/>
         <source>Recipe: none</source>
         <translation>Rezept: keines</translation>
     </message>
@@ -468,17 +590,23 @@ Ein Schutzstopp wird nie automatisch zurückgesetzt: Ursache beseitigen, dann be
 <context>
     <name>specscan::ui::DevicesDock</name>
     <message>
-        <location filename="../ui/cell/devices_dock.cpp" line="+98"/>
+        <location filename="../ui/cell/devices_dock.cpp" line="+99"/>
+        <location line="+8"/>
         <source>Unlock Protective Stop</source>
         <translation>Schutzstopp entriegeln</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-7"/>
         <source>Unlock the protective stop only after the cause has been removed and the cell is clear. Unlock now?</source>
         <translation>Den Schutzstopp erst entriegeln, wenn die Ursache beseitigt und die Zelle frei ist. Jetzt entriegeln?</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+4"/>
+        <source>unlock the protective stop</source>
+        <translation>den Schutzstopp entriegeln</translation>
+    </message>
+    <message>
+        <location line="+39"/>
         <source>Devices</source>
         <translation>Geräte</translation>
     </message>
@@ -704,6 +832,493 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
         <location line="+4"/>
         <source>An internal error occurred.</source>
         <translation>Ein interner Fehler ist aufgetreten.</translation>
+    </message>
+</context>
+<context>
+    <name>specscan::ui::FirstAdminDialog</name>
+    <message>
+        <location filename="../ui/users/first_admin_dialog.cpp" line="+97"/>
+        <source>The user name must be 1 to 64 characters: letters A–Z, digits, dot, underscore or hyphen.</source>
+        <translation>Der Benutzername muss 1 bis 64 Zeichen lang sein: Buchstaben A–Z, Ziffern, Punkt, Unterstrich oder Bindestrich.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The password must have at least %1 characters.</source>
+        <translation>Das Passwort muss mindestens %1 Zeichen haben.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The password must not be the user name.</source>
+        <translation>Das Passwort darf nicht der Benutzername sein.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The two passwords differ. Type the same password twice.</source>
+        <translation>Die beiden Passwörter stimmen nicht überein. Geben Sie zweimal dasselbe Passwort ein.</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Create the Administrator</source>
+        <translation>Administrator anlegen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>This is the first start of SpecScan on this cell: there are no user accounts yet. Create the administrator, who then creates the accounts of operators and engineers.</source>
+        <translation>Dies ist der erste Start von SpecScan in dieser Zelle: Es gibt noch keine Benutzerkonten. Legen Sie den Administrator an, der dann die Konten der Bediener und Ingenieure anlegt.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Password rules: at least %1 characters, not the user name. Five wrong passwords in a row lock an account for %2 minutes.</source>
+        <translation>Passwortregeln: mindestens %1 Zeichen, nicht der Benutzername. Fünf falsche Passwörter in Folge sperren ein Konto für %2 Minuten.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&amp;User name:</source>
+        <translation>&amp;Benutzername:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Password:</source>
+        <translation>&amp;Passwort:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Repeat password:</source>
+        <translation>Passwort &amp;wiederholen:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Create</source>
+        <translation>Anlegen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+</context>
+<context>
+    <name>specscan::ui::HelpBrowser</name>
+    <message>
+        <location filename="../ui/main/main_window_records.cpp" line="+345"/>
+        <location filename="../ui/users/help_browser.cpp" line="+100"/>
+        <source>&amp;User Guide</source>
+        <translation>&amp;Benutzerhandbuch</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location filename="../ui/users/help_browser.cpp" line="+1"/>
+        <source>Open the SpecScan user guide</source>
+        <translation>Das SpecScan-Benutzerhandbuch öffnen</translation>
+    </message>
+    <message>
+        <location filename="../ui/users/help_browser.cpp" line="-28"/>
+        <source>The user guide could not be read.</source>
+        <translation>Das Benutzerhandbuch konnte nicht gelesen werden.</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>SpecScan User Guide</source>
+        <translation>SpecScan-Benutzerhandbuch</translation>
+    </message>
+</context>
+<context>
+    <name>specscan::ui::HistoryPage</name>
+    <message>
+        <location filename="../ui/history/history_page.cpp" line="+65"/>
+        <location line="+385"/>
+        <source>Pass</source>
+        <translation>i. O.</translation>
+    </message>
+    <message>
+        <location line="-383"/>
+        <source>FAIL</source>
+        <translation>N. I. O.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+381"/>
+        <source>Undecided</source>
+        <translation>Ohne Urteil</translation>
+    </message>
+    <message>
+        <location line="-377"/>
+        <source>Interrupted</source>
+        <translation>Unterbrochen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+377"/>
+        <source>Processing</source>
+        <translation>In Bearbeitung</translation>
+    </message>
+    <message>
+        <location line="-375"/>
+        <location line="+376"/>
+        <source>Completed</source>
+        <translation>Abgeschlossen</translation>
+    </message>
+    <message>
+        <location line="-374"/>
+        <location line="+375"/>
+        <source>Aborted</source>
+        <translation>Abgebrochen</translation>
+    </message>
+    <message>
+        <location line="-373"/>
+        <location line="+374"/>
+        <source>Failed</source>
+        <translation>Fehlgeschlagen</translation>
+    </message>
+    <message>
+        <location line="-367"/>
+        <source>%1: %2 (%3)</source>
+        <translation>%1: %2 (%3)</translation>
+    </message>
+    <message>
+        <location line="+52"/>
+        <source>Created</source>
+        <translation>Angelegt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Serial</source>
+        <translation>Seriennummer</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Lot</source>
+        <translation>Los</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Part number</source>
+        <translation>Teilenummer</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Recipe</source>
+        <translation>Rezept</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>State</source>
+        <translation>Zustand</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Verdict</source>
+        <translation>Urteil</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Defects</source>
+        <translation>Fehler</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cycle time</source>
+        <translation>Taktzeit</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cell</source>
+        <translation>Zelle</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>%1@%2</source>
+        <translation>%1@%2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 (reviewed)</source>
+        <translation>%1 (gesichtet)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>–</source>
+        <translation>–</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>SIMULATED</source>
+        <translation>SIMULIERT</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Real</source>
+        <translation>Real</translation>
+    </message>
+    <message>
+        <location line="+38"/>
+        <source>Result id: %1</source>
+        <translation>Ergebnis-ID: %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Reviewed by %1 at %2; automatic verdict: %3</source>
+        <translation>Gesichtet von %1 am %2; automatisches Urteil: %3</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Partial: not every patch was scanned</source>
+        <translation>Unvollständig: Nicht alle Patches wurden gescannt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Recorded on the simulated cell</source>
+        <translation>In der simulierten Zelle aufgezeichnet</translation>
+    </message>
+    <message>
+        <location line="+193"/>
+        <source>From</source>
+        <translation>Von</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>To</source>
+        <translation>Bis</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Only runs created on or after this local date</source>
+        <translation>Nur Läufe, die an oder nach diesem lokalen Datum angelegt wurden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Only runs created on or before this local date</source>
+        <translation>Nur Läufe, die an oder vor diesem lokalen Datum angelegt wurden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Serial</source>
+        <translation>&amp;Seriennummer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Lot</source>
+        <translation>&amp;Los</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Part number</source>
+        <translation>&amp;Teilenummer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Recipe</source>
+        <translation>&amp;Rezept</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Verdict</source>
+        <translation>&amp;Urteil</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>S&amp;tate</source>
+        <translation>&amp;Zustand</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>any</source>
+        <translation>beliebig</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Exact serial number</source>
+        <translation>Exakte Seriennummer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Exact lot number</source>
+        <translation>Exakte Losnummer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Exact part number (product id)</source>
+        <translation>Exakte Teilenummer (Produkt-ID)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Exact recipe id (the part number the recipe is for)</source>
+        <translation>Exakte Rezept-ID (die Teilenummer, für die das Rezept gilt)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+5"/>
+        <source>Any</source>
+        <translation>Alle</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>Fail</source>
+        <translation>n. i. O.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The verdict that counts: the reviewed one, else the automatic one</source>
+        <translation>Das maßgebliche Urteil: das nach Sichtprüfung, sonst das automatische</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Interrupted only</source>
+        <translation>Nur unterbrochene</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Refresh</source>
+        <translation>Aktualisieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Open (read-only)</source>
+        <translation>Ö&amp;ffnen (nur lesen)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reopen the selected run for viewing; nothing can be changed</source>
+        <translation>Den ausgewählten Lauf zur Ansicht erneut öffnen; es kann nichts geändert werden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PDF &amp;report…</source>
+        <translation>&amp;PDF-Bericht…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Write the inspection report of the selected run as PDF</source>
+        <translation>Den Prüfbericht des ausgewählten Laufs als PDF schreiben</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Export</source>
+        <translation>Exp&amp;ortieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Export the runs shown, or their defects, for spreadsheets and MES imports</source>
+        <translation>Die angezeigten Läufe oder ihre Fehler für Tabellenkalkulationen und MES-Importe exportieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Runs as CSV…</source>
+        <translation>Läufe als CSV…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Runs as JSON…</source>
+        <translation>Läufe als JSON…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Defects as CSV…</source>
+        <translation>Fehler als CSV…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Defects as JSON…</source>
+        <translation>Fehler als JSON…</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <location line="+13"/>
+        <location line="+109"/>
+        <location line="+31"/>
+        <source>%n run(s)</source>
+        <translation>
+            <numerusform>%n Lauf</numerusform>
+            <numerusform>%n Läufe</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="-30"/>
+        <location line="+117"/>
+        <location line="+47"/>
+        <source>No records database is open.</source>
+        <translation>Es ist keine Datensatz-Datenbank geöffnet.</translation>
+    </message>
+    <message>
+        <location line="-149"/>
+        <source>Could not read the runs</source>
+        <translation>Die Läufe konnten nicht gelesen werden</translation>
+    </message>
+    <message>
+        <location line="+93"/>
+        <source>Save the PDF report</source>
+        <translation>PDF-Bericht speichern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PDF documents (*.pdf)</source>
+        <translation>PDF-Dokumente (*.pdf)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Select a run first.</source>
+        <translation>Wählen Sie zuerst einen Lauf aus.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+45"/>
+        <source>No file name given.</source>
+        <translation>Kein Dateiname angegeben.</translation>
+    </message>
+    <message>
+        <location line="-35"/>
+        <source>Writing the report of %1…</source>
+        <translation>Bericht von %1 wird geschrieben…</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The report was not written</source>
+        <translation>Der Bericht wurde nicht geschrieben</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Report written: %1</source>
+        <translation>Bericht geschrieben: %1</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Export the runs</source>
+        <translation>Läufe exportieren</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Export the defects</source>
+        <translation>Fehler exportieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV-Dateien (*.csv)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>JSON files (*.json)</source>
+        <translation>JSON-Dateien (*.json)</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Exporting to %1…</source>
+        <translation>Export nach %1…</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>The export was not written</source>
+        <translation>Der Export wurde nicht geschrieben</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Exported: %1</source>
+        <translation>Exportiert: %1</translation>
     </message>
 </context>
 <context>
@@ -1070,9 +1685,48 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
     </message>
 </context>
 <context>
+    <name>specscan::ui::LoginDialog</name>
+    <message>
+        <location filename="../ui/users/login_dialog.cpp" line="+103"/>
+        <location line="+8"/>
+        <source>Log In</source>
+        <translation>Anmelden</translation>
+    </message>
+    <message>
+        <location line="-6"/>
+        <source>Log in to SpecScan. Operators run scans and review defects; engineers also edit recipes, plans and the cell.</source>
+        <translation>Bei SpecScan anmelden. Bediener führen Scans aus und sichten Fehler; Ingenieure bearbeiten zusätzlich Rezepte, Pläne und die Zelle.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;User name:</source>
+        <translation>&amp;Benutzername:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Password:</source>
+        <translation>&amp;Passwort:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Your SpecScan account (letters, digits, dot, underscore, hyphen)</source>
+        <translation>Ihr SpecScan-Konto (Buchstaben, Ziffern, Punkt, Unterstrich, Bindestrich)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Five wrong passwords in a row lock the account for a few minutes</source>
+        <translation>Fünf falsche Passwörter in Folge sperren das Konto für einige Minuten</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+</context>
+<context>
     <name>specscan::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main/main_window.cpp" line="+74"/>
+        <location filename="../ui/main/main_window.cpp" line="+76"/>
         <source>Car &amp;Mirror Housing</source>
         <translation>Auto-&amp;Spiegelgehäuse</translation>
     </message>
@@ -1092,7 +1746,7 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
         <translation>&amp;YCB-Senfflasche (gescannt)</translation>
     </message>
     <message>
-        <location line="+85"/>
+        <location line="+82"/>
         <source>Planning %1...</source>
         <translation>Plane %1...</translation>
     </message>
@@ -1102,7 +1756,7 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
         <translation>Planung abgebrochen</translation>
     </message>
     <message>
-        <location line="+141"/>
+        <location line="+144"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -1357,7 +2011,7 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
         <translation>Ladefortschritt</translation>
     </message>
     <message>
-        <location line="+161"/>
+        <location line="+163"/>
         <source>Localisation: %1</source>
         <translation>Lokalisierung: %1</translation>
     </message>
@@ -1372,27 +2026,132 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
         <translation>Parameter prüfen: %1</translation>
     </message>
     <message>
-        <location line="+13"/>
-        <source>This stage is not available in this version of SpecScan yet; nothing is simulated in its place.</source>
-        <translation>Dieser Schritt ist in dieser SpecScan-Version noch nicht verfügbar; an seiner Stelle wird nichts vorgetäuscht.</translation>
+        <location line="+11"/>
+        <source>Review the detections, browse the history and the statistics (Ctrl+5)</source>
+        <translation>Befunde prüfen, Verlauf und Statistik durchsehen (Strg+5)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+1"/>
+        <source>Review (Ctrl+5): no records database is open</source>
+        <translation>Prüfen (Strg+5): Es ist keine Datensatz-Datenbank geöffnet</translation>
+    </message>
+    <message>
+        <location filename="../ui/main/main_window_records.cpp" line="-205"/>
+        <source>Recipe saved as version %1 in %2</source>
+        <translation>Rezept als Version %1 in %2 gespeichert</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>Review of %1 closed: %2</source>
+        <translation>Sichtprüfung von %1 abgeschlossen: %2</translation>
+    </message>
+    <message>
+        <location line="+77"/>
+        <source>No records database is open: there are no accounts to log in to.</source>
+        <translation>Es ist keine Datensatz-Datenbank geöffnet: Es gibt keine Konten zum Anmelden.</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>open user management</source>
+        <translation>die Benutzerverwaltung öffnen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Users</source>
+        <translation>Benutzer</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>not logged in</source>
+        <translation>nicht angemeldet</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Logged in since %1 (UTC)</source>
+        <translation>Angemeldet seit %1 (UTC)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>File &gt; Log In</source>
+        <translation>Datei &gt; Anmelden</translation>
+    </message>
+    <message>
+        <location line="+37"/>
         <source>Review</source>
         <translation>Prüfen</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>a scan has been recorded</source>
-        <translation>ein Scan wurde aufgezeichnet</translation>
+        <location line="+1"/>
+        <source>History</source>
+        <translation>Verlauf</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>Available when:</source>
-        <translation>Verfügbar, wenn:</translation>
+        <location line="+1"/>
+        <source>Statistics</source>
+        <translation>Statistik</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+1"/>
+        <source>Open &amp;Recipe...</source>
+        <translation>&amp;Rezept öffnen...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open an inspection recipe: plan, camera, detection and verdict settings</source>
+        <translation>Ein Prüfrezept öffnen: Plan-, Kamera-, Erkennungs- und Urteilseinstellungen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Save Recipe</source>
+        <translation>Rezept &amp;speichern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save the recipe as a new version (engineers)</source>
+        <translation>Das Rezept als neue Version speichern (Ingenieure)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save Recipe &amp;As...</source>
+        <translation>Rezept speichern &amp;unter...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Log &amp;In...</source>
+        <translation>&amp;Anmelden...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Log &amp;Out</source>
+        <translation>Ab&amp;melden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Tools</source>
+        <translation>E&amp;xtras</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Users...</source>
+        <translation>&amp;Benutzer...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Accounts and roles (admins)</source>
+        <translation>Konten und Rollen (Administratoren)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Settings...</source>
+        <translation>&amp;Einstellungen...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Language and theme</source>
+        <translation>Sprache und Design</translation>
+    </message>
+    <message>
+        <location filename="../ui/main/main_window.cpp" line="+37"/>
         <location line="+116"/>
         <source>Cancelling...</source>
         <translation>Wird abgebrochen...</translation>
@@ -1668,20 +2427,20 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
 <context>
     <name>specscan::ui::PartView</name>
     <message>
-        <location filename="../ui/views/part_view.cpp" line="+397"/>
+        <location filename="../ui/views/part_view.cpp" line="+597"/>
         <source>%1 mm</source>
         <translation>%1 mm</translation>
     </message>
     <message>
-        <location line="+95"/>
-        <location line="+424"/>
+        <location line="+101"/>
+        <location line="+588"/>
         <source>No part loaded.
 Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file here.</source>
         <translation>Kein Teil geladen.
 Öffnen Sie eine Netz- oder CAD-Datei mit Datei ▸ Öffnen…, wählen Sie ein Demoteil oder ziehen Sie eine Datei hierher.</translation>
     </message>
     <message>
-        <location line="-226"/>
+        <location line="-309"/>
         <source>Regions N&lt;sub&gt;R&lt;/sub&gt; = %1 (γ = %2°)&lt;br&gt;Patches: %3&lt;br&gt;Coverage: %4 %&lt;br&gt;&lt;span style=&apos;color:#f28b82&apos;&gt;■&lt;/span&gt; not covered (coverage layer)</source>
         <translation>Regionen N&lt;sub&gt;R&lt;/sub&gt; = %1 (γ = %2°)&lt;br&gt;Patches: %3&lt;br&gt;Abdeckung: %4 %&lt;br&gt;&lt;span style=&apos;color:#f28b82&apos;&gt;■&lt;/span&gt; nicht abgedeckt (Ebene Abdeckung)</translation>
     </message>
@@ -2053,6 +2812,117 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
     </message>
 </context>
 <context>
+    <name>specscan::ui::RecipeActions</name>
+    <message>
+        <location filename="../ui/users/recipe_actions.cpp" line="+44"/>
+        <source>SpecScan recipes (*.json);;All files (*)</source>
+        <translation>SpecScan-Rezepte (*.json);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>Recipe Warning</source>
+        <translation>Rezeptwarnung</translation>
+    </message>
+    <message>
+        <location line="+82"/>
+        <source>%1 = %2 is outside the Plan panel&apos;s range; the panel shows %3 and a save writes that.</source>
+        <translation>%1 = %2 liegt außerhalb des Bereichs im Fenster „Planen“; das Fenster zeigt %3, und beim Speichern wird dieser Wert geschrieben.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>open recipe %1</source>
+        <translation>Rezept %1 öffnen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Opening the recipe was refused: %1</source>
+        <translation>Das Öffnen des Rezepts wurde abgelehnt: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+9"/>
+        <location line="+116"/>
+        <source>Open Recipe</source>
+        <translation>Rezept öffnen</translation>
+    </message>
+    <message>
+        <location line="-120"/>
+        <source>%1 The recipe in use is unchanged.
+
+%2</source>
+        <translation>%1 Das verwendete Rezept bleibt unverändert.
+
+%2</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>The recipe&apos;s CAD %1 cannot be checked: %2</source>
+        <translation>Das CAD %1 des Rezepts kann nicht geprüft werden: %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The CAD %1 changed since the recipe was saved (SHA-256 differs); check the plan before scanning.</source>
+        <translation>Das CAD %1 hat sich seit dem Speichern des Rezepts geändert (SHA-256 weicht ab); prüfen Sie den Plan vor dem Scannen.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Recipe Warnings</source>
+        <translation>Rezeptwarnungen</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>A recipe save is still running.</source>
+        <translation>Ein Rezept wird noch gespeichert.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <location line="+84"/>
+        <source>save recipe %1</source>
+        <translation>Rezept %1 speichern</translation>
+    </message>
+    <message>
+        <location line="-81"/>
+        <location line="+84"/>
+        <source>Saving the recipe was refused; nothing was written.
+
+%1</source>
+        <translation>Das Speichern des Rezepts wurde abgelehnt; es wurde nichts geschrieben.
+
+%1</translation>
+    </message>
+    <message>
+        <location line="-82"/>
+        <location line="+6"/>
+        <location line="+31"/>
+        <location line="+17"/>
+        <location line="+30"/>
+        <source>Save Recipe</source>
+        <translation>Rezept speichern</translation>
+    </message>
+    <message>
+        <location line="-80"/>
+        <location line="+30"/>
+        <source>The recipe was not saved: %1</source>
+        <translation>Das Rezept wurde nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>The recipe was saved, but the audit log could not be written: %1</source>
+        <translation>Das Rezept wurde gespeichert, aber das Audit-Protokoll konnte nicht geschrieben werden: %1</translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <location line="+8"/>
+        <source>Save Recipe As</source>
+        <translation>Rezept speichern unter</translation>
+    </message>
+    <message>
+        <location line="-7"/>
+        <source>Part number (the product id runs are filed under):</source>
+        <translation>Teilenummer (die Produkt-ID, unter der Läufe abgelegt werden):</translation>
+    </message>
+</context>
+<context>
     <name>specscan::ui::ReportWriter</name>
     <message>
         <location filename="../ui/reports/report_writer.cpp" line="+91"/>
@@ -2083,6 +2953,11 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
         <location line="+1"/>
         <source>Job</source>
         <translation>Auftrag</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Operator</source>
+        <translation>Bediener</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -2282,20 +3157,408 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
     </message>
 </context>
 <context>
+    <name>specscan::ui::ReviewJob</name>
+    <message>
+        <location filename="../ui/review/review_job.cpp" line="+168"/>
+        <source>No records database is open.</source>
+        <translation>Es ist keine Datensatz-Datenbank geöffnet.</translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <location line="+29"/>
+        <source>No run is open for review.</source>
+        <translation>Es ist kein Lauf zur Sichtprüfung geöffnet.</translation>
+    </message>
+    <message>
+        <location line="-26"/>
+        <source>Log in to record review decisions (the review records who decided).</source>
+        <translation>Melden Sie sich an, um Entscheidungen der Sichtprüfung zu speichern (die Sichtprüfung hält fest, wer entschieden hat).</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Defect %1 is not listed in this review.</source>
+        <translation>Fehler %1 ist in dieser Sichtprüfung nicht aufgeführt.</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Log in to close the review (the review records who closed it).</source>
+        <translation>Melden Sie sich an, um die Sichtprüfung abzuschließen (die Sichtprüfung hält fest, wer sie abgeschlossen hat).</translation>
+    </message>
+</context>
+<context>
+    <name>specscan::ui::ReviewPage</name>
+    <message>
+        <location filename="../ui/review/review_page.cpp" line="+29"/>
+        <source>Scratch</source>
+        <translation>Kratzer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dent</source>
+        <translation>Delle</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dust</source>
+        <translation>Staub</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reflection</source>
+        <translation>Reflexion</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Edge</source>
+        <translation>Kante</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Other</source>
+        <translation>Sonstiges</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Accepted (real defect)</source>
+        <translation>Akzeptiert (echter Fehler)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Rejected (false alarm)</source>
+        <translation>Verworfen (Fehlalarm)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+32"/>
+        <source>Unsure</source>
+        <translation>Unsicher</translation>
+    </message>
+    <message>
+        <location line="-24"/>
+        <source>PASS</source>
+        <translation>I. O.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>FAIL</source>
+        <translation>N. I. O.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>undecided</source>
+        <translation>ohne Urteil</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>scratch</source>
+        <translation>Kratzer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>pit</source>
+        <translation>Delle</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>dust</source>
+        <translation>Staub</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>other</source>
+        <translation>sonstiges</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Accepted</source>
+        <translation>Akzeptiert</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rejected</source>
+        <translation>Verworfen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open</source>
+        <translation>Offen</translation>
+    </message>
+    <message>
+        <location line="+62"/>
+        <source>%1  %2 mm  %3</source>
+        <translation>%1  %2 mm  %3</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Defect %1, patch %2: %3, %4 mm, score %5 (severity %6)</source>
+        <translation>Fehler %1, Patch %2: %3, %4 mm, Bewertung %5 (Schweregrad %6)</translation>
+    </message>
+    <message>
+        <location line="+52"/>
+        <source>image not available</source>
+        <translation>Bild nicht verfügbar</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>loading…</source>
+        <translation>wird geladen…</translation>
+    </message>
+    <message>
+        <location line="+192"/>
+        <source>The run could not be opened for review.</source>
+        <translation>Der Lauf konnte nicht zur Sichtprüfung geöffnet werden.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The run could not be opened for review: %1</source>
+        <translation>Der Lauf konnte nicht zur Sichtprüfung geöffnet werden: %1</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The decision was not stored: %1</source>
+        <translation>Die Entscheidung wurde nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Review closed: the part verdict %1 is stored.</source>
+        <translation>Sichtprüfung abgeschlossen: Das Teil-Urteil %1 ist gespeichert.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The review was not closed: %1</source>
+        <translation>Die Sichtprüfung wurde nicht abgeschlossen: %1</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>image not available
+%1</source>
+        <translation>Bild nicht verfügbar
+%1</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <location line="+45"/>
+        <source>Open a finished run to review its defects.</source>
+        <translation>Öffnen Sie einen abgeschlossenen Lauf, um seine Fehler zu sichten.</translation>
+    </message>
+    <message>
+        <location line="-39"/>
+        <source>&amp;Accept (A)</source>
+        <translation>A&amp;kzeptieren (A)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A real defect</source>
+        <translation>Ein echter Fehler</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Reject (R)</source>
+        <translation>Ve&amp;rwerfen (R)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A false alarm; needs a reason</source>
+        <translation>Ein Fehlalarm; erfordert einen Grund</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Unsure (U)</source>
+        <translation>&amp;Unsicher (U)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ask someone else; does not complete the review</source>
+        <translation>Jemand anderen fragen; schließt die Sichtprüfung nicht ab</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reason:</source>
+        <translation>Grund:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Comment:</source>
+        <translation>Kommentar:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Optional comment (Enter to edit, Enter again to return)</source>
+        <translation>Optionaler Kommentar (Enter zum Bearbeiten, erneut Enter zum Zurückkehren)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>(no reason)</source>
+        <translation>(kein Grund)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Decisions on this defect:</source>
+        <translation>Entscheidungen zu diesem Fehler:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Time</source>
+        <translation>Zeit</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>User</source>
+        <translation>Benutzer</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Decision</source>
+        <translation>Entscheidung</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Reason</source>
+        <translation>Grund</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Comment</source>
+        <translation>Kommentar</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Close review</source>
+        <translation>Sichtprüfung abschließen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Keys: A accept, R reject, U unsure, N / P or arrows next / previous, Home / End, O overlay, F fit, +/- zoom, Enter comment</source>
+        <translation>Tasten: A akzeptieren, R verwerfen, U unsicher, N / P oder Pfeiltasten nächster / vorheriger, Pos1 / Ende, O Overlay, F einpassen, +/- Zoom, Enter Kommentar</translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>Opening run %1…</source>
+        <translation>Lauf %1 wird geöffnet…</translation>
+    </message>
+    <message>
+        <location line="+92"/>
+        <source>image not available
+the defect has no stored image</source>
+        <translation>Bild nicht verfügbar
+zu diesem Fehler ist kein Bild gespeichert</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Loading image…</source>
+        <translation>Bild wird geladen…</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>No run open for review.</source>
+        <translation>Kein Lauf zur Sichtprüfung geöffnet.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Run %1 — serial %2, part %3, %4</source>
+        <translation>Lauf %1 — Seriennummer %2, Teil %3, %4</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>(none)</source>
+        <translation>(keine)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 of %2 decided (%3 accepted, %4 rejected, %5 unsure, %6 open)</source>
+        <translation>%1 von %2 entschieden (%3 akzeptiert, %4 verworfen, %5 unsicher, %6 offen)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Part verdict: %1</source>
+        <translation>Teil-Urteil: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source> (reviewed %1 by %2)</source>
+        <translation> (gesichtet am %1 von %2)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>This run has no flagged defects to review.</source>
+        <translation>Dieser Lauf hat keine markierten Fehler zu sichten.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>at x %1, y %2, z %3 mm on the part</source>
+        <translation>bei x %1, y %2, z %3 mm auf dem Teil</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>position on the part not mapped</source>
+        <translation>Position auf dem Teil nicht zugeordnet</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Defect %1 of %2 (id %3, patch %4): %5, %6 mm, score %7, %8. Decision: %9</source>
+        <translation>Fehler %1 von %2 (ID %3, Patch %4): %5, %6 mm, Bewertung %7, %8. Entscheidung: %9</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>open</source>
+        <translation>offen</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>No run is open for review.</source>
+        <translation>Es ist kein Lauf zur Sichtprüfung geöffnet.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>This run is open read-only: decisions cannot be changed here.</source>
+        <translation>Dieser Lauf ist schreibgeschützt geöffnet: Entscheidungen können hier nicht geändert werden.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>No user is logged in: log in to record review decisions.</source>
+        <translation>Kein Benutzer angemeldet: Melden Sie sich an, um Entscheidungen der Sichtprüfung zu speichern.</translation>
+    </message>
+    <message>
+        <location line="+37"/>
+        <source>Still storing the previous decision; press the key again in a moment.</source>
+        <translation>Die vorherige Entscheidung wird noch gespeichert; drücken Sie die Taste gleich noch einmal.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>A rejection (false alarm) needs a reason: choose one in the list, then press R again.</source>
+        <translation>Ein Verwerfen (Fehlalarm) erfordert einen Grund: Wählen Sie einen in der Liste und drücken Sie dann erneut R.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Storing…</source>
+        <translation>Wird gespeichert…</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Stored: %1.</source>
+        <translation>Gespeichert: %1.</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Every defect needs a decision (accept or reject) before the review can be closed.</source>
+        <translation>Jeder Fehler braucht eine Entscheidung (akzeptieren oder verwerfen), bevor die Sichtprüfung abgeschlossen werden kann.</translation>
+    </message>
+</context>
+<context>
     <name>specscan::ui::ScanDock</name>
     <message>
-        <location filename="../ui/scan/scan_dock.cpp" line="+43"/>
+        <location filename="../ui/scan/scan_dock.cpp" line="+45"/>
         <source>Idle</source>
         <translation>Bereit</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+462"/>
+        <location line="+511"/>
         <source>Preflight</source>
         <translation>Vorabprüfung</translation>
     </message>
     <message>
-        <location line="-460"/>
+        <location line="-509"/>
         <source>Localising</source>
         <translation>Lokalisiert</translation>
     </message>
@@ -2335,7 +3598,7 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
         <translation>Fehlgeschlagen</translation>
     </message>
     <message>
-        <location line="+136"/>
+        <location line="+141"/>
         <source>The scan could not start</source>
         <translation>Der Scan konnte nicht starten</translation>
     </message>
@@ -2385,7 +3648,27 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
         <translation>Keine Zeilenkamera konfiguriert.</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+23"/>
+        <source>Enter the part&apos;s serial number</source>
+        <translation>Seriennummer des Teils eingeben</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Every record is filed under the serial number of the part on the table.</source>
+        <translation>Jeder Datensatz wird unter der Seriennummer des Teils auf dem Tisch abgelegt.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>start a scan of %1</source>
+        <translation>einen Scan von %1 starten</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Scan refused</source>
+        <translation>Scan abgelehnt</translation>
+    </message>
+    <message>
+        <location line="+16"/>
         <source>The scan settings are not valid</source>
         <translation>Die Scan-Einstellungen sind ungültig</translation>
     </message>
@@ -2485,13 +3768,13 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
         <translation>&lt;b&gt;%1&lt;/b&gt;: Urteil %2, %3 von %4 Bereichen erledigt (%5 fehlgeschlagen), %6 Fehler, %7 s&lt;br&gt;Datensatz %8 in %9</translation>
     </message>
     <message>
-        <location line="+39"/>
-        <location line="+10"/>
+        <location line="+42"/>
+        <location line="+15"/>
         <source>Scan</source>
         <translation>Scannen</translation>
     </message>
     <message>
-        <location line="-9"/>
+        <location line="-14"/>
         <source>Run</source>
         <translation>Lauf</translation>
     </message>
@@ -2502,6 +3785,16 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
     </message>
     <message>
         <location line="+0"/>
+        <source>Serial number</source>
+        <translation>Seriennummer</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Lot</source>
+        <translation>Los</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Random defects</source>
         <translation>Zufällige Fehler</translation>
     </message>
@@ -2517,6 +3810,26 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
     </message>
     <message>
         <location line="+4"/>
+        <source>SIM-&lt;time&gt; if empty</source>
+        <translation>SIM-&lt;Zeit&gt;, wenn leer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>required</source>
+        <translation>erforderlich</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The serial number of the part on the table; the record is filed under it.</source>
+        <translation>Die Seriennummer des Teils auf dem Tisch; der Datensatz wird darunter abgelegt.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The production lot of the part (optional).</source>
+        <translation>Das Produktionslos des Teils (optional).</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>All</source>
         <translation>Alle</translation>
     </message>
@@ -2579,6 +3892,577 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
         <location line="+1"/>
         <source>Progress</source>
         <translation>Fortschritt</translation>
+    </message>
+</context>
+<context>
+    <name>specscan::ui::SettingsDialog</name>
+    <message>
+        <location filename="../ui/users/settings_dialog.cpp" line="+121"/>
+        <source>Settings</source>
+        <translation>Einstellungen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Language:</source>
+        <translation>&amp;Sprache:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Theme:</source>
+        <translation>&amp;Design:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>System (%1)</source>
+        <translation>System (%1)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The language of menus, panels and messages; applies at once</source>
+        <translation>Die Sprache der Menüs, Fenster und Meldungen; gilt sofort</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Light</source>
+        <translation>Hell</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dark</source>
+        <translation>Dunkel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dark suits a dim cell. Both themes keep colour for abnormal states only.</source>
+        <translation>Dunkel eignet sich für eine schwach beleuchtete Zelle. Beide Designs verwenden Farbe nur für abnormale Zustände.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Both settings apply at once and are kept for the next start. The --lang option overrides the language for one run.</source>
+        <translation>Beide Einstellungen gelten sofort und bleiben für den nächsten Start erhalten. Die Option --lang überschreibt die Sprache für einen Programmlauf.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Close</source>
+        <translation>Schließen</translation>
+    </message>
+</context>
+<context>
+    <name>specscan::ui::StatisticsPage</name>
+    <message>
+        <location filename="../ui/history/statistics_page.cpp" line="+103"/>
+        <source>Scratch</source>
+        <translation>Kratzer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pit / dent</source>
+        <translation>Delle</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dust</source>
+        <translation>Staub</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Other</source>
+        <translation>Sonstiges</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Patch %1</source>
+        <translation>Patch %1</translation>
+    </message>
+    <message>
+        <location line="+256"/>
+        <source>No records database is open.</source>
+        <translation>Es ist keine Datensatz-Datenbank geöffnet.</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>The statistics could not be computed: %1 (%2)</source>
+        <translation>Die Statistik konnte nicht berechnet werden: %1 (%2)</translation>
+    </message>
+    <message>
+        <location line="+46"/>
+        <source>%1 (the %2 largest of %3)</source>
+        <translation>%1 (die %2 größten von %3)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+24"/>
+        <location line="+146"/>
+        <source>Defects</source>
+        <translation>Fehler</translation>
+    </message>
+    <message>
+        <location line="-167"/>
+        <source>Cumulative %</source>
+        <translation>Kumuliert %</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>no defects</source>
+        <translation>keine Fehler</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Cumulative share</source>
+        <translation>Kumulierter Anteil</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Cycle time of the completed runs</source>
+        <translation>Taktzeit der abgeschlossenen Läufe</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>%1–%2 s</source>
+        <translation>%1–%2 s</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+16"/>
+        <location line="+91"/>
+        <source>Runs</source>
+        <translation>Läufe</translation>
+    </message>
+    <message>
+        <location line="-95"/>
+        <source>no completed runs</source>
+        <translation>keine abgeschlossenen Läufe</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cycle time</source>
+        <translation>Taktzeit</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Yield per week</source>
+        <translation>Ausbeute pro Woche</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Yield per day</source>
+        <translation>Ausbeute pro Tag</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Yield %</source>
+        <translation>Ausbeute %</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>no runs</source>
+        <translation>keine Läufe</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Week from (inspected parts)</source>
+        <translation>Woche ab (geprüfte Teile)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Day (inspected parts)</source>
+        <translation>Tag (geprüfte Teile)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <location line="+58"/>
+        <source>Yield</source>
+        <translation>Ausbeute</translation>
+    </message>
+    <message>
+        <location line="-45"/>
+        <source>–</source>
+        <translation>–</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+2"/>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+2"/>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 passed, %2 failed</source>
+        <translation>%1 i. O., %2 n. i. O.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 of %2 reviewed defects rejected</source>
+        <translation>%1 von %2 gesichteten Fehlern verworfen</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Defects by class (Pareto)</source>
+        <translation>Fehler nach Klasse (Pareto)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Defects by region (Pareto)</source>
+        <translation>Fehler nach Region (Pareto)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>No runs in this selection.</source>
+        <translation>Keine Läufe in dieser Auswahl.</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n run(s) selected; false alarms (rejected in review) are not counted as defects.</source>
+        <translation>
+            <numerusform>%n Lauf ausgewählt; Fehlalarme (bei der Sichtprüfung verworfen) zählen nicht als Fehler.</numerusform>
+            <numerusform>%n Läufe ausgewählt; Fehlalarme (bei der Sichtprüfung verworfen) zählen nicht als Fehler.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>From</source>
+        <translation>Von</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>To</source>
+        <translation>Bis</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Last 24 h</source>
+        <translation>Letzte 24 h</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Last 7 days</source>
+        <translation>Letzte 7 Tage</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Last 30 days</source>
+        <translation>Letzte 30 Tage</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Serial</source>
+        <translation>&amp;Seriennummer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Lot</source>
+        <translation>&amp;Los</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Part number</source>
+        <translation>&amp;Teilenummer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Recipe</source>
+        <translation>&amp;Rezept</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>any</source>
+        <translation>beliebig</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Refresh</source>
+        <translation>Aktualisieren</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Inspected</source>
+        <translation>Geprüft</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>False-alarm rate</source>
+        <translation>Fehlalarmquote</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cycle time (mean)</source>
+        <translation>Taktzeit (Mittelwert)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cycle time (P95)</source>
+        <translation>Taktzeit (P95)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Completed runs with a pass or fail verdict</source>
+        <translation>Abgeschlossene Läufe mit Urteil i. O. oder n. i. O.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rejected / reviewed defects (unsure decisions are not counted)</source>
+        <translation>Verworfene / gesichtete Fehler (unsichere Entscheidungen werden nicht gezählt)</translation>
+    </message>
+</context>
+<context>
+    <name>specscan::ui::UsersDialog</name>
+    <message>
+        <location filename="../ui/users/users_dialog.cpp" line="+55"/>
+        <source>&amp;User name:</source>
+        <translation>&amp;Benutzername:</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Role:</source>
+        <translation>&amp;Rolle:</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>User:</source>
+        <translation>Benutzer:</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&amp;Password:</source>
+        <translation>&amp;Passwort:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>R&amp;epeat password:</source>
+        <translation>Passwort &amp;wiederholen:</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>The two passwords differ.</source>
+        <translation>Die beiden Passwörter stimmen nicht überein.</translation>
+    </message>
+    <message>
+        <location line="+60"/>
+        <location line="+93"/>
+        <source>Refused: %1</source>
+        <translation>Abgelehnt: %1</translation>
+    </message>
+    <message>
+        <location line="-62"/>
+        <source>Cannot read the accounts: %1</source>
+        <translation>Die Konten können nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>yes</source>
+        <translation>ja</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+1"/>
+        <source>no</source>
+        <translation>nein</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>until %1</source>
+        <translation>bis %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>never</source>
+        <translation>nie</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>&amp;Deactivate</source>
+        <translation>&amp;Deaktivieren</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>&amp;Activate</source>
+        <translation>&amp;Aktivieren</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Only an admin can change accounts. You can see the list.</source>
+        <translation>Nur ein Administrator kann Konten ändern. Sie können die Liste ansehen.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Accounts of this cell. Every change is written to the audit log with the old and the new value.</source>
+        <translation>Konten dieser Zelle. Jede Änderung wird mit dem alten und dem neuen Wert in das Audit-Protokoll geschrieben.</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Another account change is still running.</source>
+        <translation>Eine andere Kontoänderung läuft noch.</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>create user %1</source>
+        <translation>Benutzer %1 anlegen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Created %1 (%2).</source>
+        <translation>%1 (%2) angelegt.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>change the role of %1</source>
+        <translation>die Rolle von %1 ändern</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 is now %2.</source>
+        <translation>%1 ist jetzt %2.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>unlock %1</source>
+        <translation>%1 entsperren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 is unlocked.</source>
+        <translation>%1 ist entsperrt.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>activate %1</source>
+        <translation>%1 aktivieren</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>deactivate %1</source>
+        <translation>%1 deaktivieren</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 is active.</source>
+        <translation>%1 ist aktiv.</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1 is deactivated.</source>
+        <translation>%1 ist deaktiviert.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>set the password of %1</source>
+        <translation>das Passwort von %1 setzen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The password of %1 is set.</source>
+        <translation>Das Passwort von %1 ist gesetzt.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>New User</source>
+        <translation>Neuer Benutzer</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Change Role</source>
+        <translation>Rolle ändern</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Role of %1:</source>
+        <translation>Rolle von %1:</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Set Password</source>
+        <translation>Passwort setzen</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Users</source>
+        <translation>Benutzer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>User</source>
+        <translation>Benutzer</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Role</source>
+        <translation>Rolle</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Active</source>
+        <translation>Aktiv</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Locked</source>
+        <translation>Gesperrt</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Last login</source>
+        <translation>Letzte Anmeldung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;New User...</source>
+        <translation>&amp;Neuer Benutzer...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Create an account with a role and an initial password</source>
+        <translation>Ein Konto mit einer Rolle und einem Anfangspasswort anlegen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Change &amp;Role...</source>
+        <translation>&amp;Rolle ändern...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Operator: scans and reviews; engineer: also recipes, plans, cell and devices; admin: also users</source>
+        <translation>Bediener: Scans und Sichtprüfungen; Ingenieur: zusätzlich Rezepte, Pläne, Zelle und Geräte; Administrator: zusätzlich Benutzer</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Unlock</source>
+        <translation>&amp;Entsperren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Unlock an account locked after too many wrong passwords</source>
+        <translation>Ein nach zu vielen falschen Passwörtern gesperrtes Konto entsperren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A deactivated account cannot log in; its records stay</source>
+        <translation>Ein deaktiviertes Konto kann sich nicht anmelden; seine Datensätze bleiben erhalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Set &amp;Password...</source>
+        <translation>&amp;Passwort setzen...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Set a new password for the selected account</source>
+        <translation>Ein neues Passwort für das ausgewählte Konto setzen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Close</source>
+        <translation>Schließen</translation>
     </message>
 </context>
 </TS>

@@ -4,7 +4,7 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/specscan_main.cpp" line="+140"/>
+        <location filename="../app/gui/specscan_main.cpp" line="+160"/>
         <source>SpecScan: robotic line-scan inspection of glossy free-form parts.</source>
         <translation>SpecScan：光泽自由曲面零件的机器人线扫描检测。</translation>
     </message>
@@ -35,11 +35,12 @@
     </message>
     <message>
         <location line="+2"/>
+        <location line="+25"/>
         <source>file</source>
         <translation>文件</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="-22"/>
         <source>Render benchmark: open demo:mirror, plan it, orbit the camera for the given number of frames and print one JSON line.</source>
         <translation>渲染基准测试：打开 demo:mirror 并规划，相机按给定帧数环绕零件，输出一行 JSON。</translation>
     </message>
@@ -69,7 +70,12 @@
         <translation>网格</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+8"/>
+        <source>Records database (runs, reviews, accounts); default %1.</source>
+        <translation>记录数据库（运行、复核、账户）；默认 %1。</translation>
+    </message>
+    <message>
+        <location line="+16"/>
         <source>Only one mesh can be opened at a time.</source>
         <translation>一次只能打开一个网格。</translation>
     </message>
@@ -89,7 +95,7 @@
         <translation>SpecScan</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+35"/>
         <source>--bench-render needs a positive number of frames.</source>
         <translation>--bench-render 需要一个正的帧数。</translation>
     </message>
@@ -143,21 +149,80 @@
     </message>
 </context>
 <context>
+    <name>specscan::ui::AccessControl</name>
+    <message>
+        <location filename="../ui/users/access_control.cpp" line="+50"/>
+        <source>%1 (%2)</source>
+        <translation>%1（%2）</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <location line="+13"/>
+        <source>No user accounts are available: the records database is not open.</source>
+        <translation>没有可用的用户账户：记录数据库未打开。</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Permission denied: no user accounts are available to allow “%1”.</source>
+        <translation>权限被拒绝：没有可用的用户账户来允许“%1”。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Permission denied: %1 may not %2 (needs the permission “%3”).</source>
+        <translation>权限被拒绝：%1 无权%2（需要权限“%3”）。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Permission denied: log in to %1.</source>
+        <translation>权限被拒绝：请先登录，然后才能%1。</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Operator</source>
+        <translation>操作员</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Engineer</source>
+        <translation>工程师</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Admin</source>
+        <translation>管理员</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The account is locked until %1 after too many wrong passwords. An admin can unlock it.</source>
+        <translation>由于密码错误次数过多，该账户已锁定至 %1。管理员可以将其解锁。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Wrong user name or password.</source>
+        <translation>用户名或密码错误。</translation>
+    </message>
+</context>
+<context>
     <name>specscan::ui::CellHeader</name>
     <message>
-        <location filename="../ui/cell/cell_header.cpp" line="+40"/>
-        <location line="+50"/>
+        <location filename="../ui/cell/cell_header.cpp" line="+134"/>
+        <location line="+72"/>
         <source>Disconnected</source>
         <translation>已断开</translation>
     </message>
     <message>
-        <location line="-48"/>
-        <location line="+143"/>
+        <location line="-70"/>
+        <location line="+161"/>
         <source>Connecting</source>
         <translation>正在连接</translation>
     </message>
     <message>
-        <location line="-141"/>
+        <location line="-159"/>
         <source>Connected</source>
         <translation>已连接</translation>
     </message>
@@ -173,12 +238,12 @@
     </message>
     <message>
         <location line="+2"/>
-        <location line="+58"/>
+        <location line="+80"/>
         <source>Unknown</source>
         <translation>未知</translation>
     </message>
     <message>
-        <location line="-52"/>
+        <location line="-74"/>
         <source>Normal</source>
         <translation>正常</translation>
     </message>
@@ -244,6 +309,41 @@
     </message>
     <message>
         <location line="+6"/>
+        <source>System e-stop</source>
+        <translation>系统急停</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Robot e-stop</source>
+        <translation>机器人急停</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Violation</source>
+        <translation>违规</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Validate joints</source>
+        <translation>验证关节</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Auto safeguard stop</source>
+        <translation>自动防护停止</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Enabling stop</source>
+        <translation>使能停止</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Undefined</source>
+        <translation>未定义</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>No controller</source>
         <translation>无控制器</translation>
     </message>
@@ -288,7 +388,7 @@
         <translation>正在更新固件</translation>
     </message>
     <message>
-        <location line="+54"/>
+        <location line="+50"/>
         <source>NO CELL</source>
         <translation>无工作站</translation>
     </message>
@@ -353,29 +453,34 @@
         <translation>安全：%1</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+5"/>
+        <source>Robot safety mode: %1</source>
+        <translation>机器人安全模式：%1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>EMERGENCY STOP</source>
         <translation>紧急停止</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>PROTECTIVE STOP</source>
         <translation>保护性停止</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>No stop</source>
         <translation>无停止</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>%1
 A protective stop is never reset automatically: remove the cause, then unlock it deliberately in the Devices panel.</source>
         <translation>%1
 保护性停止不会自动复位：请先排除原因，再在“设备”面板中有意识地解锁。</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>Remote</source>
         <translation>远程</translation>
     </message>
@@ -396,8 +501,13 @@ A protective stop is never reset automatically: remove the cause, then unlock it
     </message>
     <message>
         <location line="+2"/>
-        <source>Speed %1 %</source>
-        <translation>速度 %1 %</translation>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Speed %1</source>
+        <translation>速度 %1</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -415,37 +525,49 @@ A protective stop is never reset automatically: remove the cause, then unlock it
         <translation>无机器人状态：机器人未连接。</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Control: —</source>
         <translation>控制：—</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Speed —</source>
         <translation>速度 —</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
+        <location line="+2"/>
         <source>Robot</source>
         <translation>机器人</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-2"/>
         <source>Line camera</source>
         <translation>线扫相机</translation>
     </message>
     <message>
         <location line="+0"/>
+        <location line="+2"/>
         <source>Light</source>
         <translation>光源</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-2"/>
         <source>Depth camera</source>
         <translation>深度相机</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+2"/>
+        <source>Line</source>
+        <translation>线扫</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Depth</source>
+        <translation>深度</translation>
+    </message>
+    <message>
+        <location line="+19"/>
         <source>Not configured</source>
         <translation>未配置</translation>
     </message>
@@ -455,7 +577,7 @@ A protective stop is never reset automatically: remove the cause, then unlock it
         <translation>下一步：%1</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+7"/>
         <source>Recipe: none</source>
         <translation>配方：无</translation>
     </message>
@@ -468,17 +590,23 @@ A protective stop is never reset automatically: remove the cause, then unlock it
 <context>
     <name>specscan::ui::DevicesDock</name>
     <message>
-        <location filename="../ui/cell/devices_dock.cpp" line="+98"/>
+        <location filename="../ui/cell/devices_dock.cpp" line="+99"/>
+        <location line="+8"/>
         <source>Unlock Protective Stop</source>
         <translation>解锁保护性停止</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-7"/>
         <source>Unlock the protective stop only after the cause has been removed and the cell is clear. Unlock now?</source>
         <translation>只有在原因已排除且工作站内无人无物时才能解锁保护性停止。现在解锁吗？</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+4"/>
+        <source>unlock the protective stop</source>
+        <translation>解锁保护性停止</translation>
+    </message>
+    <message>
+        <location line="+39"/>
         <source>Devices</source>
         <translation>设备</translation>
     </message>
@@ -704,6 +832,492 @@ Frames %5, lines %6, incomplete %7, dropped %8</source>
         <location line="+4"/>
         <source>An internal error occurred.</source>
         <translation>发生内部错误。</translation>
+    </message>
+</context>
+<context>
+    <name>specscan::ui::FirstAdminDialog</name>
+    <message>
+        <location filename="../ui/users/first_admin_dialog.cpp" line="+97"/>
+        <source>The user name must be 1 to 64 characters: letters A–Z, digits, dot, underscore or hyphen.</source>
+        <translation>用户名必须为 1 至 64 个字符：字母 A–Z、数字、点、下划线或连字符。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The password must have at least %1 characters.</source>
+        <translation>密码至少需要 %1 个字符。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The password must not be the user name.</source>
+        <translation>密码不能与用户名相同。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The two passwords differ. Type the same password twice.</source>
+        <translation>两次输入的密码不一致。请输入两次相同的密码。</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Create the Administrator</source>
+        <translation>创建管理员</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>This is the first start of SpecScan on this cell: there are no user accounts yet. Create the administrator, who then creates the accounts of operators and engineers.</source>
+        <translation>这是 SpecScan 在此工作站上首次启动：尚无任何用户账户。请创建管理员，再由管理员为操作员和工程师创建账户。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Password rules: at least %1 characters, not the user name. Five wrong passwords in a row lock an account for %2 minutes.</source>
+        <translation>密码规则：至少 %1 个字符，不能与用户名相同。连续五次输错密码将锁定账户 %2 分钟。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&amp;User name:</source>
+        <translation>用户名(&amp;U)：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Password:</source>
+        <translation>密码(&amp;P)：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Repeat password:</source>
+        <translation>重复密码(&amp;R)：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Create</source>
+        <translation>创建</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+</context>
+<context>
+    <name>specscan::ui::HelpBrowser</name>
+    <message>
+        <location filename="../ui/main/main_window_records.cpp" line="+345"/>
+        <location filename="../ui/users/help_browser.cpp" line="+100"/>
+        <source>&amp;User Guide</source>
+        <translation>用户指南(&amp;U)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location filename="../ui/users/help_browser.cpp" line="+1"/>
+        <source>Open the SpecScan user guide</source>
+        <translation>打开 SpecScan 用户指南</translation>
+    </message>
+    <message>
+        <location filename="../ui/users/help_browser.cpp" line="-28"/>
+        <source>The user guide could not be read.</source>
+        <translation>无法读取用户指南。</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>SpecScan User Guide</source>
+        <translation>SpecScan 用户指南</translation>
+    </message>
+</context>
+<context>
+    <name>specscan::ui::HistoryPage</name>
+    <message>
+        <location filename="../ui/history/history_page.cpp" line="+65"/>
+        <location line="+385"/>
+        <source>Pass</source>
+        <translation>合格</translation>
+    </message>
+    <message>
+        <location line="-383"/>
+        <source>FAIL</source>
+        <translation>不合格</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+381"/>
+        <source>Undecided</source>
+        <translation>未判定</translation>
+    </message>
+    <message>
+        <location line="-377"/>
+        <source>Interrupted</source>
+        <translation>已中断</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+377"/>
+        <source>Processing</source>
+        <translation>处理中</translation>
+    </message>
+    <message>
+        <location line="-375"/>
+        <location line="+376"/>
+        <source>Completed</source>
+        <translation>已完成</translation>
+    </message>
+    <message>
+        <location line="-374"/>
+        <location line="+375"/>
+        <source>Aborted</source>
+        <translation>已中止</translation>
+    </message>
+    <message>
+        <location line="-373"/>
+        <location line="+374"/>
+        <source>Failed</source>
+        <translation>失败</translation>
+    </message>
+    <message>
+        <location line="-367"/>
+        <source>%1: %2 (%3)</source>
+        <translation>%1：%2（%3）</translation>
+    </message>
+    <message>
+        <location line="+52"/>
+        <source>Created</source>
+        <translation>创建时间</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Serial</source>
+        <translation>序列号</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Lot</source>
+        <translation>批次</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Part number</source>
+        <translation>零件号</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Recipe</source>
+        <translation>配方</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>State</source>
+        <translation>状态</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Verdict</source>
+        <translation>判定</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Defects</source>
+        <translation>缺陷</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cycle time</source>
+        <translation>节拍时间</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cell</source>
+        <translation>工作站</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>%1@%2</source>
+        <translation>%1@%2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 (reviewed)</source>
+        <translation>%1（已复核）</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>–</source>
+        <translation>–</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>SIMULATED</source>
+        <translation>仿真</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Real</source>
+        <translation>真实</translation>
+    </message>
+    <message>
+        <location line="+38"/>
+        <source>Result id: %1</source>
+        <translation>结果编号：%1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Reviewed by %1 at %2; automatic verdict: %3</source>
+        <translation>由 %1 于 %2 复核；自动判定：%3</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Partial: not every patch was scanned</source>
+        <translation>不完整：并非所有扫描块都已扫描</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Recorded on the simulated cell</source>
+        <translation>在仿真工作站上记录</translation>
+    </message>
+    <message>
+        <location line="+193"/>
+        <source>From</source>
+        <translation>从</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>To</source>
+        <translation>至</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Only runs created on or after this local date</source>
+        <translation>仅显示在此本地日期当天或之后创建的运行</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Only runs created on or before this local date</source>
+        <translation>仅显示在此本地日期当天或之前创建的运行</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Serial</source>
+        <translation>序列号(&amp;S)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Lot</source>
+        <translation>批次(&amp;L)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Part number</source>
+        <translation>零件号(&amp;P)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Recipe</source>
+        <translation>配方(&amp;R)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Verdict</source>
+        <translation>判定(&amp;D)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>S&amp;tate</source>
+        <translation>状态(&amp;A)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>any</source>
+        <translation>任意</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Exact serial number</source>
+        <translation>完整序列号</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Exact lot number</source>
+        <translation>完整批次号</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Exact part number (product id)</source>
+        <translation>完整零件号（产品编号）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Exact recipe id (the part number the recipe is for)</source>
+        <translation>完整配方编号（该配方所对应的零件号）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+5"/>
+        <source>Any</source>
+        <translation>全部</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>Fail</source>
+        <translation>不合格</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The verdict that counts: the reviewed one, else the automatic one</source>
+        <translation>有效判定：以复核判定为准，否则为自动判定</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Interrupted only</source>
+        <translation>仅已中断</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Refresh</source>
+        <translation>刷新</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Open (read-only)</source>
+        <translation>打开（只读）(&amp;O)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reopen the selected run for viewing; nothing can be changed</source>
+        <translation>重新打开所选运行以供查看；无法进行任何更改</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PDF &amp;report…</source>
+        <translation>PDF 报告(&amp;B)…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Write the inspection report of the selected run as PDF</source>
+        <translation>将所选运行的检测报告写出为 PDF</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Export</source>
+        <translation>导出(&amp;X)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Export the runs shown, or their defects, for spreadsheets and MES imports</source>
+        <translation>导出所显示的运行或其缺陷，用于电子表格和 MES 导入</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Runs as CSV…</source>
+        <translation>运行导出为 CSV…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Runs as JSON…</source>
+        <translation>运行导出为 JSON…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Defects as CSV…</source>
+        <translation>缺陷导出为 CSV…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Defects as JSON…</source>
+        <translation>缺陷导出为 JSON…</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <location line="+13"/>
+        <location line="+109"/>
+        <location line="+31"/>
+        <source>%n run(s)</source>
+        <translation>
+            <numerusform>%n 次运行</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="-30"/>
+        <location line="+117"/>
+        <location line="+47"/>
+        <source>No records database is open.</source>
+        <translation>未打开记录数据库。</translation>
+    </message>
+    <message>
+        <location line="-149"/>
+        <source>Could not read the runs</source>
+        <translation>无法读取运行记录</translation>
+    </message>
+    <message>
+        <location line="+93"/>
+        <source>Save the PDF report</source>
+        <translation>保存 PDF 报告</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PDF documents (*.pdf)</source>
+        <translation>PDF 文档 (*.pdf)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Select a run first.</source>
+        <translation>请先选择一个运行。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+45"/>
+        <source>No file name given.</source>
+        <translation>未指定文件名。</translation>
+    </message>
+    <message>
+        <location line="-35"/>
+        <source>Writing the report of %1…</source>
+        <translation>正在写出 %1 的报告…</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The report was not written</source>
+        <translation>报告未写出</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Report written: %1</source>
+        <translation>报告已写出：%1</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Export the runs</source>
+        <translation>导出运行</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Export the defects</source>
+        <translation>导出缺陷</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV 文件 (*.csv)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>JSON files (*.json)</source>
+        <translation>JSON 文件 (*.json)</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Exporting to %1…</source>
+        <translation>正在导出到 %1…</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>The export was not written</source>
+        <translation>导出未写出</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Exported: %1</source>
+        <translation>已导出：%1</translation>
     </message>
 </context>
 <context>
@@ -1070,9 +1684,48 @@ Frames %5, lines %6, incomplete %7, dropped %8</source>
     </message>
 </context>
 <context>
+    <name>specscan::ui::LoginDialog</name>
+    <message>
+        <location filename="../ui/users/login_dialog.cpp" line="+103"/>
+        <location line="+8"/>
+        <source>Log In</source>
+        <translation>登录</translation>
+    </message>
+    <message>
+        <location line="-6"/>
+        <source>Log in to SpecScan. Operators run scans and review defects; engineers also edit recipes, plans and the cell.</source>
+        <translation>登录 SpecScan。操作员执行扫描并复核缺陷；工程师还可编辑配方、规划和工作站。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;User name:</source>
+        <translation>用户名(&amp;U)：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Password:</source>
+        <translation>密码(&amp;P)：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Your SpecScan account (letters, digits, dot, underscore, hyphen)</source>
+        <translation>您的 SpecScan 账户（字母、数字、点、下划线、连字符）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Five wrong passwords in a row lock the account for a few minutes</source>
+        <translation>连续五次输错密码将锁定账户几分钟</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+</context>
+<context>
     <name>specscan::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main/main_window.cpp" line="+74"/>
+        <location filename="../ui/main/main_window.cpp" line="+76"/>
         <source>Car &amp;Mirror Housing</source>
         <translation>汽车后视镜壳体(&amp;M)</translation>
     </message>
@@ -1092,7 +1745,7 @@ Frames %5, lines %6, incomplete %7, dropped %8</source>
         <translation>YCB 芥末瓶（扫描）(&amp;Y)</translation>
     </message>
     <message>
-        <location line="+85"/>
+        <location line="+82"/>
         <source>Planning %1...</source>
         <translation>正在规划 %1...</translation>
     </message>
@@ -1102,7 +1755,7 @@ Frames %5, lines %6, incomplete %7, dropped %8</source>
         <translation>规划已取消</translation>
     </message>
     <message>
-        <location line="+141"/>
+        <location line="+144"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -1357,7 +2010,7 @@ Frames %5, lines %6, incomplete %7, dropped %8</source>
         <translation>加载进度</translation>
     </message>
     <message>
-        <location line="+161"/>
+        <location line="+163"/>
         <source>Localisation: %1</source>
         <translation>定位：%1</translation>
     </message>
@@ -1372,27 +2025,132 @@ Frames %5, lines %6, incomplete %7, dropped %8</source>
         <translation>请检查参数：%1</translation>
     </message>
     <message>
-        <location line="+13"/>
-        <source>This stage is not available in this version of SpecScan yet; nothing is simulated in its place.</source>
-        <translation>此版本的 SpecScan 尚未提供该步骤；不会用任何模拟结果代替。</translation>
+        <location line="+11"/>
+        <source>Review the detections, browse the history and the statistics (Ctrl+5)</source>
+        <translation>复核检测结果，浏览历史记录和统计（Ctrl+5）</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+1"/>
+        <source>Review (Ctrl+5): no records database is open</source>
+        <translation>复核（Ctrl+5）：未打开记录数据库</translation>
+    </message>
+    <message>
+        <location filename="../ui/main/main_window_records.cpp" line="-205"/>
+        <source>Recipe saved as version %1 in %2</source>
+        <translation>配方已保存为版本 %1，位于 %2</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>Review of %1 closed: %2</source>
+        <translation>%1 的复核已完成：%2</translation>
+    </message>
+    <message>
+        <location line="+77"/>
+        <source>No records database is open: there are no accounts to log in to.</source>
+        <translation>未打开记录数据库：没有可登录的账户。</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>open user management</source>
+        <translation>打开用户管理</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Users</source>
+        <translation>用户</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>not logged in</source>
+        <translation>未登录</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Logged in since %1 (UTC)</source>
+        <translation>自 %1 (UTC) 起已登录</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>File &gt; Log In</source>
+        <translation>文件 &gt; 登录</translation>
+    </message>
+    <message>
+        <location line="+37"/>
         <source>Review</source>
         <translation>复核</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>a scan has been recorded</source>
-        <translation>已记录一次扫描</translation>
+        <location line="+1"/>
+        <source>History</source>
+        <translation>历史记录</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>Available when:</source>
-        <translation>可用条件：</translation>
+        <location line="+1"/>
+        <source>Statistics</source>
+        <translation>统计</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+1"/>
+        <source>Open &amp;Recipe...</source>
+        <translation>打开配方(&amp;E)...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open an inspection recipe: plan, camera, detection and verdict settings</source>
+        <translation>打开检测配方：规划、相机、检测和判定设置</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Save Recipe</source>
+        <translation>保存配方(&amp;S)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save the recipe as a new version (engineers)</source>
+        <translation>将配方保存为新版本（工程师）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save Recipe &amp;As...</source>
+        <translation>配方另存为(&amp;A)...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Log &amp;In...</source>
+        <translation>登录(&amp;L)...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Log &amp;Out</source>
+        <translation>注销(&amp;T)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Tools</source>
+        <translation>工具(&amp;T)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Users...</source>
+        <translation>用户(&amp;U)...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Accounts and roles (admins)</source>
+        <translation>账户和角色（管理员）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Settings...</source>
+        <translation>设置(&amp;S)...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Language and theme</source>
+        <translation>语言和主题</translation>
+    </message>
+    <message>
+        <location filename="../ui/main/main_window.cpp" line="+37"/>
         <location line="+116"/>
         <source>Cancelling...</source>
         <translation>正在取消...</translation>
@@ -1668,20 +2426,20 @@ Frames %5, lines %6, incomplete %7, dropped %8</source>
 <context>
     <name>specscan::ui::PartView</name>
     <message>
-        <location filename="../ui/views/part_view.cpp" line="+397"/>
+        <location filename="../ui/views/part_view.cpp" line="+597"/>
         <source>%1 mm</source>
         <translation>%1 mm</translation>
     </message>
     <message>
-        <location line="+95"/>
-        <location line="+424"/>
+        <location line="+101"/>
+        <location line="+588"/>
         <source>No part loaded.
 Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file here.</source>
         <translation>未加载零件。
 请通过“文件 ▸ 打开…”打开网格或 CAD 文件，选择演示零件，或将文件拖放到此处。</translation>
     </message>
     <message>
-        <location line="-226"/>
+        <location line="-309"/>
         <source>Regions N&lt;sub&gt;R&lt;/sub&gt; = %1 (γ = %2°)&lt;br&gt;Patches: %3&lt;br&gt;Coverage: %4 %&lt;br&gt;&lt;span style=&apos;color:#f28b82&apos;&gt;■&lt;/span&gt; not covered (coverage layer)</source>
         <translation>区域 N&lt;sub&gt;R&lt;/sub&gt; = %1（γ = %2°）&lt;br&gt;扫描片：%3&lt;br&gt;覆盖率：%4 %&lt;br&gt;&lt;span style=&apos;color:#f28b82&apos;&gt;■&lt;/span&gt; 未覆盖（覆盖率图层）</translation>
     </message>
@@ -2053,6 +2811,117 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
     </message>
 </context>
 <context>
+    <name>specscan::ui::RecipeActions</name>
+    <message>
+        <location filename="../ui/users/recipe_actions.cpp" line="+44"/>
+        <source>SpecScan recipes (*.json);;All files (*)</source>
+        <translation>SpecScan 配方 (*.json);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>Recipe Warning</source>
+        <translation>配方警告</translation>
+    </message>
+    <message>
+        <location line="+82"/>
+        <source>%1 = %2 is outside the Plan panel&apos;s range; the panel shows %3 and a save writes that.</source>
+        <translation>%1 = %2 超出“规划”面板的范围；面板显示 %3，保存时将写入该值。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>open recipe %1</source>
+        <translation>打开配方 %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Opening the recipe was refused: %1</source>
+        <translation>打开配方被拒绝：%1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+9"/>
+        <location line="+116"/>
+        <source>Open Recipe</source>
+        <translation>打开配方</translation>
+    </message>
+    <message>
+        <location line="-120"/>
+        <source>%1 The recipe in use is unchanged.
+
+%2</source>
+        <translation>%1 当前使用的配方保持不变。
+
+%2</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>The recipe&apos;s CAD %1 cannot be checked: %2</source>
+        <translation>无法检查配方的 CAD %1：%2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The CAD %1 changed since the recipe was saved (SHA-256 differs); check the plan before scanning.</source>
+        <translation>自配方保存以来，CAD %1 已更改（SHA-256 不同）；扫描前请检查规划。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Recipe Warnings</source>
+        <translation>配方警告</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>A recipe save is still running.</source>
+        <translation>配方保存仍在进行中。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <location line="+84"/>
+        <source>save recipe %1</source>
+        <translation>保存配方 %1</translation>
+    </message>
+    <message>
+        <location line="-81"/>
+        <location line="+84"/>
+        <source>Saving the recipe was refused; nothing was written.
+
+%1</source>
+        <translation>保存配方被拒绝；未写入任何内容。
+
+%1</translation>
+    </message>
+    <message>
+        <location line="-82"/>
+        <location line="+6"/>
+        <location line="+31"/>
+        <location line="+17"/>
+        <location line="+30"/>
+        <source>Save Recipe</source>
+        <translation>保存配方</translation>
+    </message>
+    <message>
+        <location line="-80"/>
+        <location line="+30"/>
+        <source>The recipe was not saved: %1</source>
+        <translation>配方未保存：%1</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>The recipe was saved, but the audit log could not be written: %1</source>
+        <translation>配方已保存，但无法写入审计日志：%1</translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <location line="+8"/>
+        <source>Save Recipe As</source>
+        <translation>配方另存为</translation>
+    </message>
+    <message>
+        <location line="-7"/>
+        <source>Part number (the product id runs are filed under):</source>
+        <translation>零件号（运行记录归档所依据的产品编号）：</translation>
+    </message>
+</context>
+<context>
     <name>specscan::ui::ReportWriter</name>
     <message>
         <location filename="../ui/reports/report_writer.cpp" line="+91"/>
@@ -2083,6 +2952,11 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
         <location line="+1"/>
         <source>Job</source>
         <translation>任务</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Operator</source>
+        <translation>操作员</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -2282,20 +3156,408 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
     </message>
 </context>
 <context>
+    <name>specscan::ui::ReviewJob</name>
+    <message>
+        <location filename="../ui/review/review_job.cpp" line="+168"/>
+        <source>No records database is open.</source>
+        <translation>未打开记录数据库。</translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <location line="+29"/>
+        <source>No run is open for review.</source>
+        <translation>没有打开待复核的运行。</translation>
+    </message>
+    <message>
+        <location line="-26"/>
+        <source>Log in to record review decisions (the review records who decided).</source>
+        <translation>请登录以记录复核决定（复核会记录由谁做出决定）。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Defect %1 is not listed in this review.</source>
+        <translation>缺陷 %1 不在本次复核列表中。</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Log in to close the review (the review records who closed it).</source>
+        <translation>请登录以完成复核（复核会记录由谁完成）。</translation>
+    </message>
+</context>
+<context>
+    <name>specscan::ui::ReviewPage</name>
+    <message>
+        <location filename="../ui/review/review_page.cpp" line="+29"/>
+        <source>Scratch</source>
+        <translation>划痕</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dent</source>
+        <translation>凹坑</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dust</source>
+        <translation>灰尘</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reflection</source>
+        <translation>反光</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Edge</source>
+        <translation>边缘</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Other</source>
+        <translation>其他</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Accepted (real defect)</source>
+        <translation>已接受（真实缺陷）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Rejected (false alarm)</source>
+        <translation>已拒绝（误报）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+32"/>
+        <source>Unsure</source>
+        <translation>不确定</translation>
+    </message>
+    <message>
+        <location line="-24"/>
+        <source>PASS</source>
+        <translation>合格</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>FAIL</source>
+        <translation>不合格</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>undecided</source>
+        <translation>未判定</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>scratch</source>
+        <translation>划痕</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>pit</source>
+        <translation>凹坑</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>dust</source>
+        <translation>灰尘</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>other</source>
+        <translation>其他</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Accepted</source>
+        <translation>已接受</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rejected</source>
+        <translation>已拒绝</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open</source>
+        <translation>待定</translation>
+    </message>
+    <message>
+        <location line="+62"/>
+        <source>%1  %2 mm  %3</source>
+        <translation>%1  %2 mm  %3</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Defect %1, patch %2: %3, %4 mm, score %5 (severity %6)</source>
+        <translation>缺陷 %1，扫描块 %2：%3，%4 mm，评分 %5（严重度 %6）</translation>
+    </message>
+    <message>
+        <location line="+52"/>
+        <source>image not available</source>
+        <translation>图像不可用</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>loading…</source>
+        <translation>正在加载…</translation>
+    </message>
+    <message>
+        <location line="+192"/>
+        <source>The run could not be opened for review.</source>
+        <translation>无法打开该运行进行复核。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The run could not be opened for review: %1</source>
+        <translation>无法打开该运行进行复核：%1</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The decision was not stored: %1</source>
+        <translation>决定未保存：%1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Review closed: the part verdict %1 is stored.</source>
+        <translation>复核已完成：零件判定 %1 已保存。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The review was not closed: %1</source>
+        <translation>复核未完成：%1</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>image not available
+%1</source>
+        <translation>图像不可用
+%1</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <location line="+45"/>
+        <source>Open a finished run to review its defects.</source>
+        <translation>打开一个已完成的运行以复核其缺陷。</translation>
+    </message>
+    <message>
+        <location line="-39"/>
+        <source>&amp;Accept (A)</source>
+        <translation>接受(&amp;A)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A real defect</source>
+        <translation>真实缺陷</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Reject (R)</source>
+        <translation>拒绝(&amp;R)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A false alarm; needs a reason</source>
+        <translation>误报；需要填写原因</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Unsure (U)</source>
+        <translation>不确定(&amp;U)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ask someone else; does not complete the review</source>
+        <translation>请他人判断；不会完成复核</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reason:</source>
+        <translation>原因：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Comment:</source>
+        <translation>备注：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Optional comment (Enter to edit, Enter again to return)</source>
+        <translation>可选备注（按 Enter 编辑，再按 Enter 返回）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>(no reason)</source>
+        <translation>（无原因）</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Decisions on this defect:</source>
+        <translation>对此缺陷的决定：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Time</source>
+        <translation>时间</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>User</source>
+        <translation>用户</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Decision</source>
+        <translation>决定</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Reason</source>
+        <translation>原因</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Comment</source>
+        <translation>备注</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Close review</source>
+        <translation>完成复核</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Keys: A accept, R reject, U unsure, N / P or arrows next / previous, Home / End, O overlay, F fit, +/- zoom, Enter comment</source>
+        <translation>按键：A 接受，R 拒绝，U 不确定，N / P 或方向键 下一个 / 上一个，Home / End，O 叠加显示，F 适应窗口，+/- 缩放，Enter 备注</translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>Opening run %1…</source>
+        <translation>正在打开运行 %1…</translation>
+    </message>
+    <message>
+        <location line="+92"/>
+        <source>image not available
+the defect has no stored image</source>
+        <translation>图像不可用
+该缺陷没有存储图像</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Loading image…</source>
+        <translation>正在加载图像…</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>No run open for review.</source>
+        <translation>没有打开待复核的运行。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Run %1 — serial %2, part %3, %4</source>
+        <translation>运行 %1 — 序列号 %2，零件 %3，%4</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>(none)</source>
+        <translation>（无）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 of %2 decided (%3 accepted, %4 rejected, %5 unsure, %6 open)</source>
+        <translation>已决定 %1 / %2（%3 个已接受，%4 个已拒绝，%5 个不确定，%6 个待定）</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Part verdict: %1</source>
+        <translation>零件判定：%1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source> (reviewed %1 by %2)</source>
+        <translation>（%2 于 %1 复核）</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>This run has no flagged defects to review.</source>
+        <translation>此运行没有需要复核的标记缺陷。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>at x %1, y %2, z %3 mm on the part</source>
+        <translation>位于零件上 x %1、y %2、z %3 mm 处</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>position on the part not mapped</source>
+        <translation>未映射到零件上的位置</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Defect %1 of %2 (id %3, patch %4): %5, %6 mm, score %7, %8. Decision: %9</source>
+        <translation>缺陷 %1 / %2（编号 %3，扫描块 %4）：%5，%6 mm，评分 %7，%8。决定：%9</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>open</source>
+        <translation>待定</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>No run is open for review.</source>
+        <translation>没有打开待复核的运行。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>This run is open read-only: decisions cannot be changed here.</source>
+        <translation>此运行以只读方式打开：无法在此更改决定。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>No user is logged in: log in to record review decisions.</source>
+        <translation>没有用户登录：请登录以记录复核决定。</translation>
+    </message>
+    <message>
+        <location line="+37"/>
+        <source>Still storing the previous decision; press the key again in a moment.</source>
+        <translation>仍在保存上一个决定；请稍后再按一次该键。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>A rejection (false alarm) needs a reason: choose one in the list, then press R again.</source>
+        <translation>拒绝（误报）需要原因：请在列表中选择一个原因，然后再按 R。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Storing…</source>
+        <translation>正在保存…</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Stored: %1.</source>
+        <translation>已保存：%1。</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Every defect needs a decision (accept or reject) before the review can be closed.</source>
+        <translation>每个缺陷都需要做出决定（接受或拒绝）后才能完成复核。</translation>
+    </message>
+</context>
+<context>
     <name>specscan::ui::ScanDock</name>
     <message>
-        <location filename="../ui/scan/scan_dock.cpp" line="+43"/>
+        <location filename="../ui/scan/scan_dock.cpp" line="+45"/>
         <source>Idle</source>
         <translation>空闲</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+462"/>
+        <location line="+511"/>
         <source>Preflight</source>
         <translation>预检</translation>
     </message>
     <message>
-        <location line="-460"/>
+        <location line="-509"/>
         <source>Localising</source>
         <translation>正在定位</translation>
     </message>
@@ -2335,7 +3597,7 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
         <translation>失败</translation>
     </message>
     <message>
-        <location line="+136"/>
+        <location line="+141"/>
         <source>The scan could not start</source>
         <translation>扫描无法开始</translation>
     </message>
@@ -2385,7 +3647,27 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
         <translation>未配置线扫相机。</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+23"/>
+        <source>Enter the part&apos;s serial number</source>
+        <translation>输入零件的序列号</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Every record is filed under the serial number of the part on the table.</source>
+        <translation>每条记录都以台面上零件的序列号归档。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>start a scan of %1</source>
+        <translation>启动对 %1 的扫描</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Scan refused</source>
+        <translation>扫描被拒绝</translation>
+    </message>
+    <message>
+        <location line="+16"/>
         <source>The scan settings are not valid</source>
         <translation>扫描设置无效</translation>
     </message>
@@ -2485,13 +3767,13 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
         <translation>&lt;b&gt;%1&lt;/b&gt;：结论 %2，已完成 %4 个扫描块中的 %3 个（%5 个失败），%6 个缺陷，%7 s&lt;br&gt;记录 %8 位于 %9</translation>
     </message>
     <message>
-        <location line="+39"/>
-        <location line="+10"/>
+        <location line="+42"/>
+        <location line="+15"/>
         <source>Scan</source>
         <translation>扫描</translation>
     </message>
     <message>
-        <location line="-9"/>
+        <location line="-14"/>
         <source>Run</source>
         <translation>运行</translation>
     </message>
@@ -2502,6 +3784,16 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
     </message>
     <message>
         <location line="+0"/>
+        <source>Serial number</source>
+        <translation>序列号</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Lot</source>
+        <translation>批次</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Random defects</source>
         <translation>随机缺陷</translation>
     </message>
@@ -2517,6 +3809,26 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
     </message>
     <message>
         <location line="+4"/>
+        <source>SIM-&lt;time&gt; if empty</source>
+        <translation>留空则为 SIM-&lt;时间&gt;</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>required</source>
+        <translation>必填</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The serial number of the part on the table; the record is filed under it.</source>
+        <translation>台面上零件的序列号；记录以此归档。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The production lot of the part (optional).</source>
+        <translation>零件的生产批次（可选）。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>All</source>
         <translation>全部</translation>
     </message>
@@ -2579,6 +3891,576 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
         <location line="+1"/>
         <source>Progress</source>
         <translation>进度</translation>
+    </message>
+</context>
+<context>
+    <name>specscan::ui::SettingsDialog</name>
+    <message>
+        <location filename="../ui/users/settings_dialog.cpp" line="+121"/>
+        <source>Settings</source>
+        <translation>设置</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Language:</source>
+        <translation>语言(&amp;L)：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Theme:</source>
+        <translation>主题(&amp;T)：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>System (%1)</source>
+        <translation>系统（%1）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The language of menus, panels and messages; applies at once</source>
+        <translation>菜单、面板和消息的语言；立即生效</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Light</source>
+        <translation>浅色</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dark</source>
+        <translation>深色</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dark suits a dim cell. Both themes keep colour for abnormal states only.</source>
+        <translation>深色适合光线较暗的工作站。两种主题都只对异常状态使用颜色。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Both settings apply at once and are kept for the next start. The --lang option overrides the language for one run.</source>
+        <translation>两项设置均立即生效，并保留到下次启动。--lang 选项可在单次运行中覆盖语言设置。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Close</source>
+        <translation>关闭</translation>
+    </message>
+</context>
+<context>
+    <name>specscan::ui::StatisticsPage</name>
+    <message>
+        <location filename="../ui/history/statistics_page.cpp" line="+103"/>
+        <source>Scratch</source>
+        <translation>划痕</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pit / dent</source>
+        <translation>凹坑</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dust</source>
+        <translation>灰尘</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Other</source>
+        <translation>其他</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Patch %1</source>
+        <translation>扫描块 %1</translation>
+    </message>
+    <message>
+        <location line="+256"/>
+        <source>No records database is open.</source>
+        <translation>未打开记录数据库。</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>The statistics could not be computed: %1 (%2)</source>
+        <translation>无法计算统计：%1（%2）</translation>
+    </message>
+    <message>
+        <location line="+46"/>
+        <source>%1 (the %2 largest of %3)</source>
+        <translation>%1（%3 项中最大的 %2 项）</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+24"/>
+        <location line="+146"/>
+        <source>Defects</source>
+        <translation>缺陷</translation>
+    </message>
+    <message>
+        <location line="-167"/>
+        <source>Cumulative %</source>
+        <translation>累计 %</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>no defects</source>
+        <translation>无缺陷</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Cumulative share</source>
+        <translation>累计占比</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Cycle time of the completed runs</source>
+        <translation>已完成运行的节拍时间</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>%1–%2 s</source>
+        <translation>%1–%2 秒</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+16"/>
+        <location line="+91"/>
+        <source>Runs</source>
+        <translation>运行次数</translation>
+    </message>
+    <message>
+        <location line="-95"/>
+        <source>no completed runs</source>
+        <translation>无已完成的运行</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cycle time</source>
+        <translation>节拍时间</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Yield per week</source>
+        <translation>每周良率</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Yield per day</source>
+        <translation>每日良率</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Yield %</source>
+        <translation>良率 %</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1 (%2)</source>
+        <translation>%1（%2）</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>no runs</source>
+        <translation>无运行</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Week from (inspected parts)</source>
+        <translation>周起始日（已检测零件数）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Day (inspected parts)</source>
+        <translation>日期（已检测零件数）</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <location line="+58"/>
+        <source>Yield</source>
+        <translation>良率</translation>
+    </message>
+    <message>
+        <location line="-45"/>
+        <source>–</source>
+        <translation>–</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+2"/>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+2"/>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 passed, %2 failed</source>
+        <translation>%1 个合格，%2 个不合格</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 of %2 reviewed defects rejected</source>
+        <translation>已复核的 %2 个缺陷中有 %1 个被拒绝</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Defects by class (Pareto)</source>
+        <translation>按类别统计缺陷（帕累托）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Defects by region (Pareto)</source>
+        <translation>按区域统计缺陷（帕累托）</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>No runs in this selection.</source>
+        <translation>此选择范围内没有运行。</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n run(s) selected; false alarms (rejected in review) are not counted as defects.</source>
+        <translation>
+            <numerusform>已选择 %n 次运行；误报（复核中被拒绝的）不计为缺陷。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>From</source>
+        <translation>从</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>To</source>
+        <translation>至</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Last 24 h</source>
+        <translation>最近 24 小时</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Last 7 days</source>
+        <translation>最近 7 天</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Last 30 days</source>
+        <translation>最近 30 天</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Serial</source>
+        <translation>序列号(&amp;S)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Lot</source>
+        <translation>批次(&amp;L)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Part number</source>
+        <translation>零件号(&amp;P)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Recipe</source>
+        <translation>配方(&amp;R)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>any</source>
+        <translation>任意</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Refresh</source>
+        <translation>刷新</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Inspected</source>
+        <translation>已检测</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>False-alarm rate</source>
+        <translation>误报率</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cycle time (mean)</source>
+        <translation>节拍时间（平均值）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cycle time (P95)</source>
+        <translation>节拍时间（P95）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Completed runs with a pass or fail verdict</source>
+        <translation>具有合格或不合格判定的已完成运行</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rejected / reviewed defects (unsure decisions are not counted)</source>
+        <translation>已拒绝 / 已复核的缺陷（不计“不确定”决定）</translation>
+    </message>
+</context>
+<context>
+    <name>specscan::ui::UsersDialog</name>
+    <message>
+        <location filename="../ui/users/users_dialog.cpp" line="+55"/>
+        <source>&amp;User name:</source>
+        <translation>用户名(&amp;U)：</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Role:</source>
+        <translation>角色(&amp;R)：</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>User:</source>
+        <translation>用户：</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&amp;Password:</source>
+        <translation>密码(&amp;P)：</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>R&amp;epeat password:</source>
+        <translation>重复密码(&amp;E)：</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>The two passwords differ.</source>
+        <translation>两次输入的密码不一致。</translation>
+    </message>
+    <message>
+        <location line="+60"/>
+        <location line="+93"/>
+        <source>Refused: %1</source>
+        <translation>被拒绝：%1</translation>
+    </message>
+    <message>
+        <location line="-62"/>
+        <source>Cannot read the accounts: %1</source>
+        <translation>无法读取账户：%1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>yes</source>
+        <translation>是</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+1"/>
+        <source>no</source>
+        <translation>否</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>until %1</source>
+        <translation>至 %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>never</source>
+        <translation>从未</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>&amp;Deactivate</source>
+        <translation>停用(&amp;D)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>&amp;Activate</source>
+        <translation>启用(&amp;A)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Only an admin can change accounts. You can see the list.</source>
+        <translation>只有管理员才能更改账户。您可以查看列表。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Accounts of this cell. Every change is written to the audit log with the old and the new value.</source>
+        <translation>此工作站的账户。每次更改都会连同旧值和新值写入审计日志。</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Another account change is still running.</source>
+        <translation>另一项账户更改仍在进行中。</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>create user %1</source>
+        <translation>创建用户 %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Created %1 (%2).</source>
+        <translation>已创建 %1（%2）。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>change the role of %1</source>
+        <translation>更改 %1 的角色</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 is now %2.</source>
+        <translation>%1 现在是%2。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>unlock %1</source>
+        <translation>解锁 %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 is unlocked.</source>
+        <translation>%1 已解锁。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>activate %1</source>
+        <translation>启用 %1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>deactivate %1</source>
+        <translation>停用 %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 is active.</source>
+        <translation>%1 已启用。</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1 is deactivated.</source>
+        <translation>%1 已停用。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>set the password of %1</source>
+        <translation>设置 %1 的密码</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The password of %1 is set.</source>
+        <translation>%1 的密码已设置。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>New User</source>
+        <translation>新建用户</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Change Role</source>
+        <translation>更改角色</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Role of %1:</source>
+        <translation>%1 的角色：</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Set Password</source>
+        <translation>设置密码</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Users</source>
+        <translation>用户</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>User</source>
+        <translation>用户</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Role</source>
+        <translation>角色</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Active</source>
+        <translation>已启用</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Locked</source>
+        <translation>已锁定</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Last login</source>
+        <translation>上次登录</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;New User...</source>
+        <translation>新建用户(&amp;N)...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Create an account with a role and an initial password</source>
+        <translation>创建一个带角色和初始密码的账户</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Change &amp;Role...</source>
+        <translation>更改角色(&amp;R)...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Operator: scans and reviews; engineer: also recipes, plans, cell and devices; admin: also users</source>
+        <translation>操作员：扫描和复核；工程师：另可管理配方、规划、工作站和设备；管理员：另可管理用户</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Unlock</source>
+        <translation>解锁(&amp;U)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Unlock an account locked after too many wrong passwords</source>
+        <translation>解锁因密码错误次数过多而被锁定的账户</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A deactivated account cannot log in; its records stay</source>
+        <translation>已停用的账户无法登录；其记录会保留</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Set &amp;Password...</source>
+        <translation>设置密码(&amp;P)...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Set a new password for the selected account</source>
+        <translation>为所选账户设置新密码</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Close</source>
+        <translation>关闭</translation>
     </message>
 </context>
 </TS>

@@ -6,11 +6,13 @@
 #include <QStringList>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "app/cli/cli_common.h"
 #include "core/cell/cell_description.h"
+#include "core/kinematics/pass_variants.h"
 #include "core/kinematics/reachability.h"
 #include "core/mesh/mesh_loader.h"
 #include "core/planning/plan_export.h"
@@ -225,6 +227,36 @@ void addReachabilityJson(QJsonObject& j, const core::ReachabilityReport& r) {
   j["reachability_s"] = r.checkS;
 }
 
+void addVariantsJson(QJsonObject& j, const core::PassVariantReport& v) {
+  j["reachable_patches_before_variants"] = static_cast<double>(v.before.reachable);
+  QJsonObject counts;
+  counts["reversed"] = static_cast<double>(v.reversed);
+  counts["tilted"] = static_cast<double>(v.tilted);
+  counts["tilted_reversed"] = static_cast<double>(v.tiltedReversed);
+  counts["as_planned"] = static_cast<double>(v.passes.size() - v.reversed - v.tilted - v.tiltedReversed);
+  j["variant_counts"] = counts;
+  j["variants_fixed"] = static_cast<double>(v.fixed);
+  j["variants_lost"] = static_cast<double>(v.lost);
+  j["pass_variants_s"] = v.seconds;
+}
+
+void printVariants(const core::PassVariantReport& v) {
+  const QLocale c = QLocale::c();
+  const QString out =
+      QString(
+          "  pass variants    %1 -> %2 passes reachable: %3 reversed, %4 tilted, %5 tilted and reversed "
+          "(%6 fixed, %7 lost) in %8 s\n")
+          .arg(v.before.reachable)
+          .arg(v.after.reachable)
+          .arg(v.reversed)
+          .arg(v.tilted)
+          .arg(v.tiltedReversed)
+          .arg(v.fixed)
+          .arg(v.lost)
+          .arg(c.toString(v.seconds, 'f', 3));
+  std::fputs(out.toLocal8Bit().constData(), stdout);
+}
+
 void printReachability(const core::ReachabilityReport& r, const std::string& cellName) {
   const QLocale c = QLocale::c();
   QString out;
@@ -365,6 +397,11 @@ int runPlan(const QStringList& arguments) {
                     "built-in default cell. With --cell, --urscript also uses its part pose and camera mount "
                     "unless --part-pose / --camera-mount are given.",
                     "FILE"});
+  parser.addOption({"pass-variants",
+                    "Replace each pass the arm cannot follow by the first variant it can (reversed, camera "
+                    "tilted about the travel within beta and the depth of view); the written plan carries "
+                    "it. Off by default: it takes several seconds and recovers about 1 % of the passes in "
+                    "the default cell."});
   parser.addOption({"json", "Print one JSON object instead of the summary."});
   if (!parser.parse(QStringList{"specscan-cli plan"} + arguments))
     return reportUsageError(parser.errorText());
@@ -411,8 +448,20 @@ int runPlan(const QStringList& arguments) {
   auto plan = core::planScan(loaded->mesh, *params, job);
   if (!plan) return reportError(plan.error());
 
-  auto reach = core::checkReachability(*plan, cell, core::ReachabilityParams{}, job);
-  if (!reach) return reportError(reach.error());
+  // With --pass-variants, unreachable passes get the first variant the arm can follow (changes the plan
+  // written below); an empty plan has nothing to improve.
+  std::optional<core::PassVariantReport> variants;
+  core::ReachabilityReport reach;
+  if (parser.isSet("pass-variants") && !plan->patches.empty()) {
+    auto improved = core::improveReachability(*plan, cell, core::PassVariantParams{}, job);
+    if (!improved) return reportError(improved.error());
+    variants = std::move(*improved);
+    reach = variants->after;
+  } else {
+    auto checked = core::checkReachability(*plan, cell, core::ReachabilityParams{}, job);
+    if (!checked) return reportError(checked.error());
+    reach = std::move(*checked);
+  }
 
   if (parser.isSet("out")) {
     if (auto ok = core::writePlanJson(*plan, parser.value("out").toStdString()); !ok)
@@ -430,11 +479,13 @@ int runPlan(const QStringList& arguments) {
   }
   if (parser.isSet("json")) {
     QJsonObject j = summaryJson(*plan);
-    addReachabilityJson(j, *reach);
+    addReachabilityJson(j, reach);
+    if (variants) addVariantsJson(j, *variants);
     std::printf("%s\n", QJsonDocument(j).toJson(QJsonDocument::Compact).constData());
   } else {
     printSummary(*plan);
-    printReachability(*reach, cellName);
+    printReachability(reach, cellName);
+    if (variants) printVariants(*variants);
   }
   return kExitOk;
 }

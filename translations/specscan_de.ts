@@ -210,7 +210,7 @@
 <context>
     <name>specscan::ui::CellHeader</name>
     <message>
-        <location filename="../ui/cell/cell_header.cpp" line="+134"/>
+        <location filename="../ui/cell/cell_header.cpp" line="+172"/>
         <location line="+72"/>
         <source>Disconnected</source>
         <translation>Getrennt</translation>
@@ -388,9 +388,14 @@
         <translation>Firmware-Aktualisierung</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+49"/>
         <source>NO CELL</source>
         <translation>KEINE ZELLE</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>NONE</source>
+        <translation>KEINE</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -399,11 +404,21 @@
     </message>
     <message>
         <location line="+0"/>
+        <source>SIM</source>
+        <translation>SIM</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>REAL CELL</source>
         <translation>REALE ZELLE</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+0"/>
+        <source>REAL</source>
+        <translation>REAL</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Every device is a simulator: nothing moves, images are rendered.</source>
         <translation>Alle Geräte sind Simulatoren: nichts bewegt sich, Bilder werden berechnet.</translation>
     </message>
@@ -443,9 +458,14 @@
         <translation>Roboter bewegt sich</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+7"/>
         <source>Cell: %1</source>
         <translation>Zelle: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stopped</source>
+        <translation>Gestoppt</translation>
     </message>
     <message>
         <location line="+6"/>
@@ -453,7 +473,7 @@
         <translation>Sicherheit: %1</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Robot safety mode: %1</source>
         <translation>Sicherheitsmodus des Roboters: %1</translation>
     </message>
@@ -577,7 +597,7 @@ Ein Schutzstopp wird nie automatisch zurückgesetzt: Ursache beseitigen, dann be
         <translation>Nächster Schritt: %1</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>Recipe: none</source>
         <translation>Rezept: keines</translation>
     </message>
@@ -1397,7 +1417,7 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
 <context>
     <name>specscan::ui::LocaliseDock</name>
     <message>
-        <location filename="../ui/localise/localise_dock.cpp" line="+157"/>
+        <location filename="../ui/localise/localise_dock.cpp" line="+164"/>
         <source>Localisation failed</source>
         <translation>Lokalisierung fehlgeschlagen</translation>
     </message>
@@ -1726,7 +1746,7 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
 <context>
     <name>specscan::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main/main_window.cpp" line="+76"/>
+        <location filename="../ui/main/main_window.cpp" line="+77"/>
         <source>Car &amp;Mirror Housing</source>
         <translation>Auto-&amp;Spiegelgehäuse</translation>
     </message>
@@ -1756,7 +1776,7 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
         <translation>Planung abgebrochen</translation>
     </message>
     <message>
-        <location line="+144"/>
+        <location line="+147"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -2092,7 +2112,7 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Open &amp;Recipe...</source>
+        <source>Open Reci&amp;pe...</source>
         <translation>&amp;Rezept öffnen...</translation>
     </message>
     <message>
@@ -2152,7 +2172,7 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
     </message>
     <message>
         <location filename="../ui/main/main_window.cpp" line="+37"/>
-        <location line="+116"/>
+        <location line="+119"/>
         <source>Cancelling...</source>
         <translation>Wird abgebrochen...</translation>
     </message>
@@ -2197,7 +2217,7 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
         <translation>%1 — %2 × %3 × %4 mm, %5 Dreiecke</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>SpecScan</source>
         <translation>SpecScan</translation>
     </message>
@@ -2427,20 +2447,20 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
 <context>
     <name>specscan::ui::PartView</name>
     <message>
-        <location filename="../ui/views/part_view.cpp" line="+597"/>
+        <location filename="../ui/views/part_view.cpp" line="+649"/>
         <source>%1 mm</source>
         <translation>%1 mm</translation>
     </message>
     <message>
-        <location line="+101"/>
-        <location line="+588"/>
+        <location line="+108"/>
+        <location line="+609"/>
         <source>No part loaded.
 Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file here.</source>
         <translation>Kein Teil geladen.
 Öffnen Sie eine Netz- oder CAD-Datei mit Datei ▸ Öffnen…, wählen Sie ein Demoteil oder ziehen Sie eine Datei hierher.</translation>
     </message>
     <message>
-        <location line="-309"/>
+        <location line="-311"/>
         <source>Regions N&lt;sub&gt;R&lt;/sub&gt; = %1 (γ = %2°)&lt;br&gt;Patches: %3&lt;br&gt;Coverage: %4 %&lt;br&gt;&lt;span style=&apos;color:#f28b82&apos;&gt;■&lt;/span&gt; not covered (coverage layer)</source>
         <translation>Regionen N&lt;sub&gt;R&lt;/sub&gt; = %1 (γ = %2°)&lt;br&gt;Patches: %3&lt;br&gt;Abdeckung: %4 %&lt;br&gt;&lt;span style=&apos;color:#f28b82&apos;&gt;■&lt;/span&gt; nicht abgedeckt (Ebene Abdeckung)</translation>
     </message>
@@ -3553,12 +3573,12 @@ zu diesem Fehler ist kein Bild gespeichert</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+511"/>
+        <location line="+510"/>
         <source>Preflight</source>
         <translation>Vorabprüfung</translation>
     </message>
     <message>
-        <location line="-509"/>
+        <location line="-508"/>
         <source>Localising</source>
         <translation>Lokalisiert</translation>
     </message>
@@ -3598,7 +3618,7 @@ zu diesem Fehler ist kein Bild gespeichert</translation>
         <translation>Fehlgeschlagen</translation>
     </message>
     <message>
-        <location line="+141"/>
+        <location line="+140"/>
         <source>The scan could not start</source>
         <translation>Der Scan konnte nicht starten</translation>
     </message>

@@ -210,7 +210,7 @@
 <context>
     <name>specscan::ui::CellHeader</name>
     <message>
-        <location filename="../ui/cell/cell_header.cpp" line="+134"/>
+        <location filename="../ui/cell/cell_header.cpp" line="+172"/>
         <location line="+72"/>
         <source>Disconnected</source>
         <translation>已断开</translation>
@@ -388,9 +388,14 @@
         <translation>正在更新固件</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+49"/>
         <source>NO CELL</source>
         <translation>无工作站</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>NONE</source>
+        <translation>无</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -399,11 +404,21 @@
     </message>
     <message>
         <location line="+0"/>
+        <source>SIM</source>
+        <translation>仿真</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>REAL CELL</source>
         <translation>真实工作站</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+0"/>
+        <source>REAL</source>
+        <translation>真实</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Every device is a simulator: nothing moves, images are rendered.</source>
         <translation>所有设备均为仿真器：不会有任何运动，图像由渲染生成。</translation>
     </message>
@@ -443,9 +458,14 @@
         <translation>机器人运动中</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+7"/>
         <source>Cell: %1</source>
         <translation>工作站：%1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stopped</source>
+        <translation>已停止</translation>
     </message>
     <message>
         <location line="+6"/>
@@ -453,7 +473,7 @@
         <translation>安全：%1</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Robot safety mode: %1</source>
         <translation>机器人安全模式：%1</translation>
     </message>
@@ -577,7 +597,7 @@ A protective stop is never reset automatically: remove the cause, then unlock it
         <translation>下一步：%1</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>Recipe: none</source>
         <translation>配方：无</translation>
     </message>
@@ -1396,7 +1416,7 @@ Frames %5, lines %6, incomplete %7, dropped %8</source>
 <context>
     <name>specscan::ui::LocaliseDock</name>
     <message>
-        <location filename="../ui/localise/localise_dock.cpp" line="+157"/>
+        <location filename="../ui/localise/localise_dock.cpp" line="+164"/>
         <source>Localisation failed</source>
         <translation>定位失败</translation>
     </message>
@@ -1725,7 +1745,7 @@ Frames %5, lines %6, incomplete %7, dropped %8</source>
 <context>
     <name>specscan::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main/main_window.cpp" line="+76"/>
+        <location filename="../ui/main/main_window.cpp" line="+77"/>
         <source>Car &amp;Mirror Housing</source>
         <translation>汽车后视镜壳体(&amp;M)</translation>
     </message>
@@ -1755,7 +1775,7 @@ Frames %5, lines %6, incomplete %7, dropped %8</source>
         <translation>规划已取消</translation>
     </message>
     <message>
-        <location line="+144"/>
+        <location line="+147"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -2091,8 +2111,8 @@ Frames %5, lines %6, incomplete %7, dropped %8</source>
     </message>
     <message>
         <location line="+1"/>
-        <source>Open &amp;Recipe...</source>
-        <translation>打开配方(&amp;E)...</translation>
+        <source>Open Reci&amp;pe...</source>
+        <translation>打开配方(&amp;P)...</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -2151,7 +2171,7 @@ Frames %5, lines %6, incomplete %7, dropped %8</source>
     </message>
     <message>
         <location filename="../ui/main/main_window.cpp" line="+37"/>
-        <location line="+116"/>
+        <location line="+119"/>
         <source>Cancelling...</source>
         <translation>正在取消...</translation>
     </message>
@@ -2196,7 +2216,7 @@ Frames %5, lines %6, incomplete %7, dropped %8</source>
         <translation>%1 — %2 × %3 × %4 mm，%5 个三角形</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>SpecScan</source>
         <translation>SpecScan</translation>
     </message>
@@ -2426,20 +2446,20 @@ Frames %5, lines %6, incomplete %7, dropped %8</source>
 <context>
     <name>specscan::ui::PartView</name>
     <message>
-        <location filename="../ui/views/part_view.cpp" line="+597"/>
+        <location filename="../ui/views/part_view.cpp" line="+649"/>
         <source>%1 mm</source>
         <translation>%1 mm</translation>
     </message>
     <message>
-        <location line="+101"/>
-        <location line="+588"/>
+        <location line="+108"/>
+        <location line="+609"/>
         <source>No part loaded.
 Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file here.</source>
         <translation>未加载零件。
 请通过“文件 ▸ 打开…”打开网格或 CAD 文件，选择演示零件，或将文件拖放到此处。</translation>
     </message>
     <message>
-        <location line="-309"/>
+        <location line="-311"/>
         <source>Regions N&lt;sub&gt;R&lt;/sub&gt; = %1 (γ = %2°)&lt;br&gt;Patches: %3&lt;br&gt;Coverage: %4 %&lt;br&gt;&lt;span style=&apos;color:#f28b82&apos;&gt;■&lt;/span&gt; not covered (coverage layer)</source>
         <translation>区域 N&lt;sub&gt;R&lt;/sub&gt; = %1（γ = %2°）&lt;br&gt;扫描片：%3&lt;br&gt;覆盖率：%4 %&lt;br&gt;&lt;span style=&apos;color:#f28b82&apos;&gt;■&lt;/span&gt; 未覆盖（覆盖率图层）</translation>
     </message>
@@ -3552,12 +3572,12 @@ the defect has no stored image</source>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+511"/>
+        <location line="+510"/>
         <source>Preflight</source>
         <translation>预检</translation>
     </message>
     <message>
-        <location line="-509"/>
+        <location line="-508"/>
         <source>Localising</source>
         <translation>正在定位</translation>
     </message>
@@ -3597,7 +3617,7 @@ the defect has no stored image</source>
         <translation>失败</translation>
     </message>
     <message>
-        <location line="+141"/>
+        <location line="+140"/>
         <source>The scan could not start</source>
         <translation>扫描无法开始</translation>
     </message>

@@ -333,8 +333,10 @@ struct SimOptions {
   bool quick = false;
   bool printSimulated = true;
   bool printMapping = true;
-  bool diagnose = false;  ///< one line per false positive / false negative of the default strategy
-  QString dumpDir;        ///< with diagnose: a PNG crop per false positive / negative written here
+  bool diagnose = false;       ///< one line per false positive / false negative of the default strategy
+  QString dumpDir;             ///< with diagnose: a PNG crop per false positive / negative written here
+  QString part;                ///< only this demo part ("mirror", "mouse", "bottle"); empty = all
+  std::vector<size_t> passes;  ///< only these tour indices (of the selected ones); empty = all
 };
 
 // One image of a pass (a long pass is cut into frames of at most kSimFrameLines lines).
@@ -349,6 +351,7 @@ int simulatedScans(const SimOptions& opt) {
                                                core::DetectorStrategy::kDefault};
   std::vector<double> allExact, allPaper;
   for (const char* part : parts) {
+    if (!opt.part.isEmpty() && QString(part).mid(5) != opt.part) continue;
     const auto t0 = Clock::now();
     auto loaded = core::loadMesh(part);
     if (!loaded) return reportError(loaded.error());
@@ -398,6 +401,13 @@ int simulatedScans(const SimOptions& opt) {
       if (near) selected.push_back(k);
     }
     if (opt.quick && selected.size() > 20) selected.resize(20);
+    if (!opt.passes.empty())
+      selected.erase(std::remove_if(selected.begin(), selected.end(),
+                                    [&](size_t k) {
+                                      return std::find(opt.passes.begin(), opt.passes.end(), k) ==
+                                             opt.passes.end();
+                                    }),
+                     selected.end());
 
     std::map<std::pair<int, int>, core::DetectionCounts> byRegion;  // (strategy, region)
     std::map<int, core::DetectionCounts> total;                     // strategy
@@ -743,6 +753,11 @@ int runDetectionBench(const QStringList& arguments) {
                     "each image with its truth and detections.",
                     "DIR"});
   parser.addOption({"bsdata", "Folder of BSData pitting (label/ and data/).", "DIR"});
+  parser.addOption({"part", "Simulated / mapping: only this demo part (mirror, mouse or bottle).", "NAME"});
+  parser.addOption({"passes",
+                    "Simulated / mapping: only these tour indices (comma-separated), to reproduce one "
+                    "diagnosed error quickly.",
+                    "LIST"});
   if (!parser.parse(QStringList{"specscan-cli bench detection"} + arguments))
     return reportUsageError(parser.errorText());
   if (parser.isSet("help")) {
@@ -774,6 +789,17 @@ int runDetectionBench(const QStringList& arguments) {
     so.quick = parser.isSet("quick");
     so.diagnose = parser.isSet("diagnose");
     so.dumpDir = parser.value("dump");
+    so.part = parser.value("part");
+    if (!so.part.isEmpty() && so.part != "mirror" && so.part != "mouse" && so.part != "bottle")
+      return reportUsageError("--part must be mirror, mouse or bottle");
+    if (parser.isSet("passes")) {
+      for (const QString& t : parser.value("passes").split(',', Qt::SkipEmptyParts)) {
+        bool ok = false;
+        const int k = t.trimmed().toInt(&ok);
+        if (!ok || k < 0) return reportUsageError("--passes: '" + t + "' is not a tour index >= 0");
+        so.passes.push_back(static_cast<size_t>(k));
+      }
+    }
     if (!so.dumpDir.isEmpty() && !QDir().mkpath(so.dumpDir))
       return reportUsageError("--dump: cannot create the folder " + so.dumpDir);
     so.printSimulated = only.isEmpty() || only == "simulated";

@@ -382,7 +382,12 @@ struct Lerp {
   float w = 0.0f;
 };
 
-Lerp cellLerp(int globalPos, int f, int cellsGlobal) {
+// The image's last cell may be partial (a frame of 2900 lines ends with a 4-line cell): its statistics
+// describe its own rows, so its centre is the middle of those rows, not of a full cell. Placing it a full
+// cell's half-width further out would stretch the last interpolation interval, and on a frame's last lines
+// (where shading rises towards a pass's end) the threshold would lag the background and a streak of shading
+// would cross it.
+Lerp cellLerp(int globalPos, int f, int cellsGlobal, int sizeGlobal) {
   const double c = (globalPos + 0.5) / f - 0.5;
   Lerp l;
   l.i0 = static_cast<int>(std::floor(c));
@@ -393,6 +398,15 @@ Lerp cellLerp(int globalPos, int f, int cellsGlobal) {
   } else if (l.i0 >= cellsGlobal - 1) {
     l.i0 = cellsGlobal - 1;
     l.w = 0.0f;
+  }
+  const int lastRows = sizeGlobal - (cellsGlobal - 1) * f;
+  if (cellsGlobal >= 2 && lastRows < f && l.i0 >= cellsGlobal - 2) {
+    // Centres in pixel coordinates: the second-to-last full cell's and the partial last cell's.
+    const double c0 = (cellsGlobal - 2) * f + 0.5 * f - 0.5;
+    const double c1 = (cellsGlobal - 1) * f + 0.5 * lastRows - 0.5;
+    const double t = (globalPos - c0) / (c1 - c0);
+    l.i0 = t >= 1.0 ? cellsGlobal - 1 : cellsGlobal - 2;
+    l.w = t >= 1.0 ? 0.0f : static_cast<float>(std::max(0.0, t));
   }
   return l;
 }
@@ -475,7 +489,7 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
   Workspace& ws = workspace();
   cv::Mat hiRows = scratch(ws.hiRows, ncy, w, CV_32F), loRows = scratch(ws.loRows, ncy, w, CV_32F);
   std::vector<Lerp> lx(static_cast<size_t>(w));
-  for (int x = 0; x < w; ++x) lx[x] = cellLerp(x, f, ncx);
+  for (int x = 0; x < w; ++x) lx[x] = cellLerp(x, f, ncx, w);
   std::vector<float> hiCell(static_cast<size_t>(ncx)), loCell(static_cast<size_t>(ncx));
   for (int cy = 0; cy < ncy; ++cy) {
     for (int cx = 0; cx < ncx; ++cx) {
@@ -499,7 +513,7 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
   cv::Mat mask = scratch(ws.mask, h, w, CV_8U);
   std::vector<float> thr(static_cast<size_t>(w));
   for (int y = 0; y < h; ++y) {
-    const Lerp ly = cellLerp(windowY0 + y, f, cellsGlobalY);
+    const Lerp ly = cellLerp(windowY0 + y, f, cellsGlobalY, imageHeight);
     // Outside the window's cells only inside the inexact margin (see contextRows()).
     const int c0 = std::clamp(ly.i0 - cellY0, 0, ncy - 1);
     const int c1 = std::clamp(ly.i0 + 1 - cellY0, 0, ncy - 1);

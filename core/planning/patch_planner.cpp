@@ -121,7 +121,8 @@ class Planner {
         fov_(params.optics.fieldOfViewM()),
         dov_(params.optics.depthOfViewM()),
         cosBeta_(std::cos(params.betaRad)),
-        halfSpacing_(0.5 * params.sampleSpacingM) {}
+        halfSpacing_(0.5 * params.sampleSpacingM),
+        overlap_(params.borderOverlapM < 0.0 ? 0.5 * params.sampleSpacingM : params.borderOverlapM) {}
 
   // Builds the patch of a cell: its normal from the cell's points (eq. 4), and a pass long and wide enough
   // for the whole grown cell (not only its sample points), so the surface between samples is scanned too.
@@ -197,6 +198,18 @@ class Planner {
     out.angleOk = p.maxAngleRad < params_.betaRad;
     out.ratio = std::max({p.lengthM / params_.maxScanLengthM, p.widthM / fov_, p.depthM / dov_,
                           p.maxAngleRad / params_.betaRad});
+    // The border overlap, within V_L and within V_F less the ROI's two guard pixels (the fit is judged on the
+    // cell without it).
+    const double kappa = params_.optics.pixelFootprintM();
+    const int n = params_.optics.pixels;
+    const double ox = std::clamp(0.5 * (params_.maxScanLengthM - p.lengthM), 0.0, overlap_);
+    const double oy = std::clamp(0.5 * ((n - 2) * kappa - p.widthM), 0.0, overlap_);
+    xmin -= ox;
+    xmax += ox;
+    ymin -= oy;
+    ymax += oy;
+    p.lengthM = xmax - xmin;
+    p.widthM = ymax - ymin;
 
     // The centre line runs along x at the middle of the width, in the focal plane at the middle of the depth.
     const double yc = 0.5 * (ymin + ymax), zc = 0.5 * (zmin + zmax);
@@ -216,8 +229,6 @@ class Planner {
     p.T_part_cameraEnd.linear() = Rc;
     p.T_part_cameraEnd.translation() = p.T_part_cameraStart.translation() + p.lengthM * x;
     p.lineRateHz = params_.optics.lineRateHz(params_.speedMps);
-    const double kappa = params_.optics.pixelFootprintM();
-    const int n = params_.optics.pixels;
     // ROI across the line: the patch width plus one pixel each side, in steps of 8 px (GigE cameras'
     // increment).
     int roi = static_cast<int>(std::ceil(p.widthM / kappa)) + 2;
@@ -315,7 +326,7 @@ class Planner {
   const std::vector<Eigen::Vector3d>& points_;
   const std::vector<Eigen::Vector3d>& normals_;
   const PatchPlanParams& params_;
-  double fov_, dov_, cosBeta_, halfSpacing_;
+  double fov_, dov_, cosBeta_, halfSpacing_, overlap_;
   bool cancelled_ = false;
   size_t checks_ = 0;
   int depth_ = 0;  // recursion depth of refine(), bounded as a last guard

@@ -34,6 +34,14 @@ struct PatchPlanParams {
   /// of a cell is judged from its points and their slopes over this distance, so the surface between samples
   /// stays in focus too, and neighbouring passes overlap by at least this much.
   double sampleSpacingM = 0.0;
+  /// Border overlap: every pass reaches this far beyond its cell on each side, across the line and along the
+  /// travel, as far as V_F and V_L allow (the cell itself, not the overlap, is what must fit eqs. 6 and 7).
+  /// Neighbouring cells tile the region in the region's frame, but each pass is square to its own normal, so
+  /// on a curved surface their borders part by up to (depth difference) x tan(normal difference): slivers of
+  /// a few to a few hundred micrometres that no pass sees. Surface in the overlap counts as seen only where
+  /// it is within V_D / 2 and beta of the pass (coverage checks each point). < 0 (default): half the sample
+  /// spacing; 0: none.
+  double borderOverlapM = -1.0;
 };
 
 /// One linear pass of the camera. Frames are right-handed; transforms map the child frame into the part

@@ -42,6 +42,8 @@ class StageJob {
 };
 
 constexpr double kDeg = M_PI / 180.0;
+// The dense sample around coverage gaps has this fraction of the planning sample spacing (16 x the density).
+constexpr double kGapSampleSpacingFraction = 0.25;
 
 // Drops the exterior points that lie on the face the part rests on: the camera cannot get under the table.
 size_t dropTableContact(const Mesh& mesh, const SurfaceSamples& samples, double tolerance,
@@ -152,7 +154,7 @@ Result<void> sampleAroundGaps(const Mesh& mesh, const SurfaceSamples& check,
       area += mesh.triangleArea(t);
     }
   if (local.triangles.empty()) return {};
-  const double fine = 0.25 * spacing;
+  const double fine = kGapSampleSpacingFraction * spacing;
   SamplingParams sp;
   sp.count = static_cast<size_t>(std::clamp(area / (fine * fine), 1.0, 1000000.0));
   sp.seed = seed;
@@ -429,9 +431,15 @@ Result<ScanPlan> planScan(const Mesh& meshIn, const PlanParams& params, JobConte
         return Error(ok.error()).withContext("sampling around coverage gaps");
       gapPoints.insert(gapPoints.end(), densePoints.begin(), densePoints.end());
       gapNormals.insert(gapNormals.end(), denseNormals.begin(), denseNormals.end());
+      // Gap passes are planned on the dense local sample: its spacing (a quarter of the planning spacing)
+      // bounds the surface between its points, so their depth allowance is that much tighter and their cells
+      // split less; their border overlap stays half the planning spacing, like the adaptive-ROI passes'.
+      PatchPlanParams gapParams = patchParams;
+      gapParams.sampleSpacingM = kGapSampleSpacingFraction * patchParams.sampleSpacingM;
+      gapParams.borderOverlapM = 0.5 * patchParams.sampleSpacingM;
       auto filled =
-          fillCoverageGaps(gapPoints, gapNormals, gapIndices, params.segmentation.gammaRad, reach,
-                           patchParams, plan.points, plan.normals, plan.regions, plan.patches, gapJob.get(),
+          fillCoverageGaps(gapPoints, gapNormals, gapIndices, params.segmentation.gammaRad, reach, gapParams,
+                           plan.points, plan.normals, plan.regions, plan.patches, gapJob.get(),
                            budget > st.gapFillPatches ? budget - st.gapFillPatches : 0);
       if (!filled) return Error(filled.error()).withContext("filling coverage gaps");
       const double dt = seconds(tg, Clock::now());

@@ -47,8 +47,9 @@ struct PlanParams {
   /// planning cloud for a full re-plan (false: the re-plan of earlier versions).
   bool gapFill = true;
   /// Gap passes also take the check points within this many planning sample spacings of a gap, so they reach
-  /// over the surface around it.
-  double gapNeighbourhoodSpacings = 2.0;
+  /// over the surface around it (3: the demo mirror keeps 6 of 62,136 check points uncovered with 1,174 gap
+  /// passes, against 13 with 998 at 2 and 6 with 1,322 at 4).
+  double gapNeighbourhoodSpacings = 3.0;
   /// Gap passes may add at most this fraction of the adaptive-ROI passes (all rounds together), so a mesh
   /// with sharp edges or rough facets, where gaps need many tiny passes, keeps a plan of sensible size; the
   /// gaps left out are counted (PlanStats::gapFillSkipped) and stay uncovered.

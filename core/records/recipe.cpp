@@ -183,6 +183,7 @@ Result<void> readPlan(const json& obj, PlanParams& p, std::vector<std::string>* 
     return fieldError("plan.normals",
                       "must be \"mesh_interpolated\", \"mesh_face\" or \"pcl\", got \"" + s + "\"");
   SPECSCAN_TRY(r.number("max_scan_length_m", p.patches.maxScanLengthM));
+  SPECSCAN_TRY(r.number("border_overlap_m", p.patches.borderOverlapM));
   SPECSCAN_TRY(r.number("speed_mps", p.patches.speedMps));
   SPECSCAN_TRY(r.number("acceleration_mps2", p.patches.accelerationMps2));
   SPECSCAN_TRY(r.number("transfer_speed_mps", p.transferSpeedMps));
@@ -265,6 +266,7 @@ json planJson(const PlanParams& p) {
               {"exterior", exteriorName(p.exterior.mode)},
               {"normals", normalsName(p.normals)},
               {"max_scan_length_m", p.patches.maxScanLengthM},
+              {"border_overlap_m", p.patches.borderOverlapM},
               {"speed_mps", p.patches.speedMps},
               {"acceleration_mps2", p.patches.accelerationMps2},
               {"transfer_speed_mps", p.transferSpeedMps},
@@ -416,6 +418,10 @@ Result<void> validateRecipe(const Recipe& r) {
   SPECSCAN_TRY(positive("plan.transfer_acceleration_mps2", p.transferAccelerationMps2));
   if (p.coverageRounds < 1 || p.coverageRounds > 20)
     return fieldError("plan.coverage_rounds", "must be in [1, 20], got " + std::to_string(p.coverageRounds));
+  if (!(p.patches.borderOverlapM >= -1.0 && p.patches.borderOverlapM <= 0.01))
+    return fieldError(
+        "plan.border_overlap_m",
+        "must be in [0, 0.01] m, or -1 for half the sample spacing, got " + num(p.patches.borderOverlapM));
   if (!(p.gapNeighbourhoodSpacings >= 0.0 && p.gapNeighbourhoodSpacings <= 100.0))
     return fieldError("plan.gap_neighbourhood_spacings",
                       "must be in [0, 100], got " + num(p.gapNeighbourhoodSpacings));

@@ -273,6 +273,34 @@ class TestDefectDetector : public QObject {
     QCOMPARE(static_cast<int>(detect(img, noSharpness).size()), 2);
   }
 
+  void dentCutByTheFrameBorderIsFound() {
+    // A dent 180 px across whose centre lies beyond the frame's right border (a narrow field, 320 px): a
+    // bright plateau behind a sharp rim, cut by the border, is found once and reaches the border.
+    Image img = darkSurface(320, 1024, 21);
+    for (int y = 0; y < 1024; ++y)
+      for (int x = 0; x < 320; ++x)
+        if (std::hypot(x - 330.0, y - 500.0) < 90.0) addAt(img, x, y, 90.0);
+    const auto dets = detect(img, params(DetectorStrategy::kDefault));
+    QCOMPARE(static_cast<int>(dets.size()), 1);
+    QVERIFY(dets[0].box.right() >= 318);
+    QVERIFY(qAbs(dets[0].box.y + dets[0].box.height / 2.0 - 500) < 8);
+  }
+
+  void shadingRisingToTheFramesLastLinesIsNotADefect() {
+    // A frame of 1012 lines (its last statistics cell holds 4 lines) whose last lines brighten smoothly, as
+    // shading does at a pass's end: the threshold follows the background to the last line, nothing is found.
+    // A scratch in the same frame is still found.
+    const int h = 1012;
+    Image img = darkSurface(1024, h, 23);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < 1024; ++x) addAt(img, x, y, 70.0 * std::exp((y - (h - 1)) / 25.0));
+    for (int x = 300; x < 600; ++x)
+      for (int t = -1; t <= 1; ++t) addAt(img, x, 400 + t, 60.0);
+    const auto dets = detect(img, params(DetectorStrategy::kDefault));
+    QCOMPARE(static_cast<int>(dets.size()), 1);
+    QVERIFY(qAbs(dets[0].box.y - 399) <= 3);
+  }
+
   void newParametersAreValidated() {
     DetectorParams s;
     s.minEdgeSharpness = -0.1;

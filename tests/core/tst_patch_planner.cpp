@@ -153,6 +153,31 @@ class TestPatchPlanner : public QObject {
     QVERIFY(patches.ok());
     checkPatches(*patches, c, p);
   }
+  void borderOverlap() {
+    // Every pass reaches half a sample spacing beyond its cell (within V_F and V_L); 0 turns it off. The
+    // points and the fit (eqs. 6 and 7) are the same either way.
+    const Mesh m = makeMirrorHousing(32);
+    const Cloud c = sampleWithFaceNormals(m, 4000);
+    const Segmentation s = binByDirection(c.normals);
+    PatchPlanParams p;
+    p.sampleSpacingM = std::sqrt(m.area() / 4000.0);
+    auto grown = planPatches(c.points, c.normals, s, p);
+    p.borderOverlapM = 0.0;
+    auto bare = planPatches(c.points, c.normals, s, p);
+    QVERIFY(grown.ok() && bare.ok());
+    QCOMPARE(grown->size(), bare->size());
+    const double o = 0.5 * p.sampleSpacingM;
+    const double usable = (p.optics.pixels - 2) * p.optics.pixelFootprintM();
+    for (size_t k = 0; k < grown->size(); ++k) {
+      const Patch &g = (*grown)[k], &b = (*bare)[k];
+      QVERIFY(g.points == b.points);
+      QVERIFY(patchFitRatio(g, c.points, c.normals, p) <= 1.0 + 1e-9);
+      QVERIFY(std::abs(g.lengthM - std::min(b.lengthM + 2.0 * o, p.maxScanLengthM)) < 1e-9);
+      QVERIFY(std::abs(g.widthM - std::max(b.widthM, std::min(b.widthM + 2.0 * o, usable))) < 1e-9);
+      QVERIFY(g.roiWidthPx * p.optics.pixelFootprintM() >= g.widthM);
+    }
+    checkPatches(*grown, c, p);
+  }
   void badParameters() {
     const Cloud c = sampleWithFaceNormals(makeMouseShell(32), 500);
     const Segmentation s = binByDirection(c.normals);

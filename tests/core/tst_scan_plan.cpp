@@ -83,11 +83,12 @@ class TestScanPlan : public QObject {
   void demoParts_data() {
     QTest::addColumn<QString>("part");
     QTest::addColumn<double>("minCoverable");
-    // The figures reached at the defaults (4 coverage rounds: adaptive-ROI passes, then 3 gap fills).
-    QTest::newRow("mirror") << "demo:mirror" << 0.9993;
-    QTest::newRow("mouse") << "demo:mouse" << 0.9998;
-    QTest::newRow("bottle") << "demo:bottle" << 0.9998;
-    QTest::newRow("ycb-bottle") << "demo:ycb-bottle" << 0.9998;
+    // The figures reached at the defaults (4 coverage rounds: adaptive-ROI passes, then 3 gap fills):
+    // 99.990 / 99.998 / 99.995 / 99.992 %.
+    QTest::newRow("mirror") << "demo:mirror" << 0.9999;
+    QTest::newRow("mouse") << "demo:mouse" << 0.9999;
+    QTest::newRow("bottle") << "demo:bottle" << 0.9999;
+    QTest::newRow("ycb-bottle") << "demo:ycb-bottle" << 0.9999;
   }
   void demoParts() {
     QFETCH(QString, part);
@@ -132,11 +133,11 @@ class TestScanPlan : public QObject {
       // pepper) have rough facets where the gap-pass budget stops the fill.
       double minCoverable;
     };
-    for (const M& m : {M{"trimesh/unit_sphere.STL", LengthUnit::kInch, 0.9995},
-                       M{"trimesh/capsule.obj", LengthUnit::kInch, 0.9995},
-                       M{"trimesh/round.stl", LengthUnit::kMillimetre, 0.998},
-                       M{"trimesh/fuze.obj", LengthUnit::kMetre, 0.93},
-                       M{"tri_bell_pepper/yellow_bell_pepper_no_stem_low.gltf", LengthUnit::kMetre, 0.969}}) {
+    for (const M& m : {M{"trimesh/unit_sphere.STL", LengthUnit::kInch, 0.9999},
+                       M{"trimesh/capsule.obj", LengthUnit::kInch, 0.9999},
+                       M{"trimesh/round.stl", LengthUnit::kMillimetre, 0.9997},
+                       M{"trimesh/fuze.obj", LengthUnit::kMetre, 0.994},
+                       M{"tri_bell_pepper/yellow_bell_pepper_no_stem_low.gltf", LengthUnit::kMetre, 0.997}}) {
       MeshLoadOptions o;
       o.units = m.unit;
       auto mesh = loadMesh((root + m.file).toStdString(), o);

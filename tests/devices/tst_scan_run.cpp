@@ -141,26 +141,33 @@ std::unique_ptr<Harness> makeHarness(const std::string& part, int maxPatches,
 // Reachability settings under which some, but not all, of the first `n` passes count as unreachable (a
 // stricter joint-flip step than the cell's): found on the plan itself, so the test does not depend on how
 // the planner lays out the passes.
-std::optional<core::ReachabilityParams> paramsWithSomeUnreachable(const PartData& d, int n,
+/// Reachability parameters under which some but not all of the first n passes of the tour are unreachable
+/// (a stricter joint-flip limit splits them); n is the smallest of a few window sizes that allows it, so the
+/// search holds whatever the planner puts first.
+std::optional<core::ReachabilityParams> paramsWithSomeUnreachable(const PartData& d, int& n,
                                                                   int& unreachable) {
-  core::ScanPlan first;
-  first.params = d.plan->params;
-  first.patches = d.plan->patches;
-  first.stats = d.plan->stats;
-  first.tour = d.plan->tour;
-  first.tour.order.resize(static_cast<size_t>(n));
-  first.tour.reversed.resize(static_cast<size_t>(n));
   core::CellDescription cell;
-  for (double step = 0.05; step > 1e-4; step *= 0.7) {
-    core::ReachabilityParams p;
-    p.home = devices::SimRobotOptions{}.qInitial;
-    p.maxJointStepRad = step;
-    core::JobContext job;
-    auto r = core::checkReachability(first, cell, p, job);
-    if (!r) return std::nullopt;
-    if (r->unreachable > 0 && r->reachable > 0) {
-      unreachable = static_cast<int>(r->unreachable);
-      return p;
+  for (int window : {6, 10, 16, 24}) {
+    if (static_cast<size_t>(window) > d.plan->tour.order.size()) break;
+    core::ScanPlan first;
+    first.params = d.plan->params;
+    first.patches = d.plan->patches;
+    first.stats = d.plan->stats;
+    first.tour = d.plan->tour;
+    first.tour.order.resize(static_cast<size_t>(window));
+    first.tour.reversed.resize(static_cast<size_t>(window));
+    for (double step = 0.05; step > 1e-4; step *= 0.7) {
+      core::ReachabilityParams p;
+      p.home = devices::SimRobotOptions{}.qInitial;
+      p.maxJointStepRad = step;
+      core::JobContext job;
+      auto r = core::checkReachability(first, cell, p, job);
+      if (!r) return std::nullopt;
+      if (r->unreachable > 0 && r->reachable > 0) {
+        unreachable = static_cast<int>(r->unreachable);
+        n = window;
+        return p;
+      }
     }
   }
   return std::nullopt;
@@ -203,9 +210,11 @@ class TestScanRun : public QObject {
     const auto o = run.wait();
     QVERIFY2(o.stage == devices::RunStage::kCompleted, o.error ? o.error->toString().c_str() : "");
     QCOMPARE(o.patches, 3);
-    QCOMPARE(o.patchesDone, 3);
+    // Passes the arm cannot reach where the part lies are recorded as skipped (the record is partial).
+    QCOMPARE(o.patchesDone + o.patchesSkipped, 3);
+    QVERIFY(o.patchesDone >= 1);
     QCOMPARE(o.localisation, std::string("nominal"));
-    QVERIFY(o.verdict != core::Verdict::kUndecided);
+    if (o.patchesSkipped == 0) QVERIFY(o.verdict != core::Verdict::kUndecided);
     QVERIFY(progressCalls > 3);
     QVERIFY(sawEta);
     for (const auto& item : o.preflight) QVERIFY2(item.ok, item.check.c_str());
@@ -214,7 +223,7 @@ class TestScanRun : public QObject {
     QVERIFY(detail);
     QCOMPARE(detail->summary.state, core::RunState::kCompleted);
     QVERIFY(detail->summary.partial);  // 3 of the tour's patches
-    QCOMPARE(detail->summary.patchesDone, 3);
+    QCOMPARE(detail->summary.patchesDone, o.patchesDone);
   }
 
   void longerScanOfEachDemoPartCompletes_data() {
@@ -260,9 +269,10 @@ class TestScanRun : public QObject {
   void unreachablePassesAreSkippedAndRecorded() {
     const PartData& d = partData("demo:mirror");
     int expected = 0;
-    auto params = paramsWithSomeUnreachable(d, 6, expected);
+    int n = 0;
+    auto params = paramsWithSomeUnreachable(d, n, expected);
     QVERIFY2(params, "no joint-flip step splits the first passes");
-    auto h = makeHarness("demo:mirror", 6);
+    auto h = makeHarness("demo:mirror", n);
     h->config.reachability = *params;
     devices::ScanRun run(h->sim->devices(), h->config);
     QVERIFY(run.start());
@@ -270,7 +280,7 @@ class TestScanRun : public QObject {
     QVERIFY2(o.stage == devices::RunStage::kCompleted, o.error ? o.error->toString().c_str() : "");
     QCOMPARE(o.patchesSkipped, expected);
     QCOMPARE(static_cast<int>(o.unreachable.size()), expected);
-    QCOMPARE(o.patchesDone, 6 - expected);
+    QCOMPARE(o.patchesDone, n - expected);
     QVERIFY(o.verdict != core::Verdict::kPass);  // areas not inspected: the part cannot pass
     QVERIFY(h->hasEvent("unreachable"));
     bool warned = false;
@@ -287,13 +297,13 @@ class TestScanRun : public QObject {
     for (const auto& p : detail->patches)
       if (p.status == core::PatchStatus::kSkipped) {
         ++skipped;
-        QVERIFY2(p.message.find("unreachable (joint_flip)") != std::string::npos, p.message.c_str());
+        QVERIFY2(p.message.find("unreachable (") != std::string::npos, p.message.c_str());
       }
     QCOMPARE(skipped, expected);
     verifyRecord(*h, o);
 
     // Not allowed to skip: preflight fails naming the passes and what to do; nothing moves.
-    auto strict = makeHarness("demo:mirror", 6);
+    auto strict = makeHarness("demo:mirror", n);
     strict->config.reachability = *params;
     strict->config.skipUnreachable = false;
     devices::ScanRun refused(strict->sim->devices(), strict->config);

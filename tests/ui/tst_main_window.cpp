@@ -7,6 +7,7 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QRandomGenerator>
+#include <QScopeGuard>
 #include <QSet>
 #include <QSettings>
 #include <QSignalSpy>
@@ -16,9 +17,13 @@
 #include <QToolBar>
 #include <QTranslator>
 #include <QtTest>
+#include <algorithm>
 #include <cstdlib>
 #include <memory>
 
+#include "devices/sim/sim_robot.h"
+#include "ui/cell/cell_header.h"
+#include "ui/cell/cell_status.h"
 #include "ui/main/app_translations.h"
 #include "ui/main/log_dock.h"
 #include "ui/main/main_window.h"
@@ -26,6 +31,7 @@
 #include "ui/views/part_view.h"
 
 using specscan::ui::MainWindow;
+using specscan::ui::Stage;
 
 // VTK needs its OpenGL format as the default before QApplication exists; QTEST_MAIN creates the application,
 // so this runs as a static constructor before main().
@@ -80,6 +86,8 @@ class TestMainWindow : public QObject {
   void badFileFailsAndKeepsThePart();
   void newerLoadSupersedesOlder();
   void cancelStopsALoad();
+  void fitsA1280PixelScreenInEveryStage();
+  void protectiveStopStaysReadableWhenNarrow();
   void germanTranslationTranslatesMenus();
   void docksHaveNamesAndLayoutRoundTrips();
   void cleanupTestCase();
@@ -216,6 +224,142 @@ void TestMainWindow::cancelStopsALoad() {
   QCOMPARE(loaded.count(), 0);
   QVERIFY(!window_->isLoading());
   QCOMPARE(window_->currentSource(), QStringLiteral("demo:mouse"));
+}
+
+namespace {
+
+// The widest widgets under `root` by minimum width (what holds a window wide when a test fails).
+void logWidestChildren(QWidget* root, int depth = 0) {
+  if (depth > 4) return;
+  QList<QWidget*> children;
+  for (QObject* o : root->children())
+    if (auto* w = qobject_cast<QWidget*>(o); w && w->isVisibleTo(root) && !w->isWindow()) children << w;
+  std::sort(children.begin(), children.end(), [](QWidget* a, QWidget* b) {
+    return a->minimumSizeHint().width() > b->minimumSizeHint().width();
+  });
+  for (int i = 0; i < std::min<int>(2, children.size()); ++i) {
+    QWidget* w = children[i];
+    const int minimum = std::max(w->minimumWidth(), w->minimumSizeHint().width());
+    if (minimum < 200) continue;
+    qInfo("%*s%s %s: minimum %d px", 2 * depth + 4, "", w->metaObject()->className(),
+          qPrintable(w->objectName()), minimum);
+    logWidestChildren(w, depth + 1);
+  }
+}
+
+QString outputDir() {
+  const QString dir = QStringLiteral(SPECSCAN_TEST_OUTPUT_DIR);
+  QDir().mkpath(dir);
+  return dir;
+}
+
+}  // namespace
+
+// Plant PCs have 1280 to 1600 px wide screens: every stage, with its docks shown, fits 1280 px.
+void TestMainWindow::fitsA1280PixelScreenInEveryStage() {
+  const auto restore = qScopeGuard([this] {
+    window_->setStage(Stage::kPart);
+    window_->resize(1200, 800);
+  });
+  const char* names[] = {"part", "plan", "localise", "scan", "review"};
+  QStringList tooWide;
+  for (int i = 0; i < specscan::ui::kStageCount; ++i) {
+    window_->setStage(static_cast<Stage>(i));
+    QCoreApplication::processEvents();
+    int docks = 0;
+    for (QDockWidget* dock : window_->findChildren<QDockWidget*>()) {
+      if (!dock->isVisible()) continue;
+      ++docks;
+      qInfo("  %s dock %s: minimum %d px", names[i], qPrintable(dock->objectName()),
+            dock->minimumSizeHint().width());
+    }
+    const int minimum = window_->minimumSizeHint().width();
+    qInfo("%s stage: %d docks shown, window minimum %d px (header %d px)", names[i], docks, minimum,
+          window_->cellHeader()->minimumSizeHint().width());
+    if (minimum > 1280) {
+      logWidestChildren(window_.get());
+      for (QDockWidget* dock : window_->findChildren<QDockWidget*>())
+        if (dock->isVisible() && dock->minimumSizeHint().width() > 260) logWidestChildren(dock);
+    }
+    QVERIFY(docks >= 1);
+    if (minimum > 1280) tooWide << QLatin1String(names[i]);
+  }
+  QVERIFY2(tooWide.isEmpty(), qPrintable(tooWide.join(QLatin1Char(' '))));
+
+  // What the operator sees on a 1280 x 800 screen.
+  for (const Stage stage : {Stage::kScan, Stage::kReview}) {
+    window_->setStage(stage);
+    QCoreApplication::processEvents();
+    window_->resize(1280, 800);  // as a maximised window on a 1280 x 800 screen
+    QTest::qWait(300);
+    qInfo("%s stage at 1280 px: window %d px wide, minimum %d px", stage == Stage::kScan ? "scan" : "review",
+          window_->width(), window_->minimumSizeHint().width());
+    QVERIFY2(window_->width() == 1280, qPrintable(QString::number(window_->width())));
+    const QString file =
+        outputDir() + (stage == Stage::kScan ? QStringLiteral("/ui_main_window_1280_scan.png")
+                                             : QStringLiteral("/ui_main_window_1280_review.png"));
+    QVERIFY(window_->grab().save(file));
+    qInfo("saved %s", qPrintable(file));
+  }
+}
+
+// A protective stop is never shortened: on the narrowest window the header still reads it in full.
+void TestMainWindow::protectiveStopStaysReadableWhenNarrow() {
+  specscan::devices::SimRobotOptions options;
+  options.timeScale = 1.0;
+  auto robot = std::make_shared<specscan::devices::SimRobot>(options);
+  specscan::ui::CellDevices devices;
+  devices.robot = robot;
+  window_->setDevices(devices);
+  const auto restore = qScopeGuard([this, robot] {
+    (void)robot->unlockProtectiveStop();  // already unlocked when the test passed
+    window_->setDevices(specscan::ui::CellDevices{});
+    window_->setStage(Stage::kPart);
+    window_->resize(1200, 800);
+  });
+  specscan::ui::CellStatus* status = window_->cellStatus();
+  specscan::ui::CellHeader* header = window_->cellHeader();
+  QTRY_VERIFY_WITH_TIMEOUT(status->robotState().has_value(), 10000);
+  window_->setStage(Stage::kScan);
+  const int normalMinimum = header->minimumSizeHint().width();
+  QCoreApplication::processEvents();
+  qInfo("scan stage with a robot, no stop: window minimum %d px", window_->minimumSizeHint().width());
+
+  robot->injectProtectiveStop(status->robotState()->time + 0.05, "test: light curtain");
+  QTRY_COMPARE_WITH_TIMEOUT(header->stopText(), QStringLiteral("PROTECTIVE STOP"), 5000);
+  QCoreApplication::processEvents();
+  const int narrowest = std::max(1024, window_->minimumSizeHint().width());
+  window_->resize(narrowest, 800);
+  QTest::qWait(300);
+  qInfo("header minimum %d px normal, %d px in a protective stop; window %d px", normalMinimum,
+        header->minimumSizeHint().width(), window_->width());
+  QVERIFY(window_->minimumSizeHint().width() <= 1280);
+  for (const char* name : {"headerStop", "headerSafety", "headerCellState"}) {
+    auto* label = header->findChild<QLabel*>(QLatin1String(name));
+    QVERIFY(label);
+    QVERIFY2(!label->text().contains(QChar(0x2026)), qPrintable(label->text()));
+    QVERIFY2(label->width() >= label->fontMetrics().horizontalAdvance(label->text()),
+             qPrintable(QStringLiteral("%1: %2 px").arg(label->text()).arg(label->width())));
+  }
+  QCOMPARE(header->findChild<QLabel*>(QStringLiteral("headerStop"))->text(),
+           QStringLiteral("PROTECTIVE STOP"));
+  QVERIFY(header->findChild<QLabel*>(QStringLiteral("headerSafety"))
+              ->text()
+              .contains(QLatin1String("Protective stop")));
+  QVERIFY(header->findChild<QLabel*>(QStringLiteral("headerCellState"))
+              ->text()
+              .contains(QLatin1String("Stopped")));
+  QVERIFY(window_->grab().save(outputDir() + QStringLiteral("/ui_main_window_narrow_protective_stop.png")));
+
+  QVERIFY(robot->unlockProtectiveStop());
+  QTRY_COMPARE_WITH_TIMEOUT(header->stopText(), QStringLiteral("No stop"), 5000);
+
+  // Meanwhile the calm device lights gave way to a dot; without a stop they show at least their short names.
+  window_->resize(1280, 800);
+  QTest::qWait(200);
+  auto* light = header->findChild<QLabel*>(QStringLiteral("headerLightLineCamera"));
+  QVERIFY(light && light->text().contains(QStringLiteral("\u25CB")));
+  QVERIFY2(light->text().contains(QLatin1String("Line")), qPrintable(light->text()));
 }
 
 void TestMainWindow::germanTranslationTranslatesMenus() {

@@ -14,6 +14,7 @@
 #include <QSurfaceFormat>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QThread>
 #include <QTimer>
 #include <QToolButton>
 #include <QUndoStack>
@@ -23,6 +24,7 @@
 #include <limits>
 #include <memory>
 
+#include "core/mesh/mesh_loader.h"
 #include "devices/sim/sim_robot.h"
 #include "ui/cell/cell_header.h"
 #include "ui/cell/cell_status.h"
@@ -75,6 +77,7 @@ class TestPlanStage : public QObject {
   void parameterEditsUndoAndRedo();
   void lineRateAboveTheCameraMaximumIsRed();
   void eventLoopTurnsWhilePlanningOneMillionPoints();
+  void progressDoesNotQueueUpBehindABusyWindow();
   void cancelStopsALargePlan();
   void pathPreviewSteps();
   void protectiveStopShowsInTheHeader();
@@ -334,6 +337,30 @@ void TestPlanStage::eventLoopTurnsWhilePlanningOneMillionPoints() {
     QVERIFY(waitFor([&] { return !cancelled.isEmpty(); }, 5000));
   }
   QVERIFY(!window_->isPlanning());
+}
+
+void TestPlanStage::progressDoesNotQueueUpBehindABusyWindow() {
+  // A window busy for a while (a slow software-OpenGL frame) must find at most one progress update waiting,
+  // not one per planner tick: otherwise the finished plan waits behind a queue of repaints.
+  specscan::core::Result<specscan::core::LoadedMesh> loaded = specscan::core::loadMesh("demo:mirror");
+  QVERIFY(loaded);
+  auto mesh = std::make_shared<const specscan::core::Mesh>(loaded.value().mesh);
+  specscan::core::PlanParams params = window_->planDock()->params();
+  params.sampling.count = 1000000;
+  specscan::ui::PlanJob job;
+  QSignalSpy progress(&job, &specscan::ui::PlanJob::progressChanged);
+  QSignalSpy cancelled(&job, &specscan::ui::PlanJob::cancelled);
+  job.start(QStringLiteral("demo:mirror"), mesh, params, specscan::core::CellDescription());
+  QTest::qWait(200);
+  QThread::msleep(800);  // the GUI thread is busy: the planner keeps reporting meanwhile
+  const int before = progress.count();
+  QCoreApplication::sendPostedEvents(&job);  // exactly what waited in the queue
+  const int queued = progress.count() - before;
+  qInfo("%d progress updates waited after an 800 ms busy GUI thread", queued);
+  QVERIFY(job.isRunning());
+  QVERIFY(queued <= 1);
+  job.cancel();
+  QVERIFY(waitFor([&] { return !cancelled.isEmpty(); }, 10000));
 }
 
 void TestPlanStage::cancelStopsALargePlan() {

@@ -130,7 +130,7 @@ void DevicesDock::buildUi() {
   }
   column->addStretch(1);
   scroll->setWidget(content);
-  scroll->setMinimumWidth(360);
+  scroll->setMinimumWidth(260);  // 1280 px screens: the scroll area scrolls what does not fit
   setWidget(scroll);
 }
 

@@ -126,7 +126,7 @@ QChartView* makeView(QWidget* parent) {
   chart->setMargins(QMargins(4, 4, 4, 4));
   auto* view = new QChartView(chart, parent);
   view->setRenderHint(QPainter::Antialiasing);
-  view->setMinimumSize(360, 250);
+  view->setMinimumSize(240, 250);
   return view;
 }
 

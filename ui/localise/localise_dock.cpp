@@ -10,6 +10,7 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QShortcut>
 #include <QSpinBox>
 #include <QVBoxLayout>
@@ -129,7 +130,13 @@ LocaliseDock::LocaliseDock(PartView* view, QWidget* parent)
   acceptedLabel_->setWordWrap(true);
   layout->addWidget(acceptedLabel_);
   layout->addStretch(1);
-  setWidget(body);
+  // Narrow screens (1280 px): the dock may be narrower than its longest check box; the area scrolls.
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setWidget(body);
+  scroll->setMinimumWidth(260);
+  setWidget(scroll);
 
   auto* esc = new QShortcut(QKeySequence(Qt::Key_Escape), body);
   esc->setContext(Qt::WidgetWithChildrenShortcut);

@@ -30,6 +30,7 @@
 #include <QUndoStack>
 #include <QUrl>
 #include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
 #include <cmath>
 
@@ -310,6 +311,9 @@ void MainWindow::createStatusBar() {
   partLabel_->setObjectName(QStringLiteral("partStatusLabel"));
   partLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   partLabel_->setContentsMargins(6, 0, 6, 0);
+  // The part's text gives way on a narrow window (its full text is in the tooltip).
+  partLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  partLabel_->setMinimumWidth(120);
 
   statusBar()->addPermanentWidget(progress_);
   statusBar()->addPermanentWidget(cancelButton_);
@@ -644,11 +648,14 @@ void MainWindow::onPlanFinished(std::shared_ptr<const PlannedPart> result) {
   planDock_->setRunning(false);
   setLoadingUi(job_->isRunning());
   if (!result) return;
+  std::shared_ptr<const PlannedPart> previous = std::move(plan_);
   plan_ = std::move(result);
   view_->showPlan(plan_->view);
   planDock_->showResult(*plan_);
   updateScanPlan();
   preview_->setPoses(nullptr);  // until the preview's inverse kinematics arrive
+  // The previous plan (up to millions of points and their VTK arrays) is freed on a worker, not here.
+  if (previous) QtConcurrent::run([old = std::move(previous)]() mutable { old.reset(); });
   const core::PlanStats& s = plan_->plan.stats;
   const QLocale c = QLocale::c();
   core::logInfo(
@@ -801,6 +808,7 @@ void MainWindow::updatePartLabel() {
                           .arg(part_->source, locale.toString(size.x(), 'f', 1),
                                locale.toString(size.y(), 'f', 1), locale.toString(size.z(), 'f', 1),
                                locale.toString(static_cast<qulonglong>(part_->stats.triangles))));
+  partLabel_->setToolTip(partLabel_->text());
 }
 
 void MainWindow::updateTitle() {

@@ -329,7 +329,7 @@ void MainWindow::retranslateRecordsUi() {
   reviewTabs_->setTabText(0, tr("Review"));
   reviewTabs_->setTabText(1, tr("History"));
   reviewTabs_->setTabText(2, tr("Statistics"));
-  openRecipeAction_->setText(tr("Open &Recipe..."));
+  openRecipeAction_->setText(tr("Open Reci&pe..."));
   openRecipeAction_->setToolTip(
       tr("Open an inspection recipe: plan, camera, detection and verdict settings"));
   saveRecipeAction_->setText(tr("&Save Recipe"));

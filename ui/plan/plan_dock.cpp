@@ -169,7 +169,7 @@ PlanDock::PlanDock(QUndoStack* undoStack, QWidget* parent) : QDockWidget(parent)
   column->addWidget(pickInfo_);
   column->addStretch(1);
   scroll->setWidget(content);
-  scroll->setMinimumWidth(380);
+  scroll->setMinimumWidth(260);  // narrow screens: the panel scrolls
   setWidget(scroll);
   retranslateUi();
   setRunning(false);

@@ -3,6 +3,7 @@
 #include <QElapsedTimer>
 #include <QMetaObject>
 #include <QtConcurrent/QtConcurrentRun>
+#include <atomic>
 #include <exception>
 #include <mutex>
 
@@ -82,12 +83,18 @@ void PlanJob::start(const QString& source, std::shared_ptr<const core::Mesh> mes
   QtConcurrent::run([channel, token, id, source, mesh, params, cell]() {
     QElapsedTimer timer;
     timer.start();
+    // At most one progress update waits in the GUI thread's queue: under a software OpenGL every repaint of
+    // the window composes the 3D view again, so a queue of updates would delay the result by seconds.
+    auto inFlight = std::make_shared<std::atomic<bool>>(false);
     core::JobContext job(
-        [channel, id](double fraction, const std::string& stage) {
+        [channel, id, inFlight](double fraction, const std::string& stage) {
+          if (inFlight->exchange(true)) return;  // the GUI has not shown the previous one yet: skip this one
           const QString stageText = QString::fromStdString(stage);
           // The planner's stages take 0..0.95; preparing the view and the preview the rest.
-          channel->post(
-              [id, fraction, stageText](PlanJob* j) { j->deliverProgress(id, 0.95 * fraction, stageText); });
+          channel->post([id, fraction, stageText, inFlight](PlanJob* j) {
+            inFlight->store(false);
+            j->deliverProgress(id, 0.95 * fraction, stageText);
+          });
         },
         token);
     try {
@@ -101,7 +108,11 @@ void PlanJob::start(const QString& source, std::shared_ptr<const core::Mesh> mes
       result->source = source;
       result->plan = std::move(plan).value();
       channel->post([id](PlanJob* j) { j->deliverProgress(id, 0.96, QStringLiteral("preparing view")); });
+      QElapsedTimer prepare;
+      prepare.start();
       result->view = PartView::preparePlan(result->plan, cell);
+      core::logDebug("plan worker: planning " + std::to_string(timer.elapsed() - prepare.elapsed()) +
+                     " ms, preparing the view " + std::to_string(prepare.elapsed()) + " ms");
       if (job.cancelled()) {
         core::Error error = core::JobContext::cancelledError("preparing the view");
         channel->post([id, error](PlanJob* j) { j->deliverFailed(id, error); });
@@ -109,7 +120,16 @@ void PlanJob::start(const QString& source, std::shared_ptr<const core::Mesh> mes
       }
       result->wallS = static_cast<double>(timer.nsecsElapsed()) / 1e9;
       std::shared_ptr<const PlannedPart> done = std::move(result);
-      channel->post([id, done](PlanJob* j) { j->deliverFinished(id, done); });
+      QElapsedTimer posted;
+      posted.start();
+      channel->post([id, done, posted](PlanJob* j) {
+        const qint64 waitedMs = posted.elapsed();
+        QElapsedTimer inSlots;
+        inSlots.start();
+        j->deliverFinished(id, done);
+        core::logDebug("plan hand-over: " + std::to_string(waitedMs) + " ms in the GUI queue, " +
+                       std::to_string(inSlots.elapsed()) + " ms in the finished() slots");
+      });
       // The plan is on screen now; the preview's inverse kinematics follow.
       const core::JointVector qReady = (core::JointVector() << 1.94, -1.4, 1.6, -1.77, -1.57, 0).finished();
       auto preview = std::make_shared<PreviewPoses>();

@@ -252,7 +252,7 @@ ReviewPage::ReviewPage(QWidget* parent) : QWidget(parent) {
   gallery_->setSpacing(4);
   gallery_->setModel(model_);
   gallery_->setItemDelegate(new ReviewGalleryDelegate(gallery_));
-  gallery_->setMinimumWidth(3 * (ReviewJob::kCropSize + 52) + 24);
+  gallery_->setMinimumWidth(ReviewJob::kCropSize + 52 + 24);  // one column; wider windows get more
   gallery_->installEventFilter(this);
 
   detail_ = new DefectImageView(this);

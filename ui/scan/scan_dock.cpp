@@ -129,15 +129,14 @@ ScanDock::ScanDock(PartView* view, LiveImageDock* live, QWidget* parent)
   row1->addWidget(pauseButton_);
   row1->addWidget(resumeButton_);
   layout->addLayout(row1);
-  auto* row2 = new QHBoxLayout();
+  // Stop and Abort on rows of their own: the long Stop label must never be cut, and the dock stays narrow.
   stopButton_ = new QPushButton(body);
   stopButton_->setObjectName(QStringLiteral("stopButton"));
   stopButton_->setStyleSheet(QStringLiteral("QPushButton:enabled { color: #b71c1c; font-weight: bold; }"));
   abortButton_ = new QPushButton(body);
   abortButton_->setObjectName(QStringLiteral("abortButton"));
-  row2->addWidget(stopButton_, 1);
-  row2->addWidget(abortButton_);
-  layout->addLayout(row2);
+  layout->addWidget(stopButton_);
+  layout->addWidget(abortButton_);
 
   preflightGroup_ = new QGroupBox(body);
   auto* pfLayout = new QVBoxLayout(preflightGroup_);

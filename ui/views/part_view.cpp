@@ -17,6 +17,8 @@
 #include <vtkIntArray.h>
 #include <vtkInteractorStyle.h>
 #include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkLight.h>
+#include <vtkLightCollection.h>
 #include <vtkLightKit.h>
 #include <vtkMath.h>
 #include <vtkNew.h>
@@ -50,6 +52,8 @@
 #include <numeric>
 #include <random>
 #include <unordered_set>
+
+#include "core/common/log.h"
 
 // Nested form on purpose: Qt 5 lupdate does not understand "namespace a::b {" and would lose tr() contexts.
 namespace specscan {
@@ -91,6 +95,9 @@ constexpr double kFeatureAngleDeg = 35.0;
 // software OpenGL (Mesa llvmpipe) draws within a frame budget of 33 ms next to the part.
 constexpr vtkIdType kLodThreshold = 120000;
 constexpr vtkIdType kLodPoints = 80000;
+// Plans with more patches than this draw a subset of about this many patch outlines (1 px, no arrows)
+// while the user drags.
+constexpr size_t kLodPatches = 1000;
 // The full detail comes back this long after the last interaction (a burst of wheel steps stays cheap).
 constexpr int kStillDelayMs = 150;
 // Defect markers: point size in px (times the device pixel ratio); the highlighted one grows to this.
@@ -144,6 +151,8 @@ vtkSmartPointer<vtkPolyData> decimatedCloud(vtkPolyData* full, vtkIdType maxPoin
   copyArrays(full->GetCellData(), out->GetCellData());
   if (vtkDataArray* scalars = full->GetCellData()->GetScalars())
     out->GetCellData()->SetActiveScalars(scalars->GetName());
+  if (vtkDataArray* scalars = full->GetPointData()->GetScalars())
+    out->GetPointData()->SetActiveScalars(scalars->GetName());
   return out;
 }
 
@@ -204,6 +213,14 @@ struct LayerBuilder {
     pd->GetCellData()->AddArray(ids);
     return pd;
   }
+  // A cloud (vertex i is cell i) also carries its colours as point scalars, sharing the array: the mapper
+  // then uploads one colour per vertex instead of building a cell-colour texture, which makes the first
+  // frame of a 1 M point layer cheaper and every frame's fragments simpler.
+  vtkSmartPointer<vtkPolyData> finishCloud() {
+    vtkSmartPointer<vtkPolyData> pd = finish();
+    if (points->GetNumberOfPoints() == verts->GetNumberOfCells()) pd->GetPointData()->SetScalars(colours);
+    return pd;
+  }
 };
 
 Eigen::Vector3d mm(const Eigen::Vector3d& m) {
@@ -219,9 +236,16 @@ void addBox(LayerBuilder& b, const Eigen::Isometry3d& T_part_box, const Eigen::V
   };
   const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
                            {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  // The cell is drawn unlit with its shading baked into the face colours: lit, the table alone (a large
+  // part of the screen) costs several times a whole frame's budget under a software OpenGL. The light
+  // comes from above, front right, like the view's key light.
+  const Eigen::Vector3d light = Eigen::Vector3d(0.35, -0.5, 0.8).normalized();
+  const Eigen::Vector3d centre = mm(T_part_box.translation());
   for (const auto& f : faces) {
     const Eigen::Vector3d q[4] = {corner(f[0]), corner(f[1]), corner(f[2]), corner(f[3])};
-    b.quad(q, c, id);
+    const Eigen::Vector3d outward = ((q[0] + q[1] + q[2] + q[3]) / 4.0 - centre).normalized();
+    const double shade = 0.45 + 0.75 * std::max(0.0, outward.dot(light));
+    b.quad(q, c.lighter(static_cast<int>(std::lround(100.0 * shade))), id);
   }
 }
 
@@ -253,12 +277,14 @@ std::shared_ptr<const PartView::PreparedPlan> PartView::preparePlan(const core::
       b.verts->InsertNextCell(1, &id);
       b.tag(region >= 0 ? regionColour(region) : QColor(128, 128, 128), region);
     }
-    out->layers[static_cast<int>(PlanLayer::kRegions)] = b.finish();
+    out->layers[static_cast<int>(PlanLayer::kRegions)] = b.finishCloud();
     out->lod[static_cast<int>(PlanLayer::kRegions)] =
         decimatedCloud(out->layers[static_cast<int>(PlanLayer::kRegions)], kLodPoints);
   }
   {  // patches: outline + arrow along the travel direction
     LayerBuilder b;
+    LayerBuilder outlines;  // the level of detail: every stride-th outline alone, no arrow
+    const size_t stride = (plan.patches.size() + kLodPatches - 1) / kLodPatches;
     const QColor outline(245, 246, 248);
     for (size_t k = 0; k < plan.patches.size(); ++k) {
       const core::Patch& p = plan.patches[k];
@@ -266,12 +292,17 @@ std::shared_ptr<const PartView::PreparedPlan> PartView::preparePlan(const core::
       const double l = p.lengthM, w = std::max(p.widthM, 1e-4) / 2.0;
       auto at = [&](double x, double y) { return mm(T * Eigen::Vector3d(x, y, 0.0)); };
       b.polyline({at(0, -w), at(l, -w), at(l, w), at(0, w), at(0, -w)}, outline, static_cast<int>(k));
+      if (k % stride == 0)
+        outlines.polyline({at(0, -w), at(l, -w), at(l, w), at(0, w), at(0, -w)}, outline,
+                          static_cast<int>(k));
       const double head = std::min(0.25 * l, 1.5 * w + 0.001);
       b.polyline({at(0.15 * l, 0), at(0.85 * l, 0)}, outline, static_cast<int>(k));
       b.polyline({at(0.85 * l - head, -0.6 * head), at(0.85 * l, 0), at(0.85 * l - head, 0.6 * head)},
                  outline, static_cast<int>(k));
     }
     out->layers[static_cast<int>(PlanLayer::kPatches)] = b.finish();
+    if (plan.patches.size() > kLodPatches)
+      out->lod[static_cast<int>(PlanLayer::kPatches)] = outlines.finish();
   }
   {  // frustums at each pass start: apex at the camera, base on the focal plane (V_F wide, 1/4 V_F deep)
     LayerBuilder b;
@@ -325,7 +356,7 @@ std::shared_ptr<const PartView::PreparedPlan> PartView::preparePlan(const core::
       b.verts->InsertNextCell(1, &id);
       b.tag(heat[0], 0);
     }
-    out->layers[static_cast<int>(PlanLayer::kCoverage)] = b.finish();
+    out->layers[static_cast<int>(PlanLayer::kCoverage)] = b.finishCloud();
     out->lod[static_cast<int>(PlanLayer::kCoverage)] =
         decimatedCloud(out->layers[static_cast<int>(PlanLayer::kCoverage)], kLodPoints);
   }
@@ -411,12 +442,17 @@ struct PartView::Impl {
   vtkNew<vtkActor2D> ring;
   // Interaction: level of detail on while the user drags or zooms, full detail again after kStillDelayMs.
   bool interacting = false;
+  // The light kit (key, fill, back and head lights) of a still frame, and the one headlight that replaces
+  // it while the view moves: each light is a loop iteration in every lit fragment.
+  vtkNew<vtkLightCollection> kitLights;
+  vtkNew<vtkLight> headlight;
   QTimer* stillTimer = nullptr;
   vtkNew<vtkCallbackCommand> interactionCallback;
   double lastScaleBar[4] = {-1.0, -1.0, -1.0, -1.0};  // left, right, y, dpr of the built scale bar
   bool overlayOn[kOverlayLayerCount] = {true, true, true, true, true};
   bool planSuppressed = false;
   bool renderPending = false;
+  bool firstPlanFrame = false;  // the next scheduled render is a new plan's first (timed, debug log)
   QPoint pressPos;
   bool pressed = false;
 
@@ -441,7 +477,9 @@ struct PartView::Impl {
     // The tube filter has nothing to draw until the path preview has posed the arm.
     if (robotSkeleton->GetNumberOfPoints() < 2)
       layerActors[static_cast<int>(PlanLayer::kRobot)]->SetVisibility(false);
-    const bool labels = plan != nullptr && !planSuppressed && layerOn[static_cast<int>(PlanLayer::kTour)];
+    // Tour numbers are text textures: hidden while the view moves.
+    const bool labels =
+        plan != nullptr && !planSuppressed && !interacting && layerOn[static_cast<int>(PlanLayer::kTour)];
     for (auto& a : tourLabels) a->SetVisibility(labels);
     marker3d->SetVisibility(plan != nullptr && !planSuppressed &&
                             layerOn[static_cast<int>(PlanLayer::kRobot)] &&
@@ -469,8 +507,22 @@ struct PartView::Impl {
     interacting = on;
     // FXAA is a full-screen pass: worth it on a still frame, not while the view moves.
     renderer->SetUseFXAA(!on);
+    // Lines wider than 1 px go through a geometry shader, slow under a software OpenGL: 1 px while moving.
+    for (int k : {static_cast<int>(PlanLayer::kFrustums), static_cast<int>(PlanLayer::kTour)})
+      layerActors[k]->GetProperty()->SetLineWidth(on ? 1.0F : lineWidth(static_cast<PlanLayer>(k)));
+    // The part's shading with the light kit costs about twice that with one headlight under a software
+    // OpenGL; the headlight keeps the shape readable while it moves.
+    renderer->RemoveAllLights();
+    if (on) {
+      renderer->AddLight(headlight);
+    } else {
+      kitLights->InitTraversal();
+      while (vtkLight* light = kitLights->GetNextItem()) renderer->AddLight(light);
+    }
     applyLayerVisibility();
   }
+
+  static float lineWidth(PlanLayer layer) { return layer == PlanLayer::kTour ? 2.0F : 1.5F; }
 
   /// Shows the full detail (the still timer's job, or before a pick); renders at once if asked.
   void endInteraction(bool renderNow) {
@@ -611,7 +663,14 @@ struct PartView::Impl {
     renderPending = true;
     QTimer::singleShot(0, widget, [this] {
       renderPending = false;
+      QElapsedTimer clock;
+      clock.start();
       render();
+      if (firstPlanFrame) {
+        firstPlanFrame = false;
+        core::logDebug("plan view: first frame (uploads the layers) took " + std::to_string(clock.elapsed()) +
+                       " ms");
+      }
       widget->update();
     });
   }
@@ -705,6 +764,10 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
   vtkNew<vtkLightKit> lights;
   lights->SetKeyLightIntensity(0.85);
   lights->AddLightsToRenderer(r);
+  r->GetLights()->InitTraversal();
+  while (vtkLight* light = r->GetLights()->GetNextItem()) d_->kitLights->AddItem(light);
+  d_->headlight->SetLightTypeToHeadlight();
+  d_->headlight->SetIntensity(0.95);
 
   d_->mapper->ScalarVisibilityOff();
   d_->actor->SetMapper(d_->mapper);
@@ -732,11 +795,12 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
     vtkProperty* p = a->GetProperty();
     const auto layer = static_cast<PlanLayer>(k);
     if (layer == PlanLayer::kRegions || layer == PlanLayer::kCoverage) {
-      // Plain unlit vertices; 1 M of them at 2 px stay affordable under a software OpenGL.
+      // Plain unlit vertices coloured per point; 1 M of them at 2 px stay affordable under a software OpenGL.
+      m->SetScalarModeToUsePointData();
       p->SetPointSize(static_cast<float>(2.0 * devicePixelRatioF()));
       p->LightingOff();
       vtkPolyDataMapper* lm = d_->lodMappers[k];
-      lm->SetScalarModeToUseCellData();
+      lm->SetScalarModeToUsePointData();
       lm->SetColorModeToDirectScalars();
       lm->ScalarVisibilityOn();
       vtkActor* la = d_->lodActors[k];
@@ -748,14 +812,28 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
       la->GetProperty()->LightingOff();
       r->AddActor(la);
     } else if (layer == PlanLayer::kCell) {
-      p->SetAmbient(0.25);
+      p->LightingOff();  // shading baked into the face colours (preparePlan)
     } else if (layer == PlanLayer::kRobot) {
       m->ScalarVisibilityOff();
       p->SetColor(0.80, 0.82, 0.85);
       p->SetSpecular(0.4);
     } else {
-      p->SetLineWidth(layer == PlanLayer::kTour ? 2.0F : 1.5F);
+      p->SetLineWidth(Impl::lineWidth(layer));
       p->LightingOff();
+    }
+    if (layer == PlanLayer::kPatches) {
+      // The level of detail of a large plan: the outlines alone, 1 px (no geometry-shader wide lines).
+      vtkPolyDataMapper* lm = d_->lodMappers[k];
+      lm->SetScalarModeToUseCellData();
+      lm->SetColorModeToDirectScalars();
+      lm->ScalarVisibilityOn();
+      vtkActor* la = d_->lodActors[k];
+      la->SetMapper(lm);
+      la->PickableOff();
+      la->SetVisibility(false);
+      la->GetProperty()->SetLineWidth(1.0F);
+      la->GetProperty()->LightingOff();
+      r->AddActor(la);
     }
     r->AddActor(a);
   }
@@ -983,8 +1061,10 @@ void PartView::showPlan(std::shared_ptr<const PreparedPlan> plan) {
   }
   d_->legend->setVisible(p != nullptr && !d_->planSuppressed);
   d_->applyLayerVisibility();
-  d_->render();
-  d_->widget->update();
+  d_->firstPlanFrame = p != nullptr;
+  // Drawn at the next event-loop turn, not inside the caller's slot: the docks and the status bar update
+  // first, and the render (the one that uploads the new layers to the GPU) is the window's only wait.
+  d_->scheduleRender();
 }
 
 bool PartView::hasPlan() const {

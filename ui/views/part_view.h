@@ -43,8 +43,11 @@ constexpr int kOverlayLayerCount = 5;
 /// Shows one part with a calm grey-blue metallic look on a grey gradient, an axes orientation marker
 /// (bottom left) and a scale bar (bottom right). Everything inside is in millimetres.
 /// While the user drags or zooms, large point layers (the region and coverage clouds, the depth cloud) are
-/// drawn as a fixed random subset built on the worker (level of detail) and anti-aliasing is off, so a frame
-/// stays cheap under a software OpenGL; the full detail is drawn again 150 ms after the interaction ends.
+/// drawn as a fixed random subset built on the worker (level of detail), a large plan's patches as a subset
+/// of about 1,000 outlines without arrows, every line 1 px wide, the tour numbers hidden, the part lit by one
+/// headlight instead of the light kit, and anti-aliasing is off, so a frame stays cheap under a software
+/// OpenGL; the full detail is drawn again 150 ms after the interaction ends. The cell (table, robot base,
+/// depth camera) is always drawn unlit with its shading baked in on the worker.
 /// GUI thread only, except the static prepare functions, which any thread may call.
 class PartView : public QWidget {
   Q_OBJECT
@@ -92,7 +95,9 @@ class PartView : public QWidget {
   bool hasPart() const;
   QString partLabel() const;
 
-  /// Shows a plan's layers over the current part (null removes them). Keeps the camera.
+  /// Shows a plan's layers over the current part (null removes them). Keeps the camera. Cheap: it only hands
+  /// the worker-built geometry to the mappers; the first frame (which uploads it to the GPU) is drawn at the
+  /// next event-loop turn, after the caller's slot returned.
   void showPlan(std::shared_ptr<const PreparedPlan> plan);
   bool hasPlan() const;
   void setLayerVisible(PlanLayer layer, bool visible);

@@ -4,6 +4,7 @@
 #include <QAction>
 #include <QDir>
 #include <QFileInfo>
+#include <QImage>
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
@@ -186,7 +187,11 @@ void MainWindow::createRecordsUi(QSplitter* central) {
     if (stage_ != Stage::kReview || index < 0 || index >= reviewMarkerIds_.size()) return;
     review_->selectDefect(reviewMarkerIds_[index]);
   });
-  history_->setReportSnapshotProvider([this] { return view_->grab().toImage(); });
+  // The 3D snapshot only when the view shows the run being reported (its part and its defect markers).
+  history_->setReportSnapshotProvider([this] {
+    const bool shown = review_->isOpen() && review_->resultId() == history_->selectedResultId();
+    return shown ? view_->grabFramebuffer() : QImage();
+  });
   onSessionChanged();
 }
 

@@ -261,7 +261,8 @@ QColor PartView::regionColour(int index) {
 std::shared_ptr<const PartView::PreparedPlan> PartView::preparePlan(const core::ScanPlan& plan,
                                                                     const core::CellDescription& cell) {
   auto out = std::make_shared<PreparedPlan>();
-  out->regionCount = static_cast<int>(plan.regions.regionCount());
+  // N_R as in Table I: the segmentation's regions (gap-fill passes add small regions of their own).
+  out->regionCount = static_cast<int>(plan.stats.regions);
   out->patchCount = static_cast<int>(plan.patches.size());
   out->gammaDeg = plan.params.segmentation.gammaRad * 180.0 / 3.14159265358979323846;
   out->coverage = plan.coverage.fraction;

@@ -32,10 +32,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double secondsBetween(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
-  return std::chrono::duration<double>(b - a).count();
-}
-
 QJsonObject timingsJson(const devices::RunTimings& t) {
   QJsonObject j;
   j["plan_s"] = t.planS;
@@ -161,7 +157,7 @@ int executeSimScan(const std::string& recipeJson, const SimScanSetup& setup, con
   const auto tPlan = std::chrono::steady_clock::now();
   auto plan = core::planScan(*part, recipe.plan, job);
   if (!plan) return reportError(core::Error(plan.error()).withContext("planning the scan"));
-  const double planS = secondsBetween(tPlan, std::chrono::steady_clock::now());
+  const double planS = secondsSince(tPlan);
   const bool placed = setup.placeXM != 0 || setup.placeYM != 0 || setup.placeYawRad != 0;
   const Eigen::Isometry3d T_base_partTrue =
       offsetPartPose(cell->T_base_part, setup.placeXM, setup.placeYM, setup.placeYawRad);
@@ -238,7 +234,7 @@ int executeSimScan(const std::string& recipeJson, const SimScanSetup& setup, con
   done = true;
   if (operatorThread) operatorThread->join();
   outcome.timings.planS = planS;
-  const double wallS = secondsBetween(tStart, std::chrono::steady_clock::now());
+  const double wallS = secondsSince(tStart);
   // The localisation error against the simulator's truth (where the part really lies).
   double poseErrM = 0, poseErrRad = 0;
   poseError(outcome.T_base_part, T_base_partTrue, poseErrM, poseErrRad);

@@ -136,7 +136,11 @@ class TestPassVariants : public QObject {
           r->tiltedReversed, r->fixed, r->lost, r->tiltUnavailable, r->checks, seconds);
       QCOMPARE(r->disagreements, size_t(0));
       QVERIFY(r->after.reachable >= r->before.reachable);
-      QCOMPARE(r->after.reachable, r->before.reachable + r->fixed - r->lost);
+      // An independent check of the returned plan finds what the report says.
+      JobContext again;
+      auto recheck = checkReachability(plan, cell, PassVariantParams{}.reachability, again);
+      QVERIFY(recheck);
+      QCOMPARE(recheck->reachable, r->after.reachable);
       QCOMPARE(plan.tour.order, original.tour.order);  // the tour order is kept
       const PatchPlanParams& pp = plan.params.patches;
       const double w = pp.optics.workingDistanceM;

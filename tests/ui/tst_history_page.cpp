@@ -34,11 +34,14 @@
 #include "core/records/statistics.h"
 #include "ui/history/history_page.h"
 #include "ui/history/statistics_page.h"
+#include "ui_test_support.h"
 
 using namespace specscan;
 QT_CHARTS_USE_NAMESPACE
 
 namespace {
+
+using specscan::uitest::outputDir;
 
 constexpr int kTimeoutMs = 60000;
 
@@ -48,17 +51,8 @@ constexpr int kTimeoutMs = 60000;
     QVERIFY2(r_.ok(), r_.ok() ? "" : r_.error().toString().c_str()); \
   } while (0)
 
-QString outputDir() {
-  const QString dir = QStringLiteral(SPECSCAN_TEST_OUTPUT_DIR);
-  QDir().mkpath(dir);
-  return dir;
-}
-
 bool waitFor(const std::function<bool()>& condition, int timeoutMs = kTimeoutMs) {
-  QElapsedTimer timer;
-  timer.start();
-  while (!condition() && timer.elapsed() < timeoutMs) QTest::qWait(10);
-  return condition();
+  return specscan::uitest::waitFor(condition, timeoutMs);
 }
 
 core::ImageBlob pngBlob() {

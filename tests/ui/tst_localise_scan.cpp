@@ -40,6 +40,7 @@
 #include "ui/users/access_control.h"
 #include "ui/users/recipe_actions.h"
 #include "ui/views/part_view.h"
+#include "ui_test_support.h"
 
 using specscan::ui::MainWindow;
 using specscan::ui::OverlayLayer;
@@ -53,20 +54,10 @@ Q_CONSTRUCTOR_FUNCTION(setVtkSurfaceFormat)
 
 namespace {
 
+using specscan::uitest::outputDir;
+using specscan::uitest::waitFor;
+
 constexpr int kTimeoutMs = 120000;
-
-QString outputDir() {
-  const QString dir = QStringLiteral(SPECSCAN_TEST_OUTPUT_DIR);
-  QDir().mkpath(dir);
-  return dir;
-}
-
-bool waitFor(const std::function<bool()>& condition, int timeoutMs) {
-  QElapsedTimer timer;
-  timer.start();
-  while (!condition() && timer.elapsed() < timeoutMs) QTest::qWait(20);
-  return condition();
-}
 
 /// Counts timer ticks and the longest gap between two: a blocked GUI thread shows as a long gap.
 struct Heartbeat {
@@ -373,9 +364,13 @@ void TestLocaliseScan::reviewsTheScannedRunWithTheKeyboard() {
   if (review->markers().front().hasPosition) {
     QVERIFY(waitFor([&] { return window_->partView()->highlightedDefect() >= 0; }, 5000));
   }
-  if (review->itemCount() > 1 && withPosition > 1) {
+  if (withPosition > 1) {
+    // Marker k is the k-th defect with a position, in gallery order: picking marker 1 selects that defect.
+    std::vector<long long> positioned;
+    for (const auto& m : review->markers())
+      if (m.hasPosition) positioned.push_back(m.defectId);
     emit window_->partView()->defectPicked(1);
-    QVERIFY(review->currentIndex() >= 0);
+    QCOMPARE(review->defectIdAt(review->currentIndex()), positioned[1]);
   }
   QTest::qWait(300);
   QVERIFY(window_->grab().save(outputDir() + QStringLiteral("/stage_5_review.png")));

@@ -29,6 +29,7 @@
 #include "ui/main/main_window.h"
 #include "ui/main/part_info_dock.h"
 #include "ui/views/part_view.h"
+#include "ui_test_support.h"
 
 using specscan::ui::MainWindow;
 using specscan::ui::Stage;
@@ -41,6 +42,8 @@ static void setVtkSurfaceFormat() {
 Q_CONSTRUCTOR_FUNCTION(setVtkSurfaceFormat)
 
 namespace {
+
+using specscan::uitest::outputDir;
 
 constexpr int kLoadTimeoutMs = 60000;
 
@@ -245,12 +248,6 @@ void logWidestChildren(QWidget* root, int depth = 0) {
           qPrintable(w->objectName()), minimum);
     logWidestChildren(w, depth + 1);
   }
-}
-
-QString outputDir() {
-  const QString dir = QStringLiteral(SPECSCAN_TEST_OUTPUT_DIR);
-  QDir().mkpath(dir);
-  return dir;
 }
 
 }  // namespace

@@ -34,6 +34,7 @@
 #include "ui/plan/plan_dock.h"
 #include "ui/plan/plan_job.h"
 #include "ui/views/part_view.h"
+#include "ui_test_support.h"
 
 using specscan::ui::MainWindow;
 using specscan::ui::PlanLayer;
@@ -47,20 +48,10 @@ Q_CONSTRUCTOR_FUNCTION(setVtkSurfaceFormat)
 
 namespace {
 
+using specscan::uitest::outputDir;
+using specscan::uitest::waitFor;
+
 constexpr int kTimeoutMs = 90000;
-
-QString outputDir() {
-  const QString dir = QStringLiteral(SPECSCAN_TEST_OUTPUT_DIR);
-  QDir().mkpath(dir);
-  return dir;
-}
-
-bool waitFor(const std::function<bool()>& condition, int timeoutMs) {
-  QElapsedTimer timer;
-  timer.start();
-  while (!condition() && timer.elapsed() < timeoutMs) QTest::qWait(20);
-  return condition();
-}
 
 }  // namespace
 

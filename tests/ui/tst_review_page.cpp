@@ -24,6 +24,7 @@
 #include "core/users/user_store.h"
 #include "ui/review/defect_image_view.h"
 #include "ui/review/review_page.h"
+#include "ui_test_support.h"
 
 using specscan::core::DefectRecord;
 using specscan::core::ReviewDecision;
@@ -32,19 +33,12 @@ using specscan::ui::ReviewPage;
 
 namespace {
 
+using specscan::uitest::outputDir;
+
 constexpr int kTimeoutMs = 20000;
 
-QString outputDir() {
-  const QString dir = QStringLiteral(SPECSCAN_TEST_OUTPUT_DIR);
-  QDir().mkpath(dir);
-  return dir;
-}
-
 bool waitFor(const std::function<bool()>& condition, int timeoutMs = kTimeoutMs) {
-  QElapsedTimer timer;
-  timer.start();
-  while (!condition() && timer.elapsed() < timeoutMs) QTest::qWait(10);
-  return condition();
+  return specscan::uitest::waitFor(condition, timeoutMs);
 }
 
 /// A dark 8-bit PNG with bright marks where the defects are.

@@ -21,7 +21,6 @@
 #include <QMenu>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QSaveFile>
 #include <QTableView>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -29,6 +28,7 @@
 #include <algorithm>
 #include <utility>
 
+#include "core/planning/plan_export.h"
 #include "core/records/export.h"
 #include "ui/common/post_channel.h"
 #include "ui/main/error_text.h"
@@ -89,24 +89,6 @@ QString stateText(const core::RunSummary& run) {
 /// The error of a worker as one line for the message area: translated kind, then the technical details.
 QString describe(const QString& what, const core::Error& error) {
   return HistoryPage::tr("%1: %2 (%3)").arg(what, errorCodeText(error.code), errorDetails(error));
-}
-
-/// Writes `bytes` to `path` atomically. kIoError naming the path when it cannot be written.
-core::Result<void> writeAtomically(const QString& path, const std::string& bytes) {
-  QSaveFile file(path);
-  if (!file.open(QIODevice::WriteOnly))
-    return core::makeError(core::ErrorCode::kIoError,
-                           "cannot write " + path.toStdString() + ": " + file.errorString().toStdString());
-  const qint64 n = file.write(bytes.data(), static_cast<qint64>(bytes.size()));
-  if (n != static_cast<qint64>(bytes.size())) {
-    const std::string reason = file.errorString().toStdString();
-    file.cancelWriting();
-    return core::makeError(core::ErrorCode::kIoError, "cannot write " + path.toStdString() + ": " + reason);
-  }
-  if (!file.commit())
-    return core::makeError(core::ErrorCode::kIoError,
-                           "cannot write " + path.toStdString() + ": " + file.errorString().toStdString());
-  return {};
 }
 
 }  // namespace
@@ -774,7 +756,7 @@ bool HistoryPage::exportTo(const QString& path, ExportKind kind, ExportFormat fo
       } else {
         const std::string text =
             format == ExportFormat::kCsv ? core::runsToCsv(*runs) : core::runsToJson(*runs);
-        result = writeAtomically(path, text);
+        result = core::writeFileAtomically(path.toStdString(), text);
       }
     } else {
       auto defects = core::collectDefects(*store, filter);
@@ -783,7 +765,7 @@ bool HistoryPage::exportTo(const QString& path, ExportKind kind, ExportFormat fo
       } else {
         const std::string text =
             format == ExportFormat::kCsv ? core::defectsToCsv(*defects) : core::defectsToJson(*defects);
-        result = writeAtomically(path, text);
+        result = core::writeFileAtomically(path.toStdString(), text);
       }
     }
     channel->post([result = std::move(result), path](HistoryPage* page) {

@@ -45,14 +45,9 @@ namespace {
 /// Marker colour of a defect in the Review stage: the class colour while open, then by decision (a rejected
 /// false alarm grey, unsure amber; accepted keeps the class colour).
 QRgb reviewMarkerColour(const ReviewMarker& m) {
-  const std::string cls = m.defectClass.toStdString();
-  int classIndex = 3;
-  if (cls == "scratch") classIndex = 0;
-  if (cls == "pit") classIndex = 1;
-  if (cls == "dust") classIndex = 2;
   if (m.decision && *m.decision == core::ReviewDecision::kReject) return qRgb(150, 150, 150);
   if (m.decision && *m.decision == core::ReviewDecision::kUnsure) return qRgb(255, 179, 0);
-  return PartView::defectClassColour(classIndex).rgb();
+  return PartView::defectClassColour(m.defectClass.toStdString()).rgb();
 }
 
 }  // namespace

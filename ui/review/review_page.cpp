@@ -600,12 +600,10 @@ void ReviewPage::requestDetailImage() {
     detail_->setMessage(tr("image not available\nthe defect has no stored image"));
     return;
   }
-  // Same image as shown: only move the highlight now, the job still confirms the file.
-  if (detail_->hasImage() && detail_->image()->width() == it->image->width &&
-      detail_->image()->height() == it->image->height) {
-  } else {
-    detail_->setMessage(tr("Loading image…"));
-  }
+  // Another image than the one shown: say so until the job delivers it (the same one stays shown).
+  const bool sameImage = detail_->hasImage() && detail_->image()->width() == it->image->width &&
+                         detail_->image()->height() == it->image->height;
+  if (!sameImage) detail_->setMessage(tr("Loading image…"));
   job_->requestImage(it->defect.id, snapshot_->imageRoot + "/" + it->image->relativePath);
 }
 

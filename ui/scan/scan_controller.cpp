@@ -351,12 +351,7 @@ void ScanController::refreshDefects() {
           for (const core::DefectRow& row : detail->defects) {
             if (!row.defect.hasPosition) continue;
             points.push_back(row.defect.position);
-            int cls = 3;
-            const std::string& name = row.defect.defectClass;
-            if (name == "scratch") cls = 0;
-            if (name == "pit") cls = 1;
-            if (name == "dust") cls = 2;
-            colours.push_back(PartView::defectClassColour(cls).rgb());
+            colours.push_back(PartView::defectClassColour(row.defect.defectClass).rgb());
           }
           count = static_cast<int>(points.size());
           markers = PartView::prepareOverlay(points, colours);

@@ -1,5 +1,7 @@
 #include "ui/views/part_view.h"
 
+#include "core/inspection/defect_detector.h"
+
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkActor.h>
 #include <vtkActor2D.h>
@@ -1113,6 +1115,12 @@ std::shared_ptr<const PartView::PreparedOverlay> PartView::prepareOverlay(
   out->count = static_cast<int>(n);
   if (!polygon) out->lod = decimatedCloud(out->polyData, kLodPoints);
   return out;
+}
+
+QColor PartView::defectClassColour(const std::string& className) {
+  for (core::DefectClass c : {core::DefectClass::kScratch, core::DefectClass::kPit, core::DefectClass::kDust})
+    if (className == core::defectClassName(c)) return defectClassColour(static_cast<int>(c));
+  return defectClassColour(static_cast<int>(core::DefectClass::kOther));
 }
 
 QColor PartView::defectClassColour(int defectClass) {

@@ -6,6 +6,7 @@
 #include <QSurfaceFormat>
 #include <QWidget>
 #include <memory>
+#include <string>
 
 #include <vector>
 
@@ -80,6 +81,9 @@ class PartView : public QWidget {
                                                                bool polygon = false);
   /// The marker colour of a defect class (core::DefectClass as int: scratch, pit, dust, other).
   static QColor defectClassColour(int defectClass);
+  /// The same by the stored class name (core::defectClassName(): "scratch", "pit", "dust"; anything else:
+  /// other).
+  static QColor defectClassColour(const std::string& className);
 
   /// The OpenGL format VTK needs. Call QSurfaceFormat::setDefaultFormat(PartView::defaultSurfaceFormat())
   /// before constructing the QApplication (the app's main() and the UI test do).

@@ -1,7 +1,6 @@
 #include "app/cli/cli_resume.h"
 
 #include <QCommandLineParser>
-#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 
@@ -53,17 +52,7 @@ int runResume(const QStringList& arguments) {
                                          "run " + id +
                                              " does not hold its recipe and simulated cell; it was not "
                                              "recorded by specscan-cli scan and cannot be resumed here"));
-    setup.seed = sim["seed"].toString().toULongLong();
-    setup.maxPatches = sim["max_patches"].toInt();
-    setup.localise = sim.contains("localise") ? sim["localise"].toBool() : false;
-    const QJsonArray place = sim["place"].toArray();
-    if (place.size() == 3) {
-      setup.placeXM = place[0].toDouble();
-      setup.placeYM = place[1].toDouble();
-      setup.placeYawRad = place[2].toDouble();
-    }
-    setup.defectsJson = QJsonDocument(sim["defects"].toObject()).toJson(QJsonDocument::Compact).toStdString();
-    setup.cellJson = QJsonDocument(serials["cell"].toObject()).toJson(QJsonDocument::Compact).toStdString();
+    setup = simSetupFromJson(sim, serials["cell"].toObject());
   }
   ScanOutput output;
   output.json = parser.isSet("json");

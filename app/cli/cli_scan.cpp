@@ -128,6 +128,38 @@ QString defaultRecordsDb() {
   return QString::fromStdString(core::defaultRecordsPath());
 }
 
+QJsonObject simSetupToJson(const SimScanSetup& setup) {
+  QJsonObject sim;
+  sim["seed"] = QString::number(setup.seed);
+  sim["max_patches"] = setup.maxPatches;
+  sim["localise"] = setup.localise;
+  sim["place"] = QJsonArray{setup.placeXM, setup.placeYM, setup.placeYawRad};
+  sim["defects"] = QJsonDocument::fromJson(QByteArray::fromStdString(setup.defectsJson)).object();
+  sim["image_format"] = QString::fromStdString(setup.imageFormat);
+  sim["frame_lines"] = setup.frameLines;
+  sim["skip_unreachable"] = setup.skipUnreachable;
+  return sim;
+}
+
+SimScanSetup simSetupFromJson(const QJsonObject& sim, const QJsonObject& cell) {
+  SimScanSetup setup;
+  if (sim.contains("seed")) setup.seed = sim["seed"].toString().toULongLong();
+  setup.maxPatches = sim["max_patches"].toInt(setup.maxPatches);
+  setup.localise = sim["localise"].toBool(setup.localise);
+  const QJsonArray place = sim["place"].toArray();
+  if (place.size() == 3) {
+    setup.placeXM = place[0].toDouble();
+    setup.placeYM = place[1].toDouble();
+    setup.placeYawRad = place[2].toDouble();
+  }
+  setup.defectsJson = QJsonDocument(sim["defects"].toObject()).toJson(QJsonDocument::Compact).toStdString();
+  setup.imageFormat = sim["image_format"].toString(QString::fromStdString(setup.imageFormat)).toStdString();
+  setup.frameLines = sim["frame_lines"].toInt(setup.frameLines);
+  setup.skipUnreachable = sim["skip_unreachable"].toBool(setup.skipUnreachable);
+  setup.cellJson = QJsonDocument(cell).toJson(QJsonDocument::Compact).toStdString();
+  return setup;
+}
+
 int executeSimScan(const std::string& recipeJson, const SimScanSetup& setup, const std::string& serial,
                    const QString& dbPath, const std::string& resumeResultId, const QStringList& injects,
                    const ScanOutput& output) {
@@ -191,18 +223,12 @@ int executeSimScan(const std::string& recipeJson, const SimScanSetup& setup, con
                            core::recipeToJson(recipe)};
   config.runInfo.softwareVersion = core::versionString();
   config.runInfo.simulated = true;
-  QJsonObject simJson;
-  simJson["seed"] = QString::number(setup.seed);
-  simJson["max_patches"] = setup.maxPatches;
-  simJson["localise"] = setup.localise;
-  simJson["place"] = QJsonArray{setup.placeXM, setup.placeYM, setup.placeYawRad};
-  simJson["defects"] = QJsonDocument::fromJson(QByteArray::fromStdString(setup.defectsJson)).object();
   QJsonObject serials;
   serials["robot"] = "sim";
   serials["line_camera"] = "sim";
   serials["strobe"] = "sim";
   serials["depth_camera"] = "sim";
-  serials["sim"] = simJson;
+  serials["sim"] = simSetupToJson(setup);
   serials["cell"] = QJsonDocument::fromJson(QByteArray::fromStdString(setup.cellJson)).object();
   config.runInfo.deviceSerialsJson = QJsonDocument(serials).toJson(QJsonDocument::Compact).toStdString();
   config.onEvent = [json](const devices::RunEvent& e) {

@@ -30,14 +30,20 @@ struct SimScanSetup {
   /// Where the simulated part really lies, relative to the cell's nominal pose in the table plane: metres,
   /// radians about the table normal (offsetPartPose()). All zero = at the nominal pose.
   double placeXM = 0, placeYM = 0, placeYawRad = 0;
-  /// Tuning of the run and the simulator (not stored with the run; resume uses the defaults).
   std::string imageFormat = "png";  ///< "png" or "pgm"
   int frameLines = 256;             ///< longest camera frame (ScanRunConfig::frameLines)
-  double robotTimeScale = 50;       ///< SimCellOptions::robotTimeScale
-  bool robotFastForward = true;     ///< SimCellOptions::robotFastForward (false: --robot-paced)
   bool skipUnreachable = true;      ///< ScanRunConfig::skipUnreachable (false: --unreachable fail)
-  std::string operatorName;         ///< who started the run (RunInfo::operatorName)
+  /// Pacing of the simulator only (not stored with the run; resume uses the defaults).
+  double robotTimeScale = 50;    ///< SimCellOptions::robotTimeScale
+  bool robotFastForward = true;  ///< SimCellOptions::robotFastForward (false: --robot-paced)
+  std::string operatorName;      ///< who started the run (RunInfo::operatorName)
 };
+
+/// The stored form of a setup (RunInfo::deviceSerialsJson, key "sim"), without the pacing fields.
+QJsonObject simSetupToJson(const SimScanSetup& setup);
+/// The setup stored by simSetupToJson, with the run's cell description; a key missing from an older run
+/// keeps SimScanSetup's default.
+SimScanSetup simSetupFromJson(const QJsonObject& sim, const QJsonObject& cell);
 
 /// How executeSimScan prints: --json (one JSON object), --bench (the JSON object with the timing breakdown
 /// only), --verbose (text with the timing breakdown).

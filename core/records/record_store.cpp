@@ -1354,6 +1354,7 @@ Result<std::vector<RunSummary>> RecordStore::Impl::list(const RunFilter& f, cons
     r.defectCount = static_cast<int>(s.integer(19));
     r.planHash = s.text(20);
     r.interrupted = isInterrupted(r.resultId, state, s.integer(21), s.text(22), s.text(23), s.text(24));
+    r.heartbeatTimeUtc = s.text(24);
     if (!s.isNull(25)) {
       auto rv = parseVerdict(s.text(25));
       if (rv) r.reviewedVerdict = *rv;

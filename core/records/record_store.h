@@ -234,7 +234,8 @@ struct RunSummary {
   int patchesDone = 0;  ///< status kDone
   int defectCount = 0;
   std::string planHash;
-  std::string operatorName;  ///< who started the run (RunInfo::operatorName)
+  std::string operatorName;      ///< who started the run (RunInfo::operatorName)
+  std::string heartbeatTimeUtc;  ///< the owner's last heartbeat (empty when none): a live run refreshes it
   /// The newest reviewed verdict (table run_verdicts, written when a review is closed), if any.
   std::optional<Verdict> reviewedVerdict;
   std::string reviewUser, reviewTimeUtc;  ///< who closed the newest review and when (empty when none)

@@ -283,7 +283,15 @@ bool ScanRun::waitWhilePaused() {
   emitEvent(core::EventLevel::kWarning, "state", "paused: waiting for resume()");
   reportProgress("paused");
   lock.lock();
-  cv_.wait(lock, [this] { return !paused_ || abort_; });
+  // A pause may last long (a protective stop waiting for someone): keep the run's heartbeat fresh so that
+  // it is not taken for an abandoned run.
+  const auto beat = std::chrono::duration<double>(std::max(0.01, config_.pausedHeartbeatS));
+  while (!cv_.wait_for(lock, beat, [this] { return !paused_ || abort_; })) {
+    const std::string id = outcome_.resultId;
+    lock.unlock();
+    if (!id.empty()) (void)config_.store->heartbeat(id);
+    lock.lock();
+  }
   if (abort_) return false;
   stage_ = stageBeforePause_;
   progress_.stage = stage_;
@@ -912,7 +920,6 @@ void ScanRun::run() {
   outcome_.planPasses = total;
   outcome_.planScanTimeS = plan.stats.scanTimeS;
   int scannedNow = 0;
-  double lastBeat = wallNow();
   for (int k = 0; k < outcome_.patches; ++k) {
     const core::PatchStatus s = status[static_cast<size_t>(k)];
     if (s == core::PatchStatus::kDone || s == core::PatchStatus::kFailed || s == core::PatchStatus::kSkipped)
@@ -996,11 +1003,7 @@ void ScanRun::run() {
       return fail(storeError(w.error(), k), RunStage::kFailed);
     status[static_cast<size_t>(k)] = record.status;
     allMapped.insert(allMapped.end(), mapped.begin(), mapped.end());
-    ++scannedNow;
-    if (wallNow() - lastBeat > 2.0) {
-      (void)store.heartbeat(outcome_.resultId);
-      lastBeat = wallNow();
-    }
+    ++scannedNow;  // recordPatch refreshed the run's heartbeat in the same transaction
     outcome_.timings.storeS += wallNow() - tStore;
   }
   progress_.scanS = wallNow() - t2;

@@ -155,6 +155,9 @@ struct ScanRunConfig {
   double motionTimeoutS = 120;            ///< wall seconds a single move may take
   int frameLines = 1024;                  ///< longest camera frame (passCameraConfig)
   bool storeImages = true;                ///< the image of every pass in the record
+  /// While paused (a protective stop may wait long for someone) the run refreshes its heartbeat this often
+  /// (s), so that the record is not judged abandoned (RecordStore::kHeartbeatTimeoutS).
+  double pausedHeartbeatS = core::RecordStore::kHeartbeatTimeoutS / 4;
   /// "png" (lossless, OpenCV, zlib level pngCompression: 1 = fast) or "pgm" (binary PGM, uncompressed).
   std::string imageFormat = "png";
   int pngCompression = 1;
@@ -175,7 +178,7 @@ struct RunTimings {
   double passEndS = 0;      ///< waiting for the pass's motion to end after the last frame
   double mapS = 0;          ///< mapping detections onto the mesh, automatic verdicts
   double encodeS = 0;       ///< encoding the pass image (PNG / PGM)
-  double storeS = 0;        ///< RecordStore::recordPatch (image files, fsync, SQLite commit) and heartbeats
+  double storeS = 0;        ///< RecordStore::recordPatch (image files, fsync, SQLite commit, heartbeat)
   double imageBytes = 0;    ///< bytes of all stored images
   double megapixels = 0;    ///< pixels acquired, millions
 };

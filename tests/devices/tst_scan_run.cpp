@@ -447,6 +447,42 @@ class TestScanRun : public QObject {
     verifyRecord(*h, o);
   }
 
+  void pausedRunKeepsItsHeartbeat() {
+    // A long protective stop must not make a live run look abandoned: the heartbeat moves while paused.
+    auto h = makeHarness("demo:mirror", 2, {{devices::SimFault::Kind::kProtectiveStop, 1}});
+    h->config.pausedHeartbeatS = 0.05;
+    devices::ScanRun run(h->sim->devices(), h->config);
+    std::atomic<bool> done{false};
+    std::atomic<int> beatsSeen{0};
+    std::thread op([&] {
+      std::string last;
+      while (!done) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        if (run.stage() != devices::RunStage::kPaused) continue;
+        // Stay paused for a while and watch the stored heartbeat.
+        for (int i = 0; i < 15; ++i) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(40));
+          auto runs = h->config.store->listRuns();
+          if (!runs || runs->empty()) continue;
+          const std::string beat = runs->front().heartbeatTimeUtc;
+          if (!last.empty() && beat != last) ++beatsSeen;
+          last = beat;
+          QVERIFY(!runs->front().interrupted);
+        }
+        QVERIFY(h->sim->robot->unlockProtectiveStop());
+        (void)run.resume();
+      }
+    });
+    QVERIFY(run.start());
+    const auto o = run.wait();
+    done = true;
+    op.join();
+    QVERIFY2(o.stage == devices::RunStage::kCompleted, o.error ? o.error->toString().c_str() : "");
+    QVERIFY2(beatsSeen >= 3,
+             qPrintable(QString("heartbeat changed %1 times while paused").arg(beatsSeen.load())));
+    verifyRecord(*h, o);
+  }
+
   void packetLossRescansThenFails() {
     auto h = makeHarness("demo:mirror", 2, {{devices::SimFault::Kind::kPacketLoss, 0, 0.3}});
     devices::ScanRun run(h->sim->devices(), h->config);

@@ -445,14 +445,15 @@ void TestReviewPage::permissionIsCheckedWhereDecided() {
   // Real accounts: an operator may review; once deactivated, the worker's authorize() refuses the decision
   // even though the page still holds the old session.
   using specscan::core::UserStore;
-  auto users = UserStore::open(*store_, specscan::core::PasswordCost::minimal());
-  QVERIFY2(users, users ? "" : users.error().toString().c_str());
-  auto admin = (*users)->createFirstAdmin("admin", "admin-password-1");
+  auto opened_ = UserStore::open(*store_, specscan::core::PasswordCost::minimal());
+  QVERIFY2(opened_, opened_ ? "" : opened_.error().toString().c_str());
+  std::shared_ptr<UserStore> users(std::move(opened_).value());
+  auto admin = users->createFirstAdmin("admin", "admin-password-1");
   QVERIFY(admin);
-  QVERIFY((*users)->createUser(*admin, "ben", specscan::core::Role::kOperator, "ben-password-1"));
-  auto ben = (*users)->login("ben", "ben-password-1");
+  QVERIFY(users->createUser(*admin, "ben", specscan::core::Role::kOperator, "ben-password-1"));
+  auto ben = users->login("ben", "ben-password-1");
   QVERIFY(ben);
-  page_->setStore(store_, users->get());
+  page_->setStore(store_, users);
   QSignalSpy opened(page_.get(), &ReviewPage::runOpened);
   page_->setSession(*ben);
   QVERIFY(waitFor([&] { return !opened.isEmpty(); }));
@@ -461,17 +462,21 @@ void TestReviewPage::permissionIsCheckedWhereDecided() {
   auto rows = store_->reviewsOf(page_->defectIdAt(0));
   QCOMPARE(rows->back().review.user, std::string("ben"));
 
-  QVERIFY((*users)->setActive(*admin, "ben", false));
+  QVERIFY(users->setActive(*admin, "ben", false));
   page_->moveTo(0);
   const size_t before = store_->reviewsOf(page_->defectIdAt(0))->size();
   QSignalSpy failed(page_.get(), &ReviewPage::decisionFailed);
+  QSignalSpy denied(page_.get(), &ReviewPage::permissionDenied);
   QTest::keyClick(page_->gallery(), Qt::Key_A);
-  QVERIFY(waitFor([&] { return !failed.isEmpty(); }));
+  QVERIFY(waitFor([&] { return !failed.isEmpty() && !denied.isEmpty(); }));
+  QVERIFY(denied.first().first().toString().contains(QLatin1String("permission denied")));
   QVERIFY2(failed.first().first().toString().contains(QLatin1String("permission denied")),
            qPrintable(failed.first().first().toString()));
   QVERIFY(page_->hintText().contains(QLatin1String("not stored")));
   QCOMPARE(store_->reviewsOf(page_->defectIdAt(0))->size(), before);
+  // The page lets go of the accounts without waiting for its worker; the worker keeps what it still uses.
   page_->setStore(store_, nullptr);
+  users.reset();
 }
 
 void TestReviewPage::badRunsFailClearly() {

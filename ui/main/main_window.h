@@ -229,7 +229,7 @@ class MainWindow : public QMainWindow {
   AccessControl* access_ = nullptr;
   RecipeActions* recipes_ = nullptr;
   std::shared_ptr<core::RecordStore> records_;
-  std::unique_ptr<core::UserStore> users_;
+  std::shared_ptr<core::UserStore> users_;  ///< shared with the review worker
   core::PasswordCost passwordCost_;
   QString recordsPath_;
   QString lastRunId_;

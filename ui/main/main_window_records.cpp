@@ -120,6 +120,8 @@ void MainWindow::createRecordsUi(QSplitter* central) {
   userLabel_->setContentsMargins(6, 0, 6, 0);
 
   connect(access_, &AccessControl::sessionChanged, this, &MainWindow::onSessionChanged);
+  // The review worker's own refusals are reported the same way.
+  connect(review_, &ReviewPage::permissionDenied, access_, &AccessControl::permissionDenied);
   connect(access_, &AccessControl::permissionDenied, this, [this](const QString& message) {
     core::logWarning(message.toStdString());
     statusBar()->showMessage(message, 8000);
@@ -211,7 +213,7 @@ core::Result<void> MainWindow::setRecordsDatabase(const QString& path) {
   scanDock_->setAccessCheck(check);
   devicesDock_->setAccessCheck(check);
   scanDock_->setStorePath(recordsPath_);
-  review_->setStore(records_, users_.get());
+  review_->setStore(records_, users_);
   history_->setStore(records_);
   statistics_->setStore(records_);
   core::logInfo("records database " + recordsPath_.toStdString());

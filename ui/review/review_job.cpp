@@ -187,9 +187,17 @@ void ReviewJob::open(std::shared_ptr<core::RecordStore> store, const std::string
       });
 }
 
+void ReviewJob::postRefusal(const std::shared_ptr<PostChannel<ReviewJob>>& channel, unsigned generation,
+                            const core::Error& error) {
+  if (error.code != core::ErrorCode::kPermissionDenied) return;
+  channel->post([generation, message = QString::fromStdString(error.message)](ReviewJob* job) {
+    if (generation == job->generation_) emit job->permissionRefused(message);
+  });
+}
+
 void ReviewJob::decide(long long defectId, int cursor, core::ReviewDecision decision,
                        const std::string& reasonCode, const std::string& comment,
-                       const core::Session& session, core::UserStore* users) {
+                       const core::Session& session, std::shared_ptr<core::UserStore> users) {
   onWorker([state = state_, channel = channel_, defectId, cursor, decision, reasonCode, comment, session,
             users] {
     const unsigned generation = state->generation;
@@ -204,7 +212,10 @@ void ReviewJob::decide(long long defectId, int cursor, core::ReviewDecision deci
       return fail(tr("Log in to record review decisions (the review records who decided)."));
     if (users) {
       auto ok = users->authorize(session, core::Permission::kReview, "review run " + review.run().resultId);
-      if (!ok) return fail(QString::fromStdString(ok.error().message));
+      if (!ok) {
+        postRefusal(channel, generation, ok.error());
+        return fail(QString::fromStdString(ok.error().message));
+      }
     }
     const int index = review.indexOf(defectId);
     if (index < 0) return fail(tr("Defect %1 is not listed in this review.").arg(defectId));
@@ -219,7 +230,7 @@ void ReviewJob::decide(long long defectId, int cursor, core::ReviewDecision deci
   });
 }
 
-void ReviewJob::close(const core::Session& session, core::UserStore* users) {
+void ReviewJob::close(const core::Session& session, std::shared_ptr<core::UserStore> users) {
   onWorker([state = state_, channel = channel_, session, users] {
     const unsigned generation = state->generation;
     auto fail = [&](const QString& message) {
@@ -234,7 +245,10 @@ void ReviewJob::close(const core::Session& session, core::UserStore* users) {
     if (users) {
       auto ok = users->authorize(session, core::Permission::kReview,
                                  "close the review of run " + review.run().resultId);
-      if (!ok) return fail(QString::fromStdString(ok.error().message));
+      if (!ok) {
+        postRefusal(channel, generation, ok.error());
+        return fail(QString::fromStdString(ok.error().message));
+      }
     }
     auto v = review.close();
     if (!v) return fail(QString::fromStdString(v.error().toString()));
@@ -248,18 +262,10 @@ void ReviewJob::close(const core::Session& session, core::UserStore* users) {
 
 void ReviewJob::release() {
   ++generation_;
-  QMetaObject::invokeMethod(
-      worker_,
-      [state = state_] {
-        state->session.reset();
-        state->store.reset();
-      },
-      Qt::BlockingQueuedConnection);
-}
-
-void ReviewJob::waitIdle() {
-  QMetaObject::invokeMethod(
-      worker_, [] {}, Qt::BlockingQueuedConnection);
+  onWorker([state = state_] {
+    state->session.reset();
+    state->store.reset();
+  });
 }
 
 void ReviewJob::requestCrops(const ReviewSnapshot& snapshot) {

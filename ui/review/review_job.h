@@ -77,19 +77,19 @@ class ReviewJob : public QObject {
   /// Opens the run (kReadOnly when `readOnly` or when `user` is empty). Ends in opened() or openFailed().
   void open(std::shared_ptr<core::RecordStore> store, const std::string& resultId, const std::string& user,
             bool readOnly);
-  /// Records a decision on the item with `defectId` after the permission check (users may be null: none).
+  /// Records a decision on the item with `defectId` after the permission check (users may be null: none;
+  /// the job shares ownership, so the caller may drop its accounts at any time).
   /// `cursor` is the gallery position the decision was taken at (for nextOpen()). Ends in decided() or
   /// decisionFailed().
   void decide(long long defectId, int cursor, core::ReviewDecision decision, const std::string& reasonCode,
-              const std::string& comment, const core::Session& session, core::UserStore* users);
+              const std::string& comment, const core::Session& session,
+              std::shared_ptr<core::UserStore> users);
   /// Closes the review (ReviewSession::close). Ends in closed() or closeFailed().
-  void close(const core::Session& session, core::UserStore* users);
-  /// Drops the open session and the job's reference to its store, and makes results still in flight stale.
-  /// Waits (briefly: at most the one request being handled) until the worker has let go, so the caller may
-  /// destroy the UserStore it passed to decide() / close() right after. For a change of database only.
+  void close(const core::Session& session, std::shared_ptr<core::UserStore> users);
+  /// Drops the open session and the job's reference to its store (on the worker, after the request it is
+  /// handling), and makes results still in flight stale. Does not wait: the worker shares ownership of
+  /// everything it uses.
   void release();
-  /// Waits until the worker has handled every request sent so far (a store or account change).
-  void waitIdle();
   /// Crops of every item of the snapshot, delivered in batches through cropsReady().
   void requestCrops(const ReviewSnapshot& snapshot);
   /// The full-resolution display image of one defect's file; ends in imageReady().
@@ -103,6 +103,8 @@ class ReviewJob : public QObject {
   /// The stored row is confirmed; `nextOpen` is ReviewSession::nextOpen() after it (-1 when none).
   void decided(long long defectId, int decision, int nextOpen, const specscan::ui::ReviewSnapshot& snapshot);
   void decisionFailed(long long defectId, const QString& message);
+  /// The accounts refused a decision or the close (also reported through decisionFailed / closeFailed).
+  void permissionRefused(const QString& message);
   void closed(int verdict, const specscan::ui::ReviewSnapshot& snapshot);
   void closeFailed(const QString& message);
   void cropsReady(const std::vector<specscan::ui::DefectCrop>& crops);
@@ -113,6 +115,9 @@ class ReviewJob : public QObject {
   struct State;
   template <typename Fn>
   void onWorker(Fn fn);
+  /// On the worker: a permission refusal is also posted as permissionRefused().
+  static void postRefusal(const std::shared_ptr<PostChannel<ReviewJob>>& channel, unsigned generation,
+                          const core::Error& error);
 
   QThread* thread_ = nullptr;
   QObject* worker_ = nullptr;     ///< lives on thread_; requests are queued to it

@@ -415,6 +415,7 @@ ReviewPage::ReviewPage(QWidget* parent) : QWidget(parent) {
     updateControls();
     emit decisionFailed(message);
   });
+  connect(job_, &ReviewJob::permissionRefused, this, &ReviewPage::permissionDenied);
   connect(job_, &ReviewJob::cropsReady, this,
           [this](const std::vector<DefectCrop>& crops) { model_->addCrops(crops); });
   connect(job_, &ReviewJob::imageReady, this,
@@ -475,12 +476,8 @@ void ReviewPage::changeEvent(QEvent* event) {
   QWidget::changeEvent(event);
 }
 
-void ReviewPage::setStore(std::shared_ptr<core::RecordStore> store, core::UserStore* users) {
-  // The worker may be using the old store or accounts in a request: let it finish before they go away.
-  if (store != store_)
-    job_->release();
-  else if (users != users_)
-    job_->waitIdle();
+void ReviewPage::setStore(std::shared_ptr<core::RecordStore> store, std::shared_ptr<core::UserStore> users) {
+  if (store != store_) job_->release();
   if (store != store_ && snapshot_) {
     snapshot_.reset();
     model_->setItems({}, false);
@@ -489,7 +486,7 @@ void ReviewPage::setStore(std::shared_ptr<core::RecordStore> store, core::UserSt
     updateControls();
   }
   store_ = std::move(store);
-  users_ = users;
+  users_ = std::move(users);
 }
 
 void ReviewPage::setSession(const core::Session& session) {

@@ -51,8 +51,8 @@ class ReviewPage : public QWidget {
   ~ReviewPage() override;
 
   /// The records database to review from, and the accounts for the permission check (null: no check, e.g.
-  /// tests). Closes a run shown from another store.
-  void setStore(std::shared_ptr<core::RecordStore> store, core::UserStore* users);
+  /// tests). Closes a run shown from another store. Does not wait for the worker, which shares ownership.
+  void setStore(std::shared_ptr<core::RecordStore> store, std::shared_ptr<core::UserStore> users);
   /// The logged-in user. Decisions need a valid session; a changed user reopens the open run for them.
   void setSession(const core::Session& session);
   /// Opens a run for review (or only for reading). Asynchronous: ends in runOpened() or openFailed().
@@ -98,6 +98,8 @@ class ReviewPage : public QWidget {
   /// A decision row is stored (`decision` is core::ReviewDecision as int).
   void decisionStored(long long defectId, int decision);
   void decisionFailed(const QString& message);
+  /// The accounts refused a decision or the close (the window reports it as AccessControl does).
+  void permissionDenied(const QString& message);
   /// The review was closed; `verdict` is core::Verdict as int.
   void reviewClosed(const QString& resultId, int verdict);
   /// Decisions changed (marker colours).
@@ -123,7 +125,7 @@ class ReviewPage : public QWidget {
 
   ReviewJob* job_ = nullptr;
   std::shared_ptr<core::RecordStore> store_;
-  core::UserStore* users_ = nullptr;
+  std::shared_ptr<core::UserStore> users_;
   core::Session session_;
   std::unique_ptr<ReviewSnapshot> snapshot_;
   QString pendingResultId_;

@@ -31,7 +31,9 @@ constexpr const char* kUsage =
     "                 area-camera intrinsics from the data set's images\n"
     "  board OUT.png [--board-spec SPEC] [--dpi 300]\n"
     "                 the board to print\n"
-    "SPEC: COLSxROWS:MARKER_M:SEPARATION_M[:DICTIONARY[:FIRST_ID]], default 4x3:0.04:0.01:DICT_5X5_100:0\n";
+    "SPEC: COLSxROWS:MARKER_M:SEPARATION_M[:DICTIONARY[:FIRST_ID]], default 4x3:0.04:0.01:DICT_5X5_100:0\n"
+    "      (ArUco grid), or charuco:COLSxROWS:SQUARE_M:MARKER_M[:DICTIONARY[:FIRST_ID]], e.g.\n"
+    "      charuco:8x6:0.025:0.018:DICT_4X4_50:0 (ChArUco board, squares)\n";
 
 core::Error invalid(const std::string& m) {
   return core::Error(core::ErrorCode::kInvalidArgument, m);
@@ -278,9 +280,10 @@ int board(const QStringList& args) {
   if (!img) return reportError(img.error());
   const QString out = parser.positionalArguments().front();
   if (auto s = core::saveImage(img->view(), out.toStdString()); !s) return reportError(s.error());
-  std::printf("wrote %s: %s, %.1f x %.1f mm grid (print at %.0f dpi, no scaling; then measure a marker)\n",
+  std::printf("wrote %s: %s, %.1f x %.1f mm %s (print at %.0f dpi, no scaling; then measure a %s)\n",
               out.toLocal8Bit().constData(), core::boardSpecToString(*spec).c_str(), spec->widthM() * 1e3,
-              spec->heightM() * 1e3, *dpi);
+              spec->heightM() * 1e3, spec->charuco() ? "ChArUco board" : "grid", *dpi,
+              spec->charuco() ? "square and a marker" : "marker");
   return kExitOk;
 }
 

@@ -279,6 +279,12 @@ int runLocalise(const QStringList& arguments) {
     o["area_ratio"] = loc.areaRatio;
     o["boundary_points"] = static_cast<double>(loc.measuredBoundaryCount);
     o["unobservable"] = QString::fromStdString(loc.unobservable);
+    o["free_direction"] =
+        loc.freeDirection_depth.isZero()
+            ? QJsonValue()
+            : QJsonValue(QJsonArray{loc.freeDirection_depth.x(), loc.freeDirection_depth.y(),
+                                    loc.freeDirection_depth.z()});
+    o["translation_observability"] = loc.translationObservability;
     o["registration_seconds"] = loc.seconds;
     o["seconds"] = secondsSince(start);
     if (haveTruth) {

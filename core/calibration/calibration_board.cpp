@@ -162,20 +162,20 @@ bool refineMarkerCorners(const cv::Mat& grey, int cells, const EdgeSpace& space,
 // This board's markers in a grey image: cv::aruco::detectMarkers (no refinement of its own), then per
 // corner cv::cornerSubPix with a window that fits inside one bit, then refineMarkerCorners(). Markers of
 // other boards or dictionaries' ids outside the board are dropped.
-void detectRefined(const cv::Mat& grey, const BoardSpec& spec, const cv::Ptr<cv::aruco::GridBoard>& board,
-                   const cv::Mat& K, const cv::Mat& D, std::vector<std::vector<cv::Point2f>>& boardCorners,
-                   std::vector<int>& boardIds) {
+void detectRefined(const cv::Mat& grey, const BoardSpec& spec,
+                   const cv::Ptr<cv::aruco::Dictionary>& dictionary, const cv::Mat& K, const cv::Mat& D,
+                   std::vector<std::vector<cv::Point2f>>& boardCorners, std::vector<int>& boardIds) {
   auto params = cv::aruco::DetectorParameters::create();
   params->cornerRefinementMethod = cv::aruco::CORNER_REFINE_NONE;
   std::vector<std::vector<cv::Point2f>> corners, rejected;
   std::vector<int> ids;
-  cv::aruco::detectMarkers(grey, board->dictionary, corners, ids, params, rejected);
-  const int cells = board->dictionary->markerSize + 2;
+  cv::aruco::detectMarkers(grey, dictionary, corners, ids, params, rejected);
+  const int cells = dictionary->markerSize + 2;
   const EdgeSpace space(K, D);
   boardCorners.clear();
   boardIds.clear();
   for (size_t i = 0; i < ids.size(); ++i) {
-    if (ids[i] < spec.firstId || ids[i] >= spec.firstId + spec.markersX * spec.markersY) continue;
+    if (ids[i] < spec.firstId || ids[i] >= spec.firstId + spec.markerCount()) continue;
     std::vector<cv::Point2f>& c = corners[i];
     for (int k = 0; k < 4; ++k) {
       const double edge = std::min(cv::norm(c[k] - c[(k + 1) % 4]), cv::norm(c[k] - c[(k + 3) % 4]));
@@ -195,9 +195,19 @@ void detectRefined(const cv::Mat& grey, const BoardSpec& spec, const cv::Ptr<cv:
 
 namespace calibration_internal {
 
+cv::Ptr<cv::aruco::CharucoBoard> makeCharucoBoard(const BoardSpec& spec) {
+  const auto* d = findDictionary(spec.dictionary);
+  assert(d && spec.charuco());
+  auto board = cv::aruco::CharucoBoard::create(
+      spec.markersX, spec.markersY, static_cast<float>(spec.squareLengthM),
+      static_cast<float>(spec.markerLengthM), cv::aruco::getPredefinedDictionary(d->id));
+  for (auto& id : board->ids) id += spec.firstId;
+  return board;
+}
+
 cv::Ptr<cv::aruco::GridBoard> makeBoard(const BoardSpec& spec) {
   const auto* d = findDictionary(spec.dictionary);
-  assert(d);
+  assert(d && !spec.charuco());
   return cv::aruco::GridBoard::create(spec.markersX, spec.markersY, static_cast<float>(spec.markerLengthM),
                                       static_cast<float>(spec.separationM),
                                       cv::aruco::getPredefinedDictionary(d->id), spec.firstId);
@@ -238,22 +248,44 @@ Eigen::Isometry3d fromRvecTvec(const cv::Mat& rvec, const cv::Mat& tvec) {
 
 }  // namespace calibration_internal
 
+BoardSpec BoardSpec::defaultCharuco() {
+  BoardSpec s;
+  s.kind = BoardKind::kCharuco;
+  s.markersX = 8;
+  s.markersY = 6;
+  s.squareLengthM = 0.025;
+  s.markerLengthM = 0.018;
+  s.dictionary = "DICT_4X4_50";
+  return s;
+}
+
 Result<void> validateBoardSpec(const BoardSpec& s) {
   if (s.markersX < 1 || s.markersX > 50 || s.markersY < 1 || s.markersY > 50)
-    return bad("markers_x and markers_y must be 1..50");
-  if (s.markersX * s.markersY < 2) return bad("the board needs at least 2 markers");
+    return bad(s.charuco() ? "squares_x and squares_y (markers_x, markers_y) must be 1..50"
+                           : "markers_x and markers_y must be 1..50");
+  if (s.charuco() && (s.markersX < 3 || s.markersY < 3))
+    return bad("a ChArUco board needs at least 3 x 3 squares (one inner chessboard corner needs 2 x 2)");
+  if (s.markerCount() < 2) return bad("the board needs at least 2 markers");
   if (!std::isfinite(s.markerLengthM) || s.markerLengthM <= 0 || s.markerLengthM > 1)
     return bad("marker_length_m must be in (0, 1] m");
-  if (!std::isfinite(s.separationM) || s.separationM <= 0 || s.separationM > 1)
+  if (s.charuco()) {
+    if (!std::isfinite(s.squareLengthM) || s.squareLengthM <= 0 || s.squareLengthM > 1)
+      return bad("square_length_m must be in (0, 1] m");
+    if (s.markerLengthM >= s.squareLengthM)
+      return bad(
+          "marker_length_m must be smaller than square_length_m (the marker sits inside a white "
+          "square)");
+  } else if (!std::isfinite(s.separationM) || s.separationM <= 0 || s.separationM > 1) {
     return bad("separation_m must be in (0, 1] m");
+  }
   const auto* d = findDictionary(s.dictionary);
   if (!d) {
     std::string names;
     for (const auto& k : kDictionaries) names += std::string(names.empty() ? "" : ", ") + k.name;
     return bad("unknown dictionary '" + s.dictionary + "' (known: " + names + ")");
   }
-  if (s.firstId < 0 || s.firstId + s.markersX * s.markersY > d->size)
-    return bad("first_id " + std::to_string(s.firstId) + " + " + std::to_string(s.markersX * s.markersY) +
+  if (s.firstId < 0 || s.firstId + s.markerCount() > d->size)
+    return bad("first_id " + std::to_string(s.firstId) + " + " + std::to_string(s.markerCount()) +
                " markers exceed the " + std::to_string(d->size) + " ids of " + s.dictionary);
   return {};
 }
@@ -262,12 +294,19 @@ Result<BoardSpec> parseBoardSpec(const std::string& text) {
   std::vector<std::string> parts;
   std::stringstream ss(text);
   for (std::string part; std::getline(ss, part, ':');) parts.push_back(part);
-  const std::string form =
-      " (expected COLSxROWS:MARKER_M:SEPARATION_M[:DICTIONARY[:FIRST_ID]], e.g. "
-      "4x3:0.04:0.01:DICT_5X5_100)";
-  if (parts.size() < 3 || parts.size() > 5)
-    return bad("'" + text + "' has " + std::to_string(parts.size()) + " parts" + form);
   BoardSpec s;
+  const bool charuco = !parts.empty() && parts[0] == "charuco";
+  if (charuco) {
+    s = BoardSpec::defaultCharuco();
+    parts.erase(parts.begin());
+  }
+  const std::string form =
+      charuco ? " (expected charuco:COLSxROWS:SQUARE_M:MARKER_M[:DICTIONARY[:FIRST_ID]], e.g. "
+                "charuco:8x6:0.025:0.018:DICT_4X4_50)"
+              : " (expected COLSxROWS:MARKER_M:SEPARATION_M[:DICTIONARY[:FIRST_ID]], e.g. "
+                "4x3:0.04:0.01:DICT_5X5_100, or charuco:COLSxROWS:SQUARE_M:MARKER_M[:...])";
+  if (parts.size() < 3 || parts.size() > 5)
+    return bad("'" + text + "' has " + std::to_string(parts.size() + (charuco ? 1 : 0)) + " parts" + form);
   auto toNumber = [&](const std::string& t, double& out) {
     try {
       size_t used = 0;
@@ -284,9 +323,17 @@ Result<BoardSpec> parseBoardSpec(const std::string& text) {
     return bad("grid '" + parts[0] + "' is not COLSxROWS" + form);
   s.markersX = static_cast<int>(mx);
   s.markersY = static_cast<int>(my);
-  if (!toNumber(parts[1], s.markerLengthM))
-    return bad("marker length '" + parts[1] + "' is not a number" + form);
-  if (!toNumber(parts[2], s.separationM)) return bad("separation '" + parts[2] + "' is not a number" + form);
+  if (charuco) {
+    if (!toNumber(parts[1], s.squareLengthM))
+      return bad("square length '" + parts[1] + "' is not a number" + form);
+    if (!toNumber(parts[2], s.markerLengthM))
+      return bad("marker length '" + parts[2] + "' is not a number" + form);
+  } else {
+    if (!toNumber(parts[1], s.markerLengthM))
+      return bad("marker length '" + parts[1] + "' is not a number" + form);
+    if (!toNumber(parts[2], s.separationM))
+      return bad("separation '" + parts[2] + "' is not a number" + form);
+  }
   if (parts.size() > 3) s.dictionary = parts[3];
   if (parts.size() > 4) {
     double id = 0;
@@ -301,6 +348,11 @@ Result<BoardSpec> parseBoardSpec(const std::string& text) {
 std::string boardSpecToString(const BoardSpec& s) {
   std::ostringstream o;
   o.precision(17);
+  if (s.charuco()) {
+    o << "charuco:" << s.markersX << 'x' << s.markersY << ':' << s.squareLengthM << ':' << s.markerLengthM
+      << ':' << s.dictionary << ':' << s.firstId;
+    return o.str();
+  }
   o << s.markersX << 'x' << s.markersY << ':' << s.markerLengthM << ':' << s.separationM << ':'
     << s.dictionary << ':' << s.firstId;
   return o.str();
@@ -310,6 +362,11 @@ std::string boardSpecToJson(const BoardSpec& s) {
   nlohmann::json j = {
       {"markers_x", s.markersX},       {"markers_y", s.markersY},    {"marker_length_m", s.markerLengthM},
       {"separation_m", s.separationM}, {"dictionary", s.dictionary}, {"first_id", s.firstId}};
+  if (s.charuco()) {
+    j.erase("separation_m");
+    j["type"] = "charuco";
+    j["square_length_m"] = s.squareLengthM;
+  }
   return j.dump(2) + "\n";
 }
 
@@ -320,6 +377,11 @@ Result<BoardSpec> boardSpecFromJson(const std::string& text) {
   auto missing = [](const char* key, const char* type) {
     return Error(ErrorCode::kCorruptData, std::string("board: ") + key + " must be " + type);
   };
+  if (j.contains("type")) {
+    if (!j["type"].is_string() || (j["type"] != "grid" && j["type"] != "charuco"))
+      return missing("type", "\"grid\" or \"charuco\"");
+    if (j["type"] == "charuco") s.kind = BoardKind::kCharuco;
+  }
   for (auto [key, out] : {std::pair<const char*, int*>{"markers_x", &s.markersX},
                           {"markers_y", &s.markersY},
                           {"first_id", &s.firstId}}) {
@@ -327,7 +389,8 @@ Result<BoardSpec> boardSpecFromJson(const std::string& text) {
     *out = j[key].get<int>();
   }
   for (auto [key, out] : {std::pair<const char*, double*>{"marker_length_m", &s.markerLengthM},
-                          {"separation_m", &s.separationM}}) {
+                          {s.charuco() ? "square_length_m" : "separation_m",
+                           s.charuco() ? &s.squareLengthM : &s.separationM}}) {
     if (!j.contains(key) || !j[key].is_number()) return missing(key, "a number");
     *out = j[key].get<double>();
   }
@@ -347,7 +410,10 @@ Result<Image> drawBoardForPrinting(const BoardSpec& spec, double pixelsPerMetre,
   if (static_cast<double>(w) * h > 4e8) return bad("the print image would be larger than 400 Mpx");
   cv::Mat img;
   try {
-    cv::aruco::drawPlanarBoard(calibration_internal::makeBoard(spec), cv::Size(w, h), img, margin, 1);
+    if (spec.charuco())
+      calibration_internal::makeCharucoBoard(spec)->draw(cv::Size(w, h), img, margin, 1);
+    else
+      cv::aruco::drawPlanarBoard(calibration_internal::makeBoard(spec), cv::Size(w, h), img, margin, 1);
   } catch (const cv::Exception& e) {
     return Error(ErrorCode::kInternal, std::string("drawing the board failed: ") + e.what());
   }
@@ -368,7 +434,8 @@ Result<std::vector<MarkerObservation>> detectBoardMarkers(const ImageView& image
     const cv::Mat D = intrinsics ? distortion(*intrinsics) : cv::Mat::zeros(1, 5, CV_64F);
     std::vector<std::vector<cv::Point2f>> corners;
     std::vector<int> ids;
-    detectRefined(toMat(image), spec, makeBoard(spec), K, D, corners, ids);
+    const auto* d = findDictionary(spec.dictionary);
+    detectRefined(toMat(image), spec, cv::aruco::getPredefinedDictionary(d->id), K, D, corners, ids);
     std::vector<MarkerObservation> out(ids.size());
     for (size_t i = 0; i < ids.size(); ++i) {
       out[i].id = ids[i];
@@ -380,19 +447,135 @@ Result<std::vector<MarkerObservation>> detectBoardMarkers(const ImageView& image
   }
 }
 
+namespace {
+
+// ChArUco markers and interpolated, sub-pixel chessboard corners (OpenCV's own pipeline).
+void detectCharuco(const cv::Mat& grey, const BoardSpec& spec, const cv::Ptr<cv::aruco::CharucoBoard>& board,
+                   const cv::Mat& K, const cv::Mat& D, int& markers, std::vector<cv::Point2f>& corners,
+                   std::vector<int>& cornerIds) {
+  auto params = cv::aruco::DetectorParameters::create();
+  params->cornerRefinementMethod = cv::aruco::CORNER_REFINE_NONE;
+  std::vector<std::vector<cv::Point2f>> all, rejected, mc;
+  std::vector<int> ids, mids;
+  cv::aruco::detectMarkers(grey, board->dictionary, all, ids, params, rejected);
+  for (size_t i = 0; i < ids.size(); ++i)
+    if (ids[i] >= spec.firstId && ids[i] < spec.firstId + spec.markerCount()) {
+      mc.push_back(all[i]);
+      mids.push_back(ids[i]);
+    }
+  markers = static_cast<int>(mids.size());
+  corners.clear();
+  cornerIds.clear();
+  if (markers < 1) return;
+  cv::aruco::interpolateCornersCharuco(mc, mids, grey, board, corners, cornerIds, K, D, 1);
+  if (corners.empty()) return;
+  // Saddle-point refinement to convergence: OpenCV's own pass above stops at 0.1 px steps (its default
+  // detector parameters). The window stays inside the white margin between the corner and the markers
+  // around it: half the margin's width in px, from the markers' mean size.
+  double edge = 0;
+  int edges = 0;
+  for (const auto& c : mc)
+    for (int k = 0; k < 4; ++k, ++edges)
+      edge += cv::norm(c[static_cast<size_t>(k)] - c[static_cast<size_t>((k + 1) % 4)]);
+  const double markerPx = edge / std::max(1, edges);
+  const double marginPx = 0.5 * markerPx * (spec.squareLengthM - spec.markerLengthM) / spec.markerLengthM;
+  const int half = std::clamp(static_cast<int>(std::floor(0.9 * marginPx)), 2, 10);
+  cv::cornerSubPix(grey, corners, cv::Size(half, half), cv::Size(-1, -1),
+                   cv::TermCriteria(cv::TermCriteria::MAX_ITER | cv::TermCriteria::EPS, 100, 1e-4));
+}
+
+constexpr int kMinCharucoCorners = 6;
+
+Result<BoardObservation> detectCharucoBoard(const ImageView& image, const CameraIntrinsics& intrinsics,
+                                            const BoardSpec& spec, int minMarkers) {
+  using namespace calibration_internal;
+  try {
+    const cv::Mat mat = toMat(image);
+    const auto board = makeCharucoBoard(spec);
+    const cv::Mat K = cameraMatrix(intrinsics), D = distortion(intrinsics);
+    int markers = 0;
+    std::vector<cv::Point2f> corners;
+    std::vector<int> ids;
+    detectCharuco(mat, spec, board, K, D, markers, corners, ids);
+    if (markers < std::max(1, minMarkers))
+      return Error(ErrorCode::kNotFound, "board not found: " + std::to_string(markers) +
+                                             " of its markers detected, at least " +
+                                             std::to_string(std::max(1, minMarkers)) + " needed");
+    if (static_cast<int>(ids.size()) < kMinCharucoCorners)
+      return Error(ErrorCode::kNotFound, "board not found: " + std::to_string(ids.size()) +
+                                             " chessboard corners detected, at least " +
+                                             std::to_string(kMinCharucoCorners) + " needed");
+    cv::Mat rvec, tvec;
+    if (!cv::aruco::estimatePoseCharucoBoard(corners, ids, board, K, D, rvec, tvec))
+      return Error(ErrorCode::kNotFound, "board not found: no pose from " + std::to_string(ids.size()) +
+                                             " chessboard corners (collinear?)");
+    rvec.convertTo(rvec, CV_64F);
+    tvec.convertTo(tvec, CV_64F);
+    std::vector<cv::Point3f> obj;
+    for (int id : ids) obj.push_back(board->chessboardCorners[static_cast<size_t>(id)]);
+    std::vector<cv::Point2f> projected;
+    cv::projectPoints(obj, rvec, tvec, K, D, projected);
+    double sum = 0;
+    for (size_t i = 0; i < corners.size(); ++i) {
+      const cv::Point2f d = corners[i] - projected[i];
+      sum += d.dot(d);
+    }
+    BoardObservation o;
+    o.T_camera_board = fromRvecTvec(rvec, tvec);
+    o.markersFound = markers;
+    o.cornersFound = static_cast<int>(ids.size());
+    o.reprojectionRmsPx = std::sqrt(sum / static_cast<double>(corners.size()));
+    if (!o.T_camera_board.matrix().allFinite() || o.T_camera_board.translation().z() <= 0)
+      return Error(ErrorCode::kNotFound, "board not found: the pose estimate is behind the camera");
+    return o;
+  } catch (const cv::Exception& e) {
+    return Error(ErrorCode::kInternal, std::string("ChArUco board detection failed in OpenCV: ") + e.what());
+  }
+}
+
+}  // namespace
+
+Result<std::vector<CharucoCornerObservation>> detectCharucoCorners(const ImageView& image,
+                                                                   const CameraIntrinsics& intrinsics,
+                                                                   const BoardSpec& spec) {
+  using namespace calibration_internal;
+  if (auto v = validateBoardSpec(spec); !v) return v.error();
+  if (!spec.charuco()) return bad("detectCharucoCorners needs a ChArUco board spec");
+  if (auto v = validateCameraIntrinsics(intrinsics); !v) return v.error();
+  if (image.empty()) return Error(ErrorCode::kInvalidArgument, "the image is empty");
+  try {
+    const auto board = makeCharucoBoard(spec);
+    int markers = 0;
+    std::vector<cv::Point2f> corners;
+    std::vector<int> ids;
+    detectCharuco(toMat(image), spec, board, cameraMatrix(intrinsics), distortion(intrinsics), markers,
+                  corners, ids);
+    std::vector<CharucoCornerObservation> out;
+    if (markers < 2) return out;
+    for (size_t i = 0; i < ids.size(); ++i) {
+      const cv::Point3f& p = board->chessboardCorners[static_cast<size_t>(ids[i])];
+      out.push_back({ids[i], Eigen::Vector2d(corners[i].x, corners[i].y), Eigen::Vector3d(p.x, p.y, p.z)});
+    }
+    return out;
+  } catch (const cv::Exception& e) {
+    return Error(ErrorCode::kInternal, std::string("ChArUco corner detection failed in OpenCV: ") + e.what());
+  }
+}
+
 Result<BoardObservation> detectBoard(const ImageView& image, const CameraIntrinsics& intrinsics,
                                      const BoardSpec& spec, int minMarkers) {
   using namespace calibration_internal;
   if (auto v = validateBoardSpec(spec); !v) return v.error();
   if (auto v = validateCameraIntrinsics(intrinsics); !v) return v.error();
   if (image.empty()) return Error(ErrorCode::kInvalidArgument, "the image is empty");
+  if (spec.charuco()) return detectCharucoBoard(image, intrinsics, spec, minMarkers);
   try {
     const cv::Mat mat = toMat(image);
     const auto board = makeBoard(spec);
     const cv::Mat K = cameraMatrix(intrinsics), D = distortion(intrinsics);
     std::vector<std::vector<cv::Point2f>> boardCorners;
     std::vector<int> boardIds;
-    detectRefined(mat, spec, board, K, D, boardCorners, boardIds);
+    detectRefined(mat, spec, board->dictionary, K, D, boardCorners, boardIds);
     if (static_cast<int>(boardIds.size()) < std::max(1, minMarkers))
       return Error(ErrorCode::kNotFound, "board not found: " + std::to_string(boardIds.size()) +
                                              " of its markers detected, at least " +

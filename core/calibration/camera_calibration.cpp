@@ -21,6 +21,73 @@ Result<CameraCalibrationResult> calibrateCamera(const std::vector<ImageView>& im
   if (!labels.empty() && labels.size() != images.size())
     return fail(ErrorCode::kInvalidArgument, "give one label per image or none");
   CameraCalibrationResult result;
+  if (board.charuco()) {
+    // ChArUco: the interpolated, sub-pixel chessboard corners of every image (the initial intrinsics
+    // without distortion guide the interpolation), then OpenCV's ChArUco calibration.
+    const auto cvBoard = calibration_internal::makeCharucoBoard(board);
+    CameraIntrinsics guide = initial;
+    guide.distortion.clear();
+    std::vector<std::vector<cv::Point2f>> allCorners;
+    std::vector<std::vector<int>> allIds;
+    try {
+      for (size_t i = 0; i < images.size(); ++i) {
+        const std::string label = labels.empty() ? "image " + std::to_string(i) : labels[i];
+        if (images[i].empty()) {
+          result.skipped.push_back(label + ": empty image");
+          continue;
+        }
+        if (images[i].width != initial.width || images[i].height != initial.height)
+          return fail(ErrorCode::kInvalidArgument, label + " is " + std::to_string(images[i].width) + " x " +
+                                                       std::to_string(images[i].height) + " px, expected " +
+                                                       std::to_string(initial.width) + " x " +
+                                                       std::to_string(initial.height));
+        auto corners = detectCharucoCorners(images[i], guide, board);
+        if (!corners) return fail(corners.error().code, label + ": " + corners.error().message);
+        if (corners->size() < 6) {
+          result.skipped.push_back(label + ": board not found (" + std::to_string(corners->size()) +
+                                   " chessboard corners)");
+          continue;
+        }
+        std::vector<cv::Point2f> c;
+        std::vector<int> ids;
+        for (const auto& o : *corners) {
+          c.emplace_back(static_cast<float>(o.px.x()), static_cast<float>(o.px.y()));
+          ids.push_back(o.id);
+        }
+        allCorners.push_back(std::move(c));
+        allIds.push_back(std::move(ids));
+      }
+      result.imagesUsed = static_cast<int>(allCorners.size());
+      if (result.imagesUsed < options.minImages)
+        return fail(ErrorCode::kEmpty, "board found in only " + std::to_string(result.imagesUsed) +
+                                           " images, need " + std::to_string(options.minImages));
+      int flags = cv::CALIB_USE_INTRINSIC_GUESS;
+      if (options.fixAspectRatio) flags |= cv::CALIB_FIX_ASPECT_RATIO;
+      if (options.zeroTangential) flags |= cv::CALIB_ZERO_TANGENT_DIST;
+      if (options.distortionTerms < 3) flags |= cv::CALIB_FIX_K3;
+      if (options.distortionTerms < 2) flags |= cv::CALIB_FIX_K1 | cv::CALIB_FIX_K2;
+      cv::Mat K = calibration_internal::cameraMatrix(initial), D = cv::Mat::zeros(1, 5, CV_64F);
+      result.rmsPx = cv::aruco::calibrateCameraCharuco(allCorners, allIds, cvBoard,
+                                                       cv::Size(initial.width, initial.height), K, D,
+                                                       cv::noArray(), cv::noArray(), flags);
+      CameraIntrinsics& k = result.intrinsics;
+      k.width = initial.width;
+      k.height = initial.height;
+      k.fx = K.at<double>(0, 0);
+      k.fy = K.at<double>(1, 1);
+      k.cx = K.at<double>(0, 2);
+      k.cy = K.at<double>(1, 2);
+      k.distortion.assign(D.begin<double>(), D.end<double>());
+      if (auto v = validateCameraIntrinsics(k); !v)
+        return fail(ErrorCode::kCorruptData,
+                    "the calibration diverged (" + v.error().message +
+                        "): use more images with the board tilted and near the corners");
+    } catch (const cv::Exception& e) {
+      return fail(ErrorCode::kInternal,
+                  std::string("OpenCV's ChArUco camera calibration failed: ") + e.what());
+    }
+    return result;
+  }
   const auto cvBoard = calibration_internal::makeBoard(board);
   std::vector<std::vector<cv::Point2f>> allCorners;
   std::vector<int> allIds, counter;

@@ -78,37 +78,28 @@ Result<Image> render(const BoardSpec& board, const CameraIntrinsics& k,
                      const Eigen::Isometry3d& T_camera_board, double pixelNoise, double greyNoise,
                      std::mt19937_64* rng) {
   cv::Mat canvas(k.height * kSuper, k.width * kSuper, CV_8UC1, cv::Scalar(kBackgroundGrey));
-  const auto cvBoard = calibration_internal::makeBoard(board);
-  // The white plate: the grid plus one separation of margin around it.
-  const double m = board.separationM;
-  std::vector<cv::Point> plate;
   constexpr int kShift = 4;  // fillConvexPoly's fractional bits
-  for (auto [x, y] : {std::pair<double, double>{-m, -m},
-                      {board.widthM() + m, -m},
-                      {board.widthM() + m, board.heightM() + m},
-                      {-m, board.heightM() + m}}) {
+  auto fixed = [&](const cv::Point2d& q) {
+    return cv::Point(static_cast<int>(std::lround(q.x * (1 << kShift))),
+                     static_cast<int>(std::lround(q.y * (1 << kShift))));
+  };
+  // The white plate: the board plus a margin around it (grid: one separation; ChArUco: a quarter square).
+  const double margin = board.charuco() ? 0.25 * board.squareLengthM : board.separationM;
+  std::vector<cv::Point> plate;
+  for (auto [x, y] : {std::pair<double, double>{-margin, -margin},
+                      {board.widthM() + margin, -margin},
+                      {board.widthM() + margin, board.heightM() + margin},
+                      {-margin, board.heightM() + margin}}) {
     const Eigen::Vector3d p = T_camera_board * Eigen::Vector3d(x, y, 0);
     if (p.z() <= 0) return Error(ErrorCode::kInvalidArgument, "the board is behind the camera");
-    const cv::Point2d q = toSuper(project(k, p));
-    plate.emplace_back(static_cast<int>(std::lround(q.x * (1 << kShift))),
-                       static_cast<int>(std::lround(q.y * (1 << kShift))));
+    plate.push_back(fixed(toSuper(project(k, p))));
   }
   cv::fillConvexPoly(canvas, plate, cv::Scalar(kWhiteGrey), cv::LINE_AA, kShift);
-  const int cells = cvBoard->dictionary->markerSize + 2;
   const cv::Rect canvasRect(0, 0, canvas.cols, canvas.rows);
-  for (size_t i = 0; i < cvBoard->ids.size(); ++i) {
-    // Marker corners (objPoints: the outer corners of the black border, clockwise from top-left in the
-    // board's x-right / y-down frame) in supersampled pixels, with the corner noise of the camera pixels.
-    std::vector<cv::Point2f> dst;
-    for (const auto& c : cvBoard->objPoints[i]) {
-      cv::Point2d q = project(k, T_camera_board * Eigen::Vector3d(c.x, c.y, c.z));
-      if (rng && pixelNoise > 0) {
-        q.x += gaussian(*rng) * pixelNoise;
-        q.y += gaussian(*rng) * pixelNoise;
-      }
-      const cv::Point2d s = toSuper(q);
-      dst.emplace_back(static_cast<float>(s.x), static_cast<float>(s.y));
-    }
+  // Warps one marker (drawn by cv::aruco::drawMarker) onto its outer corners `dst` (supersampled px).
+  auto warpMarker = [&](const cv::Ptr<cv::aruco::Dictionary>& dictionary, int id,
+                        const std::vector<cv::Point2f>& dst) {
+    const int cells = dictionary->markerSize + 2;
     // The texture: at least one texture pixel per supersampled pixel along the longest edge, whole pixels
     // per bit, so that bilinear sampling does not alias.
     double edge = 0;
@@ -116,7 +107,7 @@ Result<Image> render(const BoardSpec& board, const CameraIntrinsics& k,
       edge = std::max(edge, static_cast<double>(cv::norm(dst[e] - dst[(e + 1) % 4])));
     const int side = cells * std::max(1, static_cast<int>(std::ceil(edge / cells)));
     cv::Mat marker;
-    cv::aruco::drawMarker(cvBoard->dictionary, cvBoard->ids[i], side, marker, 1);
+    cv::aruco::drawMarker(dictionary, id, side, marker, 1);
     // Printed white is not 255 and black is not 0 on a real sensor.
     marker.convertTo(marker, CV_8UC1, (kWhiteGrey - kBlackGrey) / 255.0, kBlackGrey);
     cv::Mat texture;
@@ -132,10 +123,77 @@ Result<Image> render(const BoardSpec& board, const CameraIntrinsics& k,
                              footprint, H);
     const cv::Rect roi = cv::boundingRect(footprint) + cv::Size(2, 2) - cv::Point(1, 1);
     const cv::Rect clipped = roi & canvasRect;
-    if (clipped.empty()) continue;
+    if (clipped.empty()) return;
     const cv::Mat shift = (cv::Mat_<double>(3, 3) << 1, 0, -clipped.x, 0, 1, -clipped.y, 0, 0, 1);
     cv::Mat target = canvas(clipped);
     cv::warpPerspective(texture, target, shift * H, clipped.size(), cv::INTER_LINEAR, cv::BORDER_TRANSPARENT);
+  };
+  if (board.charuco()) {
+    // ChArUco: every chessboard grid point (corners of the squares) projected, with the corner noise; each
+    // square drawn through its own homography from its four (noisy) corners, so the chessboard corners the
+    // detector finds carry the noise. Squares holding a marker are white, the others black.
+    const auto cvBoard = calibration_internal::makeCharucoBoard(board);
+    const int nx = board.markersX, ny = board.markersY;
+    const double sq = board.squareLengthM;
+    std::vector<cv::Point2d> grid(static_cast<size_t>((nx + 1) * (ny + 1)));
+    for (int j = 0; j <= ny; ++j)
+      for (int i = 0; i <= nx; ++i) {
+        cv::Point2d q = project(k, T_camera_board * Eigen::Vector3d(i * sq, j * sq, 0));
+        if (rng && pixelNoise > 0) {
+          q.x += gaussian(*rng) * pixelNoise;
+          q.y += gaussian(*rng) * pixelNoise;
+        }
+        grid[static_cast<size_t>(j * (nx + 1) + i)] = toSuper(q);
+      }
+    std::vector<int> markerOf(static_cast<size_t>(nx * ny), -1);
+    for (size_t m = 0; m < cvBoard->ids.size(); ++m) {
+      cv::Point3f c(0, 0, 0);
+      for (const auto& p : cvBoard->objPoints[m]) c += p * 0.25f;
+      const int i = static_cast<int>(std::floor(c.x / sq)), j = static_cast<int>(std::floor(c.y / sq));
+      if (i >= 0 && i < nx && j >= 0 && j < ny)
+        markerOf[static_cast<size_t>(j * nx + i)] = static_cast<int>(m);
+    }
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const cv::Point2d c00 = grid[static_cast<size_t>(j * (nx + 1) + i)];
+        const cv::Point2d c10 = grid[static_cast<size_t>(j * (nx + 1) + i + 1)];
+        const cv::Point2d c11 = grid[static_cast<size_t>((j + 1) * (nx + 1) + i + 1)];
+        const cv::Point2d c01 = grid[static_cast<size_t>((j + 1) * (nx + 1) + i)];
+        const int m = markerOf[static_cast<size_t>(j * nx + i)];
+        if (m < 0) {
+          const std::vector<cv::Point> quad = {fixed(c00), fixed(c10), fixed(c11), fixed(c01)};
+          cv::fillConvexPoly(canvas, quad, cv::Scalar(kBlackGrey), cv::LINE_AA, kShift);
+          continue;
+        }
+        const std::vector<cv::Point2f> boardQuad = {
+            {static_cast<float>(i * sq), static_cast<float>(j * sq)},
+            {static_cast<float>((i + 1) * sq), static_cast<float>(j * sq)},
+            {static_cast<float>((i + 1) * sq), static_cast<float>((j + 1) * sq)},
+            {static_cast<float>(i * sq), static_cast<float>((j + 1) * sq)}};
+        const std::vector<cv::Point2f> imageQuad = {c00, c10, c11, c01};
+        const cv::Mat H = cv::getPerspectiveTransform(boardQuad, imageQuad);
+        std::vector<cv::Point2f> src, dst;
+        for (const auto& p : cvBoard->objPoints[static_cast<size_t>(m)]) src.emplace_back(p.x, p.y);
+        cv::perspectiveTransform(src, dst, H);
+        warpMarker(cvBoard->dictionary, cvBoard->ids[static_cast<size_t>(m)], dst);
+      }
+  } else {
+    const auto cvBoard = calibration_internal::makeBoard(board);
+    for (size_t i = 0; i < cvBoard->ids.size(); ++i) {
+      // Marker corners (objPoints: the outer corners of the black border, clockwise from top-left in the
+      // board's x-right / y-down frame) in supersampled pixels, with the corner noise of the camera pixels.
+      std::vector<cv::Point2f> dst;
+      for (const auto& c : cvBoard->objPoints[i]) {
+        cv::Point2d q = project(k, T_camera_board * Eigen::Vector3d(c.x, c.y, c.z));
+        if (rng && pixelNoise > 0) {
+          q.x += gaussian(*rng) * pixelNoise;
+          q.y += gaussian(*rng) * pixelNoise;
+        }
+        const cv::Point2d s = toSuper(q);
+        dst.emplace_back(static_cast<float>(s.x), static_cast<float>(s.y));
+      }
+      warpMarker(cvBoard->dictionary, cvBoard->ids[i], dst);
+    }
   }
   cv::resize(canvas, canvas, cv::Size(k.width, k.height), 0, 0, cv::INTER_AREA);
   if (rng && greyNoise > 0)
@@ -187,7 +245,11 @@ Result<SyntheticCalibrationSet> generateSyntheticCalibration(const SyntheticCali
     return std::move(Error(ErrorCode::kInvalidArgument, what).withContext(ctx));
   };
   if (auto v = checkInputs(p.board, p.intrinsics); !v) return std::move(v.error().withContext(ctx));
-  if (p.poses < 1 || p.poses > 1000) return bad("poses must be 1..1000");
+  const bool fixedPoses = !p.T_base_flange_fixed.empty();
+  const int poseCount = fixedPoses ? static_cast<int>(p.T_base_flange_fixed.size()) : p.poses;
+  if (poseCount < 1 || poseCount > 1000) return bad("poses must be 1..1000");
+  for (const auto& T : p.T_base_flange_fixed)
+    if (!T.matrix().allFinite()) return bad("the fixed flange poses must be finite");
   for (double v : {p.pixelNoise, p.robotNoisePositionM, p.robotNoiseRotationRad, p.imageNoiseGrey,
                    p.maxTiltRad, p.maxSpinRad})
     if (!std::isfinite(v) || v < 0) return bad("noise levels and angles must be finite and >= 0");
@@ -201,9 +263,10 @@ Result<SyntheticCalibrationSet> generateSyntheticCalibration(const SyntheticCali
   set.dataset.board = p.board;
   const Eigen::Isometry3d T_camera_base = p.T_base_camera.inverse();
   try {
-    for (int i = 0; i < p.poses; ++i) {
+    for (int i = 0; i < poseCount; ++i) {
       Eigen::Isometry3d T_base_flange = Eigen::Isometry3d::Identity();
-      bool found = false;
+      bool found = fixedPoses;
+      if (fixedPoses) T_base_flange = p.T_base_flange_fixed[static_cast<size_t>(i)];
       for (int attempt = 0; attempt < 2000 && !found; ++attempt) {
         T_base_flange.translation() = Eigen::Vector3d(uniform(rng, p.boxMin_base.x(), p.boxMax_base.x()),
                                                       uniform(rng, p.boxMin_base.y(), p.boxMax_base.y()),

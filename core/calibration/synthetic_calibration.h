@@ -1,10 +1,11 @@
 // Synthetic hand-eye data sets: the board on the flange, seen by a pinhole camera at a known T_base_camera,
-// for tests, benchmarks and the CLI demo. Each marker is drawn with cv::aruco::drawMarker (with a white
-// border for the bilinear sampling) and warped exactly onto its projected corners, on a white board plate
-// over a grey background, at 4x the resolution and box-filtered down (anti-aliased edges). Pixel centres are
-// at integer coordinates (OpenCV's convention) throughout, so noise-free edges lie within 0.005 px and
-// detected corners within 0.04 px of the projections. Deterministic for a seed (std::mt19937_64 with
-// portable sampling).
+// for tests, benchmarks and the CLI demo. A ChArUco board's squares are drawn one by one, each through the
+// homography of its four (noisy) corners, with its marker warped inside the white ones. Each marker is drawn
+// with cv::aruco::drawMarker (with a white border for the bilinear sampling) and warped exactly onto its
+// projected corners, on a white board plate over a grey background, at 4x the resolution and box-filtered
+// down (anti-aliased edges). Pixel centres are at integer coordinates (OpenCV's convention) throughout, so
+// noise-free edges lie within 0.005 px and detected corners within 0.04 px of the projections. Deterministic
+// for a seed (std::mt19937_64 with portable sampling).
 //
 // Thread-safety: reentrant.
 #pragma once
@@ -44,6 +45,9 @@ struct SyntheticCalibrationParams {
   Eigen::Vector3d boxMax_base{0.12, -0.20, 0.35};
   double maxTiltRad = 35.0 * M_PI / 180.0;
   double maxSpinRad = 60.0 * M_PI / 180.0;
+  /// When not empty: the flange poses to render (poses is ignored), e.g. to compare two boards on the same
+  /// poses; the noise draws are as for generated poses.
+  std::vector<Eigen::Isometry3d> T_base_flange_fixed;
   /// Pose indices whose image shows no board (it is left out, as when the board left the view).
   std::vector<int> posesWithoutBoard;
 

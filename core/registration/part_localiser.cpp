@@ -409,6 +409,54 @@ Stats boundaryStats(const std::vector<Eigen::Vector2d>& measured, const std::vec
   return s;
 }
 
+// Outward-agnostic unit normals along the predicted outline: the outer contour of the prediction's mask
+// (OpenCV, every cell), each normal perpendicular to the chord between the contour cells 4 before and after
+// (2 mm on the 0.5 mm grid), so a slanted edge gets its true normal and not the raster's axis-aligned steps.
+void outlineNormals(const Prediction& pred, std::vector<Eigen::Vector2d>& points,
+                    std::vector<Eigen::Vector2d>& normals) {
+  points.clear();
+  normals.clear();
+  if (pred.mask.empty()) return;
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(pred.mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  constexpr int kHalf = 4;
+  for (const auto& c : contours) {
+    const int n = static_cast<int>(c.size());
+    if (n < 2 * kHalf + 1) continue;
+    for (int k = 0; k < n; ++k) {
+      const cv::Point a = c[static_cast<size_t>((k - kHalf + n) % n)],
+                      b = c[static_cast<size_t>((k + kHalf) % n)];
+      const Eigen::Vector2d t(b.x - a.x, b.y - a.y);
+      if (t.norm() < 1e-9) continue;
+      points.push_back(pred.gridOrigin +
+                       Eigen::Vector2d(c[static_cast<size_t>(k)].x, c[static_cast<size_t>(k)].y) * pred.res);
+      normals.push_back(Eigen::Vector2d(-t.y(), t.x()).normalized());
+    }
+  }
+}
+
+// Scatter of the outline normals at the measured boundary points that fit (within kInlierDistanceM):
+// S = mean(n n^T) over them. Returns the number of points used.
+size_t normalScatter(const std::vector<Eigen::Vector2d>& measured, const Prediction& pred,
+                     Eigen::Matrix2d& S) {
+  S.setZero();
+  std::vector<Eigen::Vector2d> points, normals;
+  outlineNormals(pred, points, normals);
+  if (points.empty()) return 0;
+  NearestModel tree(points);
+  size_t used = 0;
+  for (const auto& q : measured) {
+    double d2 = 0;
+    const int i = tree.nearest(q, d2);
+    if (i < 0 || d2 > kInlierDistanceM * kInlierDistanceM) continue;
+    const Eigen::Vector2d& n = normals[static_cast<size_t>(i)];
+    S += n * n.transpose();
+    ++used;
+  }
+  if (used > 0) S /= static_cast<double>(used);
+  return used;
+}
+
 TablePlane refitPlane(const DepthCloud& cloud, const Eigen::Vector4d& coeffs, double threshold) {
   Eigen::Vector3d n = coeffs.head<3>();
   double d = coeffs[3];
@@ -561,6 +609,76 @@ Result<TablePlane> fitTablePlane(const DepthCloud& cloud, const LocaliseParams& 
                    mm(params.planeThresholdM, 1) + (params.expectTable ? " matching the cell's table" : "") +
                    (rejected.empty() ? std::string() : " (rejected:" + rejected + ")") +
                    "; check that the depth camera sees the table");
+}
+
+Result<std::vector<uint8_t>> findTableHoles(const DepthCloud& cloud, const TablePlane& plane,
+                                            const HoleMaskParams& params) {
+  if (!cloud.organised() || cloud.width <= 0 ||
+      cloud.points.size() != static_cast<size_t>(cloud.width) * static_cast<size_t>(cloud.height))
+    return Error(ErrorCode::kInvalidArgument,
+                 "finding holes needs an organised depth cloud (width x height)");
+  const int W = cloud.width, H = cloud.height;
+  cv::Mat hole(H, W, CV_8U);
+  for (int v = 0; v < H; ++v) {
+    uint8_t* r = hole.ptr<uint8_t>(v);
+    for (int u = 0; u < W; ++u) {
+      const auto& p = cloud.points[static_cast<size_t>(v) * W + u];
+      r[u] = (!p.allFinite() || plane.signedDistance(p.cast<double>()) < -params.behindPlaneM) ? 255 : 0;
+    }
+  }
+  if (params.fillEnclosed) {
+    // Regions of returns that touch no table pixel outside a ring of hole pixels: the connected components
+    // of the complement that do not reach the image border and are small enough.
+    cv::Mat rest = hole == 0, labels, stats, centroids;
+    const int n = cv::connectedComponentsWithStats(rest, labels, stats, centroids, 4, CV_32S);
+    std::vector<uint8_t> fill(static_cast<size_t>(n), 0);
+    for (int l = 1; l < n; ++l) {
+      const int x = stats.at<int>(l, cv::CC_STAT_LEFT), y = stats.at<int>(l, cv::CC_STAT_TOP);
+      const int w = stats.at<int>(l, cv::CC_STAT_WIDTH), h = stats.at<int>(l, cv::CC_STAT_HEIGHT);
+      const bool border = x == 0 || y == 0 || x + w >= W || y + h >= H;
+      fill[static_cast<size_t>(l)] =
+          !border && stats.at<int>(l, cv::CC_STAT_AREA) <= params.maxEnclosedPixels;
+    }
+    for (int v = 0; v < H; ++v) {
+      const int* rl = labels.ptr<int>(v);
+      uint8_t* r = hole.ptr<uint8_t>(v);
+      for (int u = 0; u < W; ++u)
+        if (rl[u] > 0 && fill[static_cast<size_t>(rl[u])]) r[u] = 255;
+    }
+  }
+  if (params.insideTableOnly) {
+    cv::Mat table(H, W, CV_8U);
+    for (int v = 0; v < H; ++v) {
+      uint8_t* r = table.ptr<uint8_t>(v);
+      for (int u = 0; u < W; ++u) {
+        const auto& p = cloud.points[static_cast<size_t>(v) * W + u];
+        r[u] = (p.allFinite() && std::abs(plane.signedDistance(p.cast<double>())) <= params.tableThresholdM)
+                   ? 255
+                   : 0;
+      }
+    }
+    const int k = std::max(1, params.closingPx) | 1;
+    cv::morphologyEx(table, table, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {k, k}));
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(table, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+    // The convex hull of the table patches (not specks): a no-return region that connects a part's hole
+    // with the area beyond the table's edge would otherwise cut the part out of a traced outline.
+    std::vector<cv::Point> patches;
+    const double minArea = 0.01 * W * H;
+    for (const auto& c : contours)
+      if (cv::contourArea(c) >= minArea) patches.insert(patches.end(), c.begin(), c.end());
+    cv::Mat outline = cv::Mat::zeros(H, W, CV_8U);
+    if (!patches.empty()) {
+      std::vector<cv::Point> hull;
+      cv::convexHull(patches, hull);
+      cv::fillConvexPoly(outline, hull, cv::Scalar(255));
+    }
+    hole &= outline;
+  }
+  std::vector<uint8_t> out(static_cast<size_t>(W) * H);
+  for (int v = 0; v < H; ++v)
+    for (int u = 0; u < W; ++u) out[static_cast<size_t>(v) * W + u] = hole.at<uint8_t>(v, u) ? 1 : 0;
+  return out;
 }
 
 Result<Localisation> localisePart(const DepthCloud& cloud, const DepthIntrinsics& intrinsics,
@@ -817,6 +935,35 @@ Result<Localisation> localisePart(const DepthCloud& cloud, const DepthIntrinsics
     st = boundaryStats(measured, finalPred.boundary);
   }
 
+  // 6. Translation observability: the boundary normals' scatter (the 2D point-to-line normal equations for
+  // x, y). A footprint whose measured edges are all nearly parallel slides along them.
+  bool slides = false;
+  Eigen::Vector2d freeDir = Eigen::Vector2d::Zero();
+  {
+    Eigen::Matrix2d S;
+    const size_t used = normalScatter(measured, finalPred, S);
+    if (used > 0) {
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(S);
+      loc.translationObservability = std::max(0.0, es.eigenvalues()[0]);
+      freeDir = es.eigenvectors().col(0);
+      slides = loc.translationObservability < params.minTranslationObservability ||
+               loc.translationObservability * static_cast<double>(used) < params.minPinningPoints;
+    }
+  }
+  if (slides) {
+    // The position along the free direction is not measured: keep it nominal (the part origin's component
+    // along freeDir, relative to the nominal origin at (0, 0)).
+    if (freeDir.x() < 0 || (freeDir.x() == 0 && freeDir.y() < 0)) freeDir = -freeDir;
+    const Eigen::Vector2d o(bestPose.x, bestPose.y);
+    const Eigen::Vector2d kept = o - o.dot(freeDir) * freeDir;
+    bestPose.x = kept.x();
+    bestPose.y = kept.y();
+    finalPred = predictHole(mesh, pop, P, bestPose, params);
+    st = boundaryStats(measured, finalPred.boundary);
+    loc.freeDirection_depth =
+        pop.frame.R_depth_plane.col(0) * freeDir.x() + pop.frame.R_depth_plane.col(1) * freeDir.y();
+  }
+
   loc.T_depth_part = pop.T_depth_part(bestPose);
   loc.offsetM = Eigen::Vector2d(bestPose.x, bestPose.y);
   loc.yawOffsetRad = bestPose.yaw;
@@ -846,6 +993,25 @@ Result<Localisation> localisePart(const DepthCloud& cloud, const DepthIntrinsics
                   "the hole in the table does not match the part's footprint (" + q.str() +
                       "); check that the right part is on the table and nothing else touches it" +
                       (touchesBorder ? "; the hole reaches the image border" : ""));
+  if (slides) {
+    const Eigen::Vector3d& f = loc.freeDirection_depth;
+    std::ostringstream dir;
+    dir.setf(std::ios::fixed);
+    dir.precision(2);
+    dir << "(" << f.x() << ", " << f.y() << ", " << f.z() << ")";
+    loc.unobservable = yawAmbiguous ? "yaw,translation" : "translation";
+    std::ostringstream share;
+    share.setf(std::ios::fixed);
+    share.precision(1);
+    share << loc.translationObservability * 100;
+    return finish(LocaliseVerdict::kAmbiguous,
+                  "the part's footprint slides along itself: the position along " + dir.str() +
+                      " in the depth frame is not observable (only " + share.str() +
+                      " % of the measured hole edge constrains it; are the part's ends hidden by something "
+                      "else on the table or outside the view?)" +
+                      (yawAmbiguous ? "; yaw is not observable either" : "") +
+                      "; position across it found, along it left at nominal (" + q.str() + ")");
+  }
   if (yawAmbiguous) {
     loc.unobservable = "yaw";
     return finish(

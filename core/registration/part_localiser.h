@@ -17,7 +17,8 @@
 //      Procrustes and distance-based correspondence rejection. Because the perspective silhouette changes
 //      with position, the prediction is recomputed at each new pose (outer iterations) until it stops moving.
 //   5. quality: RMS and mean / std of the boundary-to-boundary distance, hole / footprint area ratio, a
-//      multi-start yaw test for footprints whose yaw is not observable, and a verdict.
+//      multi-start yaw test for footprints whose yaw is not observable, a test of the boundary normals'
+//      scatter for footprints that slide along themselves (translation not observable), and a verdict.
 //
 // Frames: `depth` = depth camera optical frame (+z viewing, +x right, +y down, metres); `part` = the CAD
 // model frame; `base` = robot base. T_a_b maps b coordinates to a coordinates.
@@ -101,6 +102,14 @@ struct LocaliseParams {
   std::vector<double> yawStartsRad{-0.26, -0.13, 0.13, 0.26};
   double ambiguityYawRad = 0.035;
   double ambiguityRmsRatio = 1.15;
+  /// Translation observability test: the fitted boundary's normals at the measured inlier points give the
+  /// scatter matrix S = mean(n n^T) of the point-to-line ICP's normal equations for (x, y) (trace 1). Its
+  /// smaller eigenvalue is the share of the boundary that pins the position along the weakest direction;
+  /// below this share, or pinned by fewer than minPinningPoints points' worth, the footprint slides along
+  /// itself (a straight strip whose ends are not seen against the table) -> ambiguous, naming the direction.
+  /// A rectangle with all four edges seen has share W / (L + W): 0.09 for a 10:1 bar.
+  double minTranslationObservability = 0.02;
+  double minPinningPoints = 10;
 
   Eigen::Isometry3d T_base_depth = Eigen::Isometry3d::Identity();  ///< for T_base_part (eq. 13)
   uint64_t seed = 1;           ///< RANSAC seed: the same inputs and seed give the same result
@@ -111,8 +120,16 @@ struct LocaliseParams {
 /// is meaningful, the unobservable degrees of freedom stay at their nominal value).
 struct Localisation {
   LocaliseVerdict verdict = LocaliseVerdict::kNoPlane;
-  std::string message;       ///< why, for a non-ok verdict (what the operator can check)
-  std::string unobservable;  ///< degrees of freedom that cannot be determined ("yaw"), empty otherwise
+  std::string message;  ///< why, for a non-ok verdict (what the operator can check)
+  /// Degrees of freedom that cannot be determined: "yaw", "translation" (along freeDirection_depth) or
+  /// "yaw,translation"; empty otherwise.
+  std::string unobservable;
+  /// Unit direction on the table plane (depth frame) along which the footprint slides without changing the
+  /// measured boundary; zero unless translation is unobservable. The position along it stays nominal.
+  Eigen::Vector3d freeDirection_depth = Eigen::Vector3d::Zero();
+  /// Smaller eigenvalue of the boundary normals' scatter matrix (trace 1; 0.5 = a circle, 0 = a straight
+  /// strip): how well the measured boundary fixes the position in its weakest direction.
+  double translationObservability = 0.0;
   bool planeFound = false;
   bool holeFound = false;
   TablePlane plane;
@@ -147,6 +164,30 @@ Result<Localisation> localisePart(const DepthCloud& cloud, const DepthIntrinsics
 /// Only the table plane (step 1), for tools and tests. Errors: kEmpty (no valid points), kNotFound (no plane
 /// with enough inliers / none matching the expected one).
 Result<TablePlane> fitTablePlane(const DepthCloud& cloud, const LocaliseParams& params);
+
+/// How findTableHoles() decides what is a hole in the table. Metres.
+struct HoleMaskParams {
+  double tableThresholdM = 0.01;  ///< a return within this of the plane is table
+  /// Keep only holes inside the table's outline in the image (the convex hull of the table patches, each at
+  /// least 1 % of the image, after a closing of closingPx): no-return areas beyond the table's edge or in
+  /// the sensor's dead band are not holes in the table.
+  bool insideTableOnly = true;
+  int closingPx = 15;
+  /// A return farther than this behind the plane (seen through a transparent part, refracted) is a hole.
+  double behindPlaneM = 0.01;
+  /// Fill what a hole ring encloses: returns inside the ring (off the plane, or at table height seen through
+  /// the part) are the part, not table. Regions larger than maxEnclosedPixels are left alone.
+  bool fillEnclosed = true;
+  int maxEnclosedPixels = 200000;
+};
+
+/// The hole mask of an organised cloud, row-major width x height, 1 = hole: pixels without a return, with a
+/// return behind the table plane by more than behindPlaneM, and (fillEnclosed) everything enclosed by such
+/// pixels; (insideTableOnly) within the table's outline. This is what a real sensor leaves where a
+/// transparent or specular part stands; localisePart() itself uses only the no-return pixels (the simulated
+/// specular part). kInvalidArgument for an unorganised cloud. Reentrant.
+Result<std::vector<uint8_t>> findTableHoles(const DepthCloud& cloud, const TablePlane& plane,
+                                            const HoleMaskParams& params = {});
 
 /// Success for verdict kOk; otherwise an Error (kNotFound for no_plane / no_hole, kCorruptData for a
 /// mismatch, kTimeout for not_converged, kInvalidArgument for ambiguous) carrying the verdict's message.

@@ -128,6 +128,70 @@ class TestCameraCalibration : public QObject {
     QVERIFY(r->rmsPx < 0.05);
   }
 
+  // ChArUco: the detected chessboard corners against the exact projections, and intrinsics from 20 renders.
+  void charucoCornersAndIntrinsics() {
+    SyntheticCalibrationParams p;
+    p.poses = 20;
+    p.seed = 3;
+    p.maxTiltRad = 45.0 * M_PI / 180.0;
+    p.intrinsics.fx = 580;
+    p.intrinsics.fy = 575;
+    p.intrinsics.cx = 322;
+    p.intrinsics.cy = 236;
+    p.board = BoardSpec::defaultCharuco();
+    p.T_flange_board = SyntheticCalibrationParams::defaultFlangeBoard(p.board);
+    auto set = generateSyntheticCalibration(p);
+    QVERIFY(set.ok());
+    double sumSq = 0, worst = 0;
+    Eigen::Vector2d meanOffset = Eigen::Vector2d::Zero();
+    int n = 0;
+    for (size_t i = 0; i < set->images.size(); ++i) {
+      const Eigen::Isometry3d T_camera_board =
+          p.T_base_camera.inverse() * set->T_base_flange_true[i] * p.T_flange_board;
+      auto corners = detectCharucoCorners(set->images[i].view(), p.intrinsics, p.board);
+      QVERIFY2(corners.ok(), corners.ok() ? "" : corners.error().toString().c_str());
+      for (const auto& c : *corners) {
+        const Eigen::Vector3d q = T_camera_board * c.point_board;
+        const Eigen::Vector2d proj(p.intrinsics.fx * q.x() / q.z() + p.intrinsics.cx,
+                                   p.intrinsics.fy * q.y() / q.z() + p.intrinsics.cy);
+        const double e = (c.px - proj).norm();
+        meanOffset += c.px - proj;
+        sumSq += e * e;
+        worst = std::max(worst, e);
+        ++n;
+      }
+    }
+    const double rms = std::sqrt(sumSq / std::max(1, n));
+    meanOffset /= std::max(1, n);
+    qInfo(
+        "charuco: %d chessboard corners in %zu renders, mean offset (%.4f, %.4f) px, rms %.4f px, max %.4f "
+        "px",
+        n, set->images.size(), meanOffset.x(), meanOffset.y(), rms, worst);
+    QVERIFY(n >= 15 * 15);
+    // Measured (default 8 x 6 board, 45 deg tilts): 700 corners, mean offset (0.002, 0.002) px, rms 0.078 px,
+    // max 0.31 px (the renderer's anti-aliased polygon fill grows each black square by about 0.2 px; the
+    // saddle stays put, its shape does not).
+    QVERIFY(meanOffset.norm() < 0.02);
+    QVERIFY(rms < 0.15);
+    QVERIFY(worst < 0.5);
+    std::vector<ImageView> views;
+    for (const auto& img : set->images) views.push_back(img.view());
+    CameraIntrinsics guess;
+    CameraCalibrationOptions o;
+    o.distortionTerms = 2;
+    auto r = calibrateCamera(views, {}, p.board, guess, o);
+    QVERIFY2(r.ok(), r.ok() ? "" : r.error().toString().c_str());
+    const auto& k = r->intrinsics;
+    qInfo("charuco intrinsics: fx %.2f fy %.2f cx %.2f cy %.2f rms %.3f px, %d images", k.fx, k.fy, k.cx,
+          k.cy, r->rmsPx, r->imagesUsed);
+    QVERIFY(r->imagesUsed >= 18);
+    // Measured: fx 579.19, fy 574.12, cx 321.74, cy 236.24, rms 0.074 px (true 580 / 575 / 322 / 236).
+    QVERIFY(std::abs(k.fx - 580) < 1.5);
+    QVERIFY(std::abs(k.fy - 575) < 1.5);
+    QVERIFY(std::abs(k.cx - 322) < 1.5);
+    QVERIFY(std::abs(k.cy - 236) < 1.5);
+  }
+
   void tooFewImages() {
     SyntheticCalibrationParams p;
     p.poses = 4;

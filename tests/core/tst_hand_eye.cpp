@@ -178,6 +178,141 @@ class TestHandEye : public QObject {
     }
   }
 
+  // ChArUco board (8 x 6 squares of 25 mm, 18 mm DICT_4X4_50 markers, 200 x 150 mm) on the same 15 poses as
+  // the grid board of renderedImages (seed 7): noise-free to a tenth of a millimetre, 0.5 px corner noise
+  // within measured bounds.
+  void charucoRenderedImages_data() {
+    QTest::addColumn<double>("noisePx");
+    QTest::addColumn<double>("maxErrorM");
+    QTest::addColumn<double>("maxErrorRad");
+    // Bounds: about twice the largest error measured over Park, Horaud, Shah and Li (docs/calibration.md):
+    // noise-free 0.11 mm / 0.011 deg (the renderer's anti-aliased squares leave 0.07 px corner error), with
+    // 0.5 px 3.7 mm / 0.34 deg.
+    QTest::newRow("no noise") << 0.0 << 0.25e-3 << 0.03 * kDeg;
+    QTest::newRow("0.5 px") << 0.5 << 7.5e-3 << 0.7 * kDeg;
+  }
+  void charucoRenderedImages() {
+    QFETCH(double, noisePx);
+    QFETCH(double, maxErrorM);
+    QFETCH(double, maxErrorRad);
+    SyntheticCalibrationParams grid;
+    grid.poses = 15;
+    grid.seed = 7;
+    auto gridSet = generateSyntheticCalibration(grid);
+    QVERIFY(gridSet.ok());
+    SyntheticCalibrationParams p;
+    p.seed = 7;
+    p.pixelNoise = noisePx;
+    p.board = BoardSpec::defaultCharuco();
+    p.T_flange_board = SyntheticCalibrationParams::defaultFlangeBoard(p.board);
+    p.T_base_flange_fixed = gridSet->T_base_flange_true;
+    auto set = generateSyntheticCalibration(p);
+    QVERIFY(set.ok());
+    const auto samples = detectedSamples(p, *set);
+    QCOMPARE(static_cast<int>(samples.size()), 15);
+    double worstReprojection = 0;
+    for (const auto& img : set->images) {
+      auto obs = detectBoard(img.view(), p.intrinsics, p.board);
+      QVERIFY(obs.ok());
+      QVERIFY(obs->cornersFound >= 6);
+      worstReprojection = std::max(worstReprojection, obs->reprojectionRmsPx);
+    }
+    for (auto m : {HandEyeMethod::kPark, HandEyeMethod::kHoraud, HandEyeMethod::kShah, HandEyeMethod::kLi}) {
+      auto r = solveEyeToHand(samples, options(m, p.board));
+      QVERIFY2(r.ok(), r.ok() ? "" : r.error().toString().c_str());
+      const double dp = positionError(r->T_base_camera, p.T_base_camera);
+      const double dr = rotationError(r->T_base_camera, p.T_base_camera);
+      qInfo(
+          "charuco %s, %-8s: error %.4f mm, %.5f deg; residual rms %.3f mm, %.4f deg; worst corner rms "
+          "%.3f px",
+          QTest::currentDataTag(), handEyeMethodName(m), dp * 1e3, dr / kDeg, r->rmsPositionM * 1e3,
+          r->rmsRotationRad / kDeg, worstReprojection);
+      QVERIFY2(dp < maxErrorM, handEyeMethodName(m));
+      QVERIFY2(dr < maxErrorRad, handEyeMethodName(m));
+    }
+  }
+
+  // Grid and ChArUco boards on the same poses, 0.5 px corner noise, seeds 1-20 (Park).
+  void charucoVersusGridManySeeds() {
+    std::vector<double> gp, gr, cp, cr;
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+      SyntheticCalibrationParams g;
+      g.poses = 15;
+      g.seed = seed;
+      g.pixelNoise = 0.5;
+      auto gset = generateSyntheticCalibration(g);
+      QVERIFY(gset.ok());
+      auto rg = solveEyeToHand(detectedSamples(g, *gset), options(HandEyeMethod::kPark, g.board));
+      QVERIFY2(rg.ok(), rg.ok() ? "" : rg.error().toString().c_str());
+      gp.push_back(positionError(rg->T_base_camera, g.T_base_camera));
+      gr.push_back(rotationError(rg->T_base_camera, g.T_base_camera));
+      SyntheticCalibrationParams c = g;
+      c.board = BoardSpec::defaultCharuco();
+      c.T_flange_board = SyntheticCalibrationParams::defaultFlangeBoard(c.board);
+      c.T_base_flange_fixed = gset->T_base_flange_true;
+      auto cset = generateSyntheticCalibration(c);
+      QVERIFY(cset.ok());
+      const auto samples = detectedSamples(c, *cset);
+      QVERIFY(samples.size() >= 12);
+      auto rc = solveEyeToHand(samples, options(HandEyeMethod::kPark, c.board));
+      QVERIFY2(rc.ok(), rc.ok() ? "" : rc.error().toString().c_str());
+      cp.push_back(positionError(rc->T_base_camera, c.T_base_camera));
+      cr.push_back(rotationError(rc->T_base_camera, c.T_base_camera));
+    }
+    for (auto* v : {&gp, &gr, &cp, &cr}) std::sort(v->begin(), v->end());
+    qInfo(
+        "0.5 px, park, seeds 1-20, same poses: grid median %.3f mm / %.4f deg, max %.3f mm / %.4f deg; "
+        "charuco median %.3f mm / %.4f deg, max %.3f mm / %.4f deg",
+        gp[10] * 1e3, gr[10] / kDeg, gp.back() * 1e3, gr.back() / kDeg, cp[10] * 1e3, cr[10] / kDeg,
+        cp.back() * 1e3, cr.back() / kDeg);
+    // Measured: grid median 1.84 mm / 0.17 deg, max 4.2 mm / 0.39 deg; ChArUco median 3.3 mm / 0.35 deg,
+    // max 5.3 mm / 0.48 deg (35 corners against the grid's 48 marker corners, on a smaller board).
+    QVERIFY(cp[10] < 6e-3);
+    QVERIFY(cr[10] < 0.6 * kDeg);
+    QVERIFY(cp.back() < 10e-3);
+    QVERIFY(cr.back() < 0.9 * kDeg);
+  }
+
+  // Spec text / JSON round trips and bad ChArUco specs.
+  void charucoSpec() {
+    auto s = parseBoardSpec("charuco:6x4:0.03:0.022:DICT_4X4_50:3");  // not the default layout
+    QVERIFY2(s.ok(), s.ok() ? "" : s.error().toString().c_str());
+    QVERIFY(s->charuco());
+    QCOMPARE(s->markersX, 6);
+    QCOMPARE(s->squareLengthM, 0.03);
+    QCOMPARE(s->markerLengthM, 0.022);
+    QCOMPARE(s->firstId, 3);
+    QCOMPARE(s->markerCount(), 12);
+    QCOMPARE(s->widthM(), 0.18);
+    auto again = parseBoardSpec(boardSpecToString(*s));
+    QVERIFY(again.ok() && again->charuco() && again->squareLengthM == 0.03 && again->firstId == 3);
+    auto json = boardSpecFromJson(boardSpecToJson(*s));
+    QVERIFY2(json.ok(), json.ok() ? "" : json.error().toString().c_str());
+    QVERIFY(json->charuco() && json->squareLengthM == 0.03 && json->markerLengthM == 0.022);
+    // A grid spec's JSON has no type and still reads as a grid.
+    auto grid = boardSpecFromJson(boardSpecToJson(BoardSpec{}));
+    QVERIFY(grid.ok() && !grid->charuco());
+    for (const char* badSpec : {"charuco:6x4:0.03:0.04", "charuco:2x2:0.03:0.02", "charuco:6x4:x:0.02",
+                                "charuco:6x4:0.03", "charuco:40x40:0.01:0.005:DICT_4X4_50"}) {
+      auto r = parseBoardSpec(badSpec);
+      QVERIFY2(!r.ok(), badSpec);
+      QCOMPARE(r.error().code, ErrorCode::kInvalidArgument);
+    }
+    auto badType = boardSpecFromJson(R"({"type": "chess", "markers_x": 6, "markers_y": 4, "first_id": 0,
+        "marker_length_m": 0.02, "square_length_m": 0.03, "dictionary": "DICT_4X4_50"})");
+    QVERIFY(!badType.ok());
+    QCOMPARE(badType.error().code, ErrorCode::kCorruptData);
+    // Printing: the image has the board's size at the given resolution plus the margins.
+    auto img = drawBoardForPrinting(*s, 5000, 0.01);
+    QVERIFY(img.ok());
+    QCOMPARE(img->width(), 900 + 100);
+    QCOMPARE(img->height(), 600 + 100);
+    // Corner detection on a grid spec is refused; an empty image is an error.
+    CameraIntrinsics k;
+    QVERIFY(!detectCharucoCorners(img->view(), k, BoardSpec{}).ok());
+    QVERIFY(!detectBoard(ImageView{}, k, *s).ok());
+  }
+
   // 0.5 px corner noise over 20 seeds (Park): the typical error, less dependent on one draw than seed 7.
   void renderedImagesManySeeds() {
     std::vector<double> dp, dr;

@@ -85,6 +85,33 @@ core::DepthCloud render(const Scene& s, const Eigen::Isometry3d& T_world_part, u
   return cloud ? *cloud : core::DepthCloud{};
 }
 
+// A closed, outward-oriented box [-a/2, a/2] x [-b/2, b/2] x [0, c] (metres).
+core::Mesh makeBar(double a, double b, double c) {
+  core::Mesh m;
+  m.name = "bar";
+  for (int i = 0; i < 8; ++i)
+    m.vertices.emplace_back((i & 1 ? 0.5 : -0.5) * a, (i & 2 ? 0.5 : -0.5) * b, i & 4 ? c : 0.0);
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) {
+    m.triangles.emplace_back(q[0], q[1], q[2]);
+    m.triangles.emplace_back(q[0], q[2], q[3]);
+  }
+  m.computeNormals();
+  return m;
+}
+
+// Two boxes standing over the ends of a bar of length `length` along the part's x at the nominal pose.
+void coverBarEnds(Scene& s, double length) {
+  for (double side : {-1.0, 1.0}) {
+    devices::SimClutterObject o;
+    o.sizeM = Eigen::Vector3d(0.03, 0.07, 0.03);
+    o.T_world_object.translation() =
+        s.cell.T_base_part.translation() + Eigen::Vector3d(side * (0.5 * length + 0.003), 0, 0);
+    s.config.clutter.push_back(o);
+  }
+}
+
 void errors(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double& tMm, double& rDeg) {
   tMm = (a.translation() - b.translation()).norm() * 1000;
   rDeg = Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle() * 180 / kPi;
@@ -127,6 +154,8 @@ class TestRegistration : public QObject {
       sumR += r;
       QVERIFY(loc->rmsM < 0.002);
       QVERIFY(loc->fitness > 0.9);
+      QVERIFY2(loc->translationObservability > 0.1,
+               qPrintable(QString("observability %1").arg(loc->translationObservability)));
     }
     qInfo("%s: mean %.3f mm, %.3f deg", qPrintable(part), sumT / n, sumR / n);
     QVERIFY(sumT / n <= 1.0);
@@ -168,6 +197,62 @@ class TestRegistration : public QObject {
     double t = 0, r = 0;
     errors(loc->T_base_part, T_true, t, r);
     QVERIFY2(t < 1.5, qPrintable(QString("%1 mm").arg(t)));
+  }
+
+  // A straight strip whose ends are not seen against the table (boxes stand over them, or the bar is longer
+  // than the view): the position along it is not observable.
+  void slidingStripIsAmbiguous_data() {
+    QTest::addColumn<double>("length");
+    QTest::addColumn<bool>("covered");
+    QTest::newRow("ends under boxes") << 0.20 << true;
+    QTest::newRow("longer than the view") << 1.10 << false;
+  }
+  void slidingStripIsAmbiguous() {
+    QFETCH(double, length);
+    QFETCH(bool, covered);
+    const core::Mesh bar = makeBar(length, 0.03, 0.02);
+    Scene s = makeScene(bar, false);
+    if (covered) coverBarEnds(s, length);
+    const Eigen::Isometry3d T_true = offsetPose(s.cell.T_base_part, 0.004, 0.006, 0.0);
+    core::JobContext job;
+    auto loc = core::localisePart(render(s, T_true, 2), s.K, bar, s.T_depth_nominal, s.params, job);
+    QVERIFY(loc.ok());
+    qInfo("%s: %s (observability %.4f)", QTest::currentDataTag(), loc->message.c_str(),
+          loc->translationObservability);
+    QVERIFY2(loc->verdict == core::LocaliseVerdict::kAmbiguous, loc->message.c_str());
+    QCOMPARE(loc->unobservable, std::string("translation"));
+    QVERIFY(loc->message.find("slides along itself") != std::string::npos);
+    QVERIFY(!core::requireLocalised(*loc).ok());
+    // The free direction is the bar's axis: world x, i.e. depth x (the camera looks down, x kept).
+    const Eigen::Vector3d axis_depth = s.cell.T_base_depth.linear().transpose() * Eigen::Vector3d::UnitX();
+    QVERIFY2(std::abs(loc->freeDirection_depth.dot(axis_depth)) > 0.99,
+             qPrintable(QString("free direction %1 %2 %3")
+                            .arg(loc->freeDirection_depth.x())
+                            .arg(loc->freeDirection_depth.y())
+                            .arg(loc->freeDirection_depth.z())));
+    QVERIFY(loc->translationObservability < s.params.minTranslationObservability);
+    // Across the bar the position is found; along it it stays nominal.
+    const Eigen::Vector3d d = loc->T_base_part.translation() - T_true.translation();
+    QVERIFY2(std::abs(d.y()) < 0.001, qPrintable(QString("across %1 mm").arg(d.y() * 1000)));
+    QVERIFY2(std::abs(d.x() + 0.004) < 0.001, qPrintable(QString("along %1 mm").arg(d.x() * 1000)));
+  }
+
+  // The same bar with its ends in view: both directions observable, localised.
+  void stripWithVisibleEndsIsOk() {
+    const core::Mesh bar = makeBar(0.20, 0.03, 0.02);
+    const Scene s = makeScene(bar, false);
+    const Eigen::Isometry3d T_true = offsetPose(s.cell.T_base_part, 0.004, 0.006, 0.05);
+    core::JobContext job;
+    auto loc = core::localisePart(render(s, T_true, 2), s.K, bar, s.T_depth_nominal, s.params, job);
+    QVERIFY(loc.ok());
+    qInfo("bar: %s (observability %.4f)", loc->message.c_str(), loc->translationObservability);
+    QVERIFY2(loc->verdict == core::LocaliseVerdict::kOk, loc->message.c_str());
+    QVERIFY(loc->unobservable.empty());
+    QVERIFY(loc->freeDirection_depth.isZero());
+    QVERIFY(loc->translationObservability > 0.05);
+    double t = 0, r = 0;
+    errors(loc->T_base_part, T_true, t, r);
+    QVERIFY2(t < 1.0, qPrintable(QString("%1 mm").arg(t)));
   }
 
   void noPlaneInRandomPoints() {
@@ -239,6 +324,11 @@ class TestRegistration : public QObject {
     QVERIFY(!c.ok());
     core::DepthCloud empty;
     QCOMPARE(core::fitTablePlane(empty, s.params).error().code, core::ErrorCode::kEmpty);
+    QCOMPARE(core::findTableHoles(unorganised, core::TablePlane{}).error().code,
+             core::ErrorCode::kInvalidArgument);
+    auto holes = core::findTableHoles(cloud, *core::fitTablePlane(cloud, s.params));
+    QVERIFY(holes.ok());
+    QCOMPARE(holes->size(), cloud.points.size());
     core::JobContext cancelled;
     cancelled.cancel();
     auto d = core::localisePart(cloud, s.K, demo("mirror"), s.T_depth_nominal, s.params, cancelled);

@@ -241,12 +241,6 @@ QString utcIsoFromLocal(const QDateTime& local) {
   return local.toUTC().toString(QLatin1String(kIsoFormat)) + QLatin1Char('Z');
 }
 
-QDateTime localFromUtcIso(const std::string& utcIso) {
-  QDateTime t = QDateTime::fromString(fromStd(utcIso), Qt::ISODateWithMs);
-  if (!t.isValid()) return {};
-  return t.toLocalTime();
-}
-
 QString utcIsoDayStart(const QDate& from) {
   return from.isNull() ? QString() : utcIsoFromLocal(QDateTime(from, QTime(0, 0, 0, 0), Qt::LocalTime));
 }

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/records/record_store.h"
+#include "ui/common/local_time.h"
 
 class QAction;
 class QCheckBox;
@@ -36,8 +37,6 @@ class RunTableModel;
 
 /// A local date-time as the UTC ISO 8601 text the records store uses ("2026-12-13T03:30:57.123Z").
 QString utcIsoFromLocal(const QDateTime& local);
-/// A stored UTC ISO 8601 time as local time; invalid for text that does not parse.
-QDateTime localFromUtcIso(const std::string& utcIso);
 /// Inclusive UTC bounds of whole local days: `from` at 00:00:00.000 and `to` at 23:59:59.999 local time.
 /// A null date gives an empty (open) bound.
 QString utcIsoDayStart(const QDate& from);

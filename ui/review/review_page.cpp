@@ -20,6 +20,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "ui/common/local_time.h"
 #include "ui/review/defect_image_view.h"
 
 namespace specscan {
@@ -83,13 +84,6 @@ QColor badgeColour(int decision) {
   if (decision == static_cast<int>(core::ReviewDecision::kReject)) return QColor(120, 120, 120);
   if (decision == static_cast<int>(core::ReviewDecision::kUnsure)) return QColor(230, 150, 0);
   return QColor(200, 40, 40);
-}
-
-QString localTime(const std::string& utcIso) {
-  QDateTime t = QDateTime::fromString(QString::fromStdString(utcIso), Qt::ISODateWithMs);
-  if (!t.isValid()) return QString::fromStdString(utcIso);
-  t.setTimeSpec(Qt::UTC);
-  return QLocale().toString(t.toLocalTime(), QLocale::ShortFormat);
 }
 
 QRect boxOf(const core::DefectRecord& d) {
@@ -619,7 +613,7 @@ void ReviewPage::updatePanel() {
       tr("Run %1 — serial %2, part %3, %4")
           .arg(QString::fromStdString(run.resultId),
                run.part.serialNumber.empty() ? tr("(none)") : QString::fromStdString(run.part.serialNumber),
-               QString::fromStdString(run.part.productId), localTime(run.creationTimeUtc)));
+               QString::fromStdString(run.part.productId), localTimeText(run.creationTimeUtc)));
   const core::ReviewProgress& p = snapshot_->progress;
   progress_->setText(tr("%1 of %2 decided (%3 accepted, %4 rejected, %5 unsure, %6 open)")
                          .arg(p.accepted + p.rejected)
@@ -657,7 +651,7 @@ void ReviewPage::updatePanel() {
                it->defect.reviewDecision ? reviewDecisionText(*it->defect.reviewDecision) : tr("open")));
   for (auto h = it->history.rbegin(); h != it->history.rend(); ++h) {
     auto* row = new QTreeWidgetItem(history_);
-    row->setText(0, localTime(h->timeUtc));
+    row->setText(0, localTimeText(h->timeUtc));
     row->setToolTip(0, QString::fromStdString(h->timeUtc));
     row->setText(1, QString::fromStdString(h->review.user));
     row->setText(2, reviewDecisionText(h->review.decision));

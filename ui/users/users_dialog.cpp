@@ -17,6 +17,7 @@
 #include <QVBoxLayout>
 #include <QtConcurrent>
 
+#include "ui/common/local_time.h"
 #include "ui/main/error_text.h"
 #include "ui/users/access_control.h"
 
@@ -27,13 +28,6 @@ namespace ui {
 namespace {
 
 enum Column { kName = 0, kRole, kActive, kLocked, kLastLogin, kColumnCount };
-
-QString localTime(const std::string& utc) {
-  if (utc.empty()) return {};
-  const QDateTime t = QDateTime::fromString(QString::fromStdString(utc), Qt::ISODateWithMs);
-  return t.isValid() ? QLocale().toString(t.toLocalTime(), QLocale::ShortFormat)
-                     : QString::fromStdString(utc);
-}
 
 // The input the New User and Reset Password buttons ask for.
 struct AccountInput {
@@ -176,8 +170,8 @@ void UsersDialog::refresh() {
     const core::UserInfo& u = users_[static_cast<size_t>(r)];
     const QString cells[kColumnCount] = {
         QString::fromStdString(u.name), AccessControl::roleText(u.role), u.active ? tr("yes") : tr("no"),
-        u.locked ? tr("until %1").arg(localTime(u.lockedUntilUtc)) : tr("no"),
-        u.lastLoginUtc.empty() ? tr("never") : localTime(u.lastLoginUtc)};
+        u.locked ? tr("until %1").arg(localTimeText(u.lockedUntilUtc)) : tr("no"),
+        u.lastLoginUtc.empty() ? tr("never") : localTimeText(u.lastLoginUtc)};
     for (int c = 0; c < kColumnCount; ++c) {
       auto* item = new QTableWidgetItem(cells[c]);
       table_->setItem(r, c, item);

@@ -12,6 +12,7 @@
 #include "app/cli/cli_common.h"
 #include "core/mesh/mesh_loader.h"
 #include "core/registration/depth_io.h"
+#include "devices/run/sim_cell.h"
 
 namespace specscan::app {
 namespace {
@@ -51,21 +52,8 @@ SimLocaliseScene makeSimScene(const core::CellDescription& cell, const core::Mes
                               uint64_t seed) {
   SimLocaliseScene scene;
   scene.cell = cell;
-  const Eigen::Isometry3d T_world_base = cell.T_world_base;
-  scene.config.T_world_camera = T_world_base * cell.T_base_depth;
-  // Table: the cell's plane, centred under the camera so it fills the view.
-  const Eigen::Vector3d n = (T_world_base.linear() * cell.tableNormal_base).normalized();
-  const Eigen::Vector3d p = T_world_base * cell.tablePoint_base;
-  const Eigen::Vector3d cam = scene.config.T_world_camera.translation();
-  Eigen::Isometry3d T_world_table = Eigen::Isometry3d::Identity();
-  T_world_table.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), n).toRotationMatrix();
-  T_world_table.translation() = cam - n.dot(cam - p) * n;
-  scene.config.T_world_table = T_world_table;
-  scene.config.tableSizeXM = 2.0;
-  scene.config.tableSizeYM = 1.6;
-  scene.config.partMesh = mesh;
-  scene.config.T_world_part = T_world_base * cell.T_base_part;
-  scene.config.seed = seed;
+  scene.config = devices::simDepthScene(cell, mesh, cell.T_base_part, seed);
+  const Eigen::Isometry3d T_world_table = scene.config.T_world_table;
   scene.T_depth_partNominal = cell.T_base_depth.inverse() * cell.T_base_part;
 
   // Clutter: boxes and cylinders on the table, away from the part.

@@ -9,6 +9,7 @@
 #include "core/mesh/mesh_loader.h"
 #include "core/simulation/part_defects.h"
 #include "devices/linescan/device_factory.h"
+#include "devices/run/sim_cell.h"
 #include "devices/sim/sim_depth_camera.h"
 #include "devices/sim/sim_line_camera.h"
 #include "devices/sim/sim_robot.h"
@@ -54,25 +55,7 @@ core::Result<ui::CellDevices> createSimulatedCell(const core::CellDescription& c
   if (!camera) return withStage(camera.error(), "creating the simulated line camera");
   out.lineCamera = std::shared_ptr<devices::LineScanCamera>(std::move(camera).value());
 
-  devices::SimDepthCameraConfig dc;
-  dc.intrinsics.fx = cell.depthIntrinsics.fx;
-  dc.intrinsics.fy = cell.depthIntrinsics.fy;
-  dc.intrinsics.cx = cell.depthIntrinsics.cx;
-  dc.intrinsics.cy = cell.depthIntrinsics.cy;
-  dc.intrinsics.width = cell.depthIntrinsics.width;
-  dc.intrinsics.height = cell.depthIntrinsics.height;
-  dc.T_world_camera = cell.T_world_base * cell.T_base_depth;
-  Eigen::Isometry3d T_base_table = Eigen::Isometry3d::Identity();
-  T_base_table.linear() =
-      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), cell.tableNormal_base.normalized())
-          .toRotationMatrix();
-  T_base_table.translation() = cell.tablePoint_base;
-  dc.T_world_table = cell.T_world_base * T_base_table;
-  dc.tableSizeXM = 2.0;  // the table fills the depth camera's view, as in the CLI's simulated scene
-  dc.tableSizeYM = 1.6;
-  dc.partMesh = part->mesh;
-  dc.T_world_part = cell.T_world_base * cell.T_base_part;
-  auto depth = devices::SimDepthCamera::create(std::move(dc));
+  auto depth = devices::SimDepthCamera::create(devices::simDepthScene(cell, part->mesh, cell.T_base_part, 1));
   if (!depth) return withStage(depth.error(), "creating the simulated depth camera");
   auto simDepth = std::shared_ptr<devices::SimDepthCamera>(std::move(depth).value());
   out.depthCamera = simDepth;

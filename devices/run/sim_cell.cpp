@@ -27,6 +27,31 @@ core::Result<SimFault> parseSimFault(const std::string& text) {
   return f;
 }
 
+SimDepthCameraConfig simDepthScene(const core::CellDescription& cell, const core::Mesh& part,
+                                   const Eigen::Isometry3d& T_base_part, uint64_t seed) {
+  SimDepthCameraConfig dc;
+  dc.intrinsics.width = cell.depthIntrinsics.width;
+  dc.intrinsics.height = cell.depthIntrinsics.height;
+  dc.intrinsics.fx = cell.depthIntrinsics.fx;
+  dc.intrinsics.fy = cell.depthIntrinsics.fy;
+  dc.intrinsics.cx = cell.depthIntrinsics.cx;
+  dc.intrinsics.cy = cell.depthIntrinsics.cy;
+  dc.T_world_camera = cell.T_world_base * cell.T_base_depth;
+  const Eigen::Vector3d n = (cell.T_world_base.linear() * cell.tableNormal_base).normalized();
+  const Eigen::Vector3d p = cell.T_world_base * cell.tablePoint_base;
+  const Eigen::Vector3d c = dc.T_world_camera.translation();
+  Eigen::Isometry3d T_world_table = Eigen::Isometry3d::Identity();
+  T_world_table.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), n).toRotationMatrix();
+  T_world_table.translation() = c - n.dot(c - p) * n;
+  dc.T_world_table = T_world_table;
+  dc.tableSizeXM = 2.0;
+  dc.tableSizeYM = 1.6;
+  dc.partMesh = part;
+  dc.T_world_part = cell.T_world_base * T_base_part;
+  dc.seed = seed;
+  return dc;
+}
+
 core::Result<std::unique_ptr<SimCell>> SimCell::create(const core::CellDescription& cell,
                                                        const core::Mesh& part,
                                                        const core::PartDefects& defects,
@@ -59,29 +84,7 @@ core::Result<std::unique_ptr<SimCell>> SimCell::create(const core::CellDescripti
   bool depthMissing = false;
   for (const SimFault& f : options.faults) depthMissing |= f.kind == SimFault::Kind::kDepthMissing;
   if (!depthMissing) {
-    SimDepthCameraConfig dc;
-    dc.intrinsics.width = cell.depthIntrinsics.width;
-    dc.intrinsics.height = cell.depthIntrinsics.height;
-    dc.intrinsics.fx = cell.depthIntrinsics.fx;
-    dc.intrinsics.fy = cell.depthIntrinsics.fy;
-    dc.intrinsics.cx = cell.depthIntrinsics.cx;
-    dc.intrinsics.cy = cell.depthIntrinsics.cy;
-    dc.T_world_camera = cell.T_world_base * cell.T_base_depth;
-    // The table: the cell's plane, a 2.0 m x 1.6 m top centred under the depth camera (it fills the view).
-    const Eigen::Vector3d n = (cell.T_world_base.linear() * cell.tableNormal_base).normalized();
-    const Eigen::Vector3d p = cell.T_world_base * cell.tablePoint_base;
-    const Eigen::Vector3d c = dc.T_world_camera.translation();
-    Eigen::Isometry3d T_world_table = Eigen::Isometry3d::Identity();
-    T_world_table.linear() =
-        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), n).toRotationMatrix();
-    T_world_table.translation() = c - n.dot(c - p) * n;
-    dc.T_world_table = T_world_table;
-    dc.tableSizeXM = 2.0;
-    dc.tableSizeYM = 1.6;
-    dc.partMesh = part;
-    dc.T_world_part = cell.T_world_base * sim->T_base_partActual_;
-    dc.seed = options.seed;
-    auto depth = SimDepthCamera::create(dc);
+    auto depth = SimDepthCamera::create(simDepthScene(cell, part, sim->T_base_partActual_, options.seed));
     if (!depth) return core::Error(depth.error()).withContext("building the simulated depth camera");
     sim->depth = std::shared_ptr<SimDepthCamera>(std::move(*depth));
   }

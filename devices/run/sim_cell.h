@@ -34,6 +34,12 @@ struct SimFault {
 /// "depth-missing". kInvalidArgument naming the accepted forms otherwise.
 core::Result<SimFault> parseSimFault(const std::string& text);
 
+/// The simulated depth camera's scene for a cell: the cell's depth camera and intrinsics, the cell's table
+/// plane as a 2.0 m x 1.6 m top centred under the depth camera (it fills the view), and `part` lying at
+/// T_base_part. The one definition of the simulated depth scene (scan run, window and command line).
+SimDepthCameraConfig simDepthScene(const core::CellDescription& cell, const core::Mesh& part,
+                                   const Eigen::Isometry3d& T_base_part, uint64_t seed);
+
 struct SimCellOptions {
   /// Simulated seconds per wall second of the robot. Its controller ticks at 125 Hz simulated, i.e. a wall
   /// tick every 8 ms / robotTimeScale, all the time (also while idle): at 50 that is 160 us, and a patch's

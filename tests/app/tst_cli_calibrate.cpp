@@ -63,6 +63,24 @@ class TestCliCalibrate : public QObject {
     QVERIFY(std::abs(QJsonDocument::fromJson(k.out).object()["fx"].toDouble() - 570) < 30);
   }
 
+  void charucoBoardThenHandEye() {
+    // The same flow with a ChArUco board: print, render, solve.
+    QTemporaryDir dir;
+    const QString spec = QStringLiteral("charuco:8x6:0.025:0.018:DICT_4X4_50");
+    auto b = runCli({"calibrate", "board", dir.filePath("board.png"), "--board-spec", spec, "--dpi", "150"});
+    QVERIFY2(b.exitCode == 0, b.err.constData());
+    QVERIFY2(b.out.contains("ChArUco"), b.out.constData());
+    QVERIFY(QFile::exists(dir.filePath("board.png")));
+    const QString data = dir.filePath("set");
+    auto s = runCli({"calibrate", "synth", data, "--board-spec", spec, "--poses", "12", "--seed", "5"});
+    QVERIFY2(s.exitCode == 0, s.err.constData());
+    auto r = runCli({"calibrate", "hand-eye", data, "--json"});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const auto o = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(o["poses_used"].toInt(), 12);
+    QVERIFY2(o["rms_mm"].toDouble() < 5.0, qPrintable(QString::number(o["rms_mm"].toDouble())));
+  }
+
   void badInput() {
     QTemporaryDir dir;
     auto s = runCli({"calibrate", "synth", dir.filePath("set"), "--poses", "6"});

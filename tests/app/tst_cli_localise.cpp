@@ -22,6 +22,10 @@ class TestCliLocalise : public QObject {
     QCOMPARE(o["plane"].toArray().size(), 4);
     QCOMPARE(o["pose"].toArray().size(), 16);
     QVERIFY(o["translation_error_mm"].toDouble() < 2.0);
+    // The mirror's outline pins both directions in the table plane: no free direction.
+    QVERIFY(o.contains("translation_observability"));
+    QVERIFY(o["translation_observability"].toDouble() > 0.1);
+    QVERIFY(o["free_direction"].isNull());
   }
 
   void ambiguousBottleExits2() {

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <string>
 
-#include "core/common/motion_profile.h"
 #include "core/planning/tour_planner.h"
 
 namespace specscan::core {
@@ -166,24 +165,10 @@ Result<void> validatePlan(const ScanPlan& plan) {
 }
 
 void updateTourFigures(ScanPlan& plan) {
-  const double v = plan.params.patches.speedMps, a = plan.params.patches.accelerationMps2;
-  const double runUp = v * v / (2.0 * a);
-  double transfer = 0.0, time = 0.0;
-  const Tour& t = plan.tour;
-  for (size_t k = 0; k < t.order.size(); ++k) {
-    time += trapezoidTime(plan.patches[static_cast<size_t>(t.order[k])].lengthM + 2.0 * runUp, v, a);
-    if (k + 1 < t.order.size()) {
-      const double d = (tourStartPose(plan.patches, t, k + 1).translation() -
-                        tourEndPose(plan.patches, t, k).translation())
-                           .norm();
-      transfer += d;
-      time +=
-          trapezoidTime(d + 2.0 * runUp, plan.params.transferSpeedMps, plan.params.transferAccelerationMps2);
-    }
-  }
+  double transfer = 0.0;
+  plan.stats.scanTimeS = tourScanTime(plan.patches, plan.tour, plan.params, &transfer);
   plan.tour.transferM = transfer;
   plan.stats.pathLengthM = transfer + plan.tour.scanM;
-  plan.stats.scanTimeS = time;
 }
 
 }  // namespace

@@ -2,35 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
-#include "core/geometry/voxel_key.h"
+#include "core/planning/point_grid.h"
 
 namespace specscan::core {
-namespace {
-
-using Grid = std::unordered_map<VoxelKey, std::vector<int>, VoxelKeyHash>;
-
-Grid makeGrid(const std::vector<Eigen::Vector3d>& points, const std::vector<int>& indices, double cell) {
-  Grid grid;
-  for (int i : indices) grid[voxelOf(points[i], cell)].push_back(i);
-  return grid;
-}
-
-// Calls f(i) for every indexed point in the 27 cells around q (cell edge >= the search radius).
-template <typename F>
-void forNear(const Grid& grid, const Eigen::Vector3d& q, double cell, F&& f) {
-  const VoxelKey k = voxelOf(q, cell);
-  for (int64_t dx = -1; dx <= 1; ++dx)
-    for (int64_t dy = -1; dy <= 1; ++dy)
-      for (int64_t dz = -1; dz <= 1; ++dz) {
-        const auto it = grid.find({k.x + dx, k.y + dy, k.z + dz});
-        if (it == grid.end()) continue;
-        for (int i : it->second) f(i);
-      }
-}
-
-}  // namespace
 
 Result<GapFillStats> fillCoverageGaps(const std::vector<Eigen::Vector3d>& checkPoints,
                                       const std::vector<Eigen::Vector3d>& checkNormals,
@@ -69,14 +44,11 @@ Result<GapFillStats> fillCoverageGaps(const std::vector<Eigen::Vector3d>& checkP
   // planPatches() then splits them for depth and beta.
   const double radius = 0.45 * params.optics.fieldOfViewM();
   const double cosCone = std::cos(0.5 * std::min(params.betaRad, gammaRad));
-  const Grid gapGrid = makeGrid(checkPoints, gaps, radius);
+  PointGrid gapGrid(checkPoints, radius);
+  gapGrid.insertAll(gaps);
   const double reach = std::max(neighbourhoodM, 1e-9);
-  std::vector<int> all;
-  if (neighbourhoodM > 0.0) {
-    all.resize(checkPoints.size());
-    for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
-  }
-  const Grid nearGrid = neighbourhoodM > 0.0 ? makeGrid(checkPoints, all, reach) : Grid{};
+  PointGrid nearGrid(checkPoints, reach);
+  if (neighbourhoodM > 0.0) nearGrid.insertAll();
 
   // Sub-cloud of every cluster (a check point may serve several clusters: it is copied into each, so every
   // copy belongs to exactly one region).
@@ -92,9 +64,9 @@ Result<GapFillStats> fillCoverageGaps(const std::vector<Eigen::Vector3d>& checkP
     const Eigen::Vector3d& n0 = checkNormals[seed];
     const Eigen::Vector3d& p0 = checkPoints[seed];
     std::vector<int> members;
-    forNear(gapGrid, p0, radius, [&](int i) {
-      if (assigned[i] || (checkPoints[i] - p0).norm() > radius || checkNormals[i].dot(n0) <= cosCone) return;
-      members.push_back(i);
+    gapGrid.forEachWithin(p0, radius, [&](int i) {
+      if (!assigned[i] && checkNormals[i].dot(n0) > cosCone) members.push_back(i);
+      return true;
     });
     std::sort(members.begin(), members.end());
     clusterGaps.push_back(members.size());
@@ -106,12 +78,12 @@ Result<GapFillStats> fillCoverageGaps(const std::vector<Eigen::Vector3d>& checkP
         cloud.push_back(i);
       }
       if (neighbourhoodM <= 0.0) continue;
-      forNear(nearGrid, checkPoints[i], reach, [&](int j) {
-        if (stamp[j] == cluster || (checkPoints[j] - checkPoints[i]).norm() > neighbourhoodM ||
-            checkNormals[j].dot(n0) <= cosCone)
-          return;
-        stamp[j] = cluster;
-        cloud.push_back(j);
+      nearGrid.forEachWithin(checkPoints[i], neighbourhoodM, [&](int j) {
+        if (stamp[j] != cluster && checkNormals[j].dot(n0) > cosCone) {
+          stamp[j] = cluster;
+          cloud.push_back(j);
+        }
+        return true;
       });
     }
     std::sort(cloud.begin(), cloud.end());

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <exception>
 
+#include "core/planning/parallel_chunks.h"
 #include "core/planning/scan_plan.h"
 
 namespace specscan::core {
@@ -37,6 +38,45 @@ Eigen::Vector3d barycentric(const Eigen::Vector3d& p, const Eigen::Vector3d& a, 
 
 }  // namespace
 
+Result<void> meshNormalsInto(const Mesh& mesh, const SurfaceSamples& samples, const std::vector<int>& indices,
+                             NormalSource source, std::vector<Eigen::Vector3d>& out, JobContext* job) {
+  if (source != NormalSource::kMeshFace && source != NormalSource::kMeshInterpolated)
+    return Error(ErrorCode::kInvalidArgument, "only the mesh normal sources can be written in place");
+  if (mesh.faceNormals.size() != mesh.triangles.size() || mesh.vertexNormals.size() != mesh.vertices.size())
+    return Error(ErrorCode::kInvalidArgument, "the mesh has no normals (call Mesh::computeNormals)");
+  for (int i : indices)
+    if (i < 0 || static_cast<size_t>(i) >= samples.size())
+      return Error(ErrorCode::kInvalidArgument, "point index " + std::to_string(i) + " is out of range");
+  out.resize(indices.size());
+  if (job) job->progress(0.0, "normals");
+  // Point by point, in chunks over the cores (each point writes only its own normal).
+  const std::shared_ptr<CancelToken> token = job ? job->token() : nullptr;
+  const bool finished = parallelChunks(indices.size(), 8192, [&](size_t begin, size_t end) {
+    if (token && token->isCancelled()) return false;
+    for (size_t k = begin; k < end; ++k) {
+      const int i = indices[k];
+      const int t = samples.triangles[i];
+      const Eigen::Vector3d& face = mesh.faceNormals[t];
+      if (source == NormalSource::kMeshFace) {
+        out[k] = face;
+        continue;
+      }
+      const auto& tri = mesh.triangles[t];
+      const Eigen::Vector3d bc =
+          barycentric(samples.points[i], mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]);
+      Eigen::Vector3d n = bc[0] * mesh.vertexNormals[tri[0]] + bc[1] * mesh.vertexNormals[tri[1]] +
+                          bc[2] * mesh.vertexNormals[tri[2]];
+      // At sharp edges the interpolated normal can lean far from the face; the face is then the better
+      // answer.
+      out[k] = (n.norm() > 1e-9 && n.normalized().dot(face) > 0.5) ? Eigen::Vector3d(n.normalized()) : face;
+    }
+    return true;
+  });
+  if (!finished || (token && token->isCancelled())) return JobContext::cancelledError("estimating normals");
+  if (job) job->progress(1.0, "normals");
+  return {};
+}
+
 Result<std::vector<Eigen::Vector3d>> estimateNormals(const Mesh& mesh, const SurfaceSamples& samples,
                                                      const std::vector<int>& indices, NormalSource source,
                                                      int neighbours, JobContext* job) {
@@ -49,27 +89,7 @@ Result<std::vector<Eigen::Vector3d>> estimateNormals(const Mesh& mesh, const Sur
   if (job) job->progress(0.0, "normals");
 
   if (source == NormalSource::kMeshFace || source == NormalSource::kMeshInterpolated) {
-    for (size_t k = 0; k < indices.size(); ++k) {
-      if (job && (k & 0xFFFF) == 0 && job->cancelled())
-        return JobContext::cancelledError("estimating normals");
-      const int i = indices[k];
-      const int t = samples.triangles[i];
-      const Eigen::Vector3d& face = mesh.faceNormals[t];
-      if (source == NormalSource::kMeshFace) {
-        normals[k] = face;
-        continue;
-      }
-      const auto& tri = mesh.triangles[t];
-      const Eigen::Vector3d bc =
-          barycentric(samples.points[i], mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]);
-      Eigen::Vector3d n = bc[0] * mesh.vertexNormals[tri[0]] + bc[1] * mesh.vertexNormals[tri[1]] +
-                          bc[2] * mesh.vertexNormals[tri[2]];
-      // At sharp edges the interpolated normal can lean far from the face; the face is then the better
-      // answer.
-      normals[k] =
-          (n.norm() > 1e-9 && n.normalized().dot(face) > 0.5) ? Eigen::Vector3d(n.normalized()) : face;
-    }
-    if (job) job->progress(1.0, "normals");
+    if (auto ok = meshNormalsInto(mesh, samples, indices, source, normals, job); !ok) return ok.error();
     return normals;
   }
 

@@ -22,6 +22,13 @@ Result<std::vector<Eigen::Vector3d>> estimateNormals(const Mesh& mesh, const Sur
                                                      const std::vector<int>& indices, NormalSource source,
                                                      int neighbours, JobContext* job = nullptr);
 
+/// estimateNormals() for the mesh sources (kMeshFace, kMeshInterpolated) written into `out` (resized to
+/// indices.size(); its memory is reused across calls). kInvalidArgument for kPcl or bad indices, kCancelled.
+/// Thread-safe; uses all cores.
+Result<void> meshNormalsInto(const Mesh& mesh, const SurfaceSamples& samples, const std::vector<int>& indices,
+                             NormalSource source, std::vector<Eigen::Vector3d>& out,
+                             JobContext* job = nullptr);
+
 /// PCL's pair as a yardstick for the benchmark: NormalEstimationOMP (k) + RegionGrowing (angle threshold) on
 /// the given points. Returns the number of clusters; times in seconds through the out-parameters.
 Result<size_t> pclNormalsAndRegionGrowing(const std::vector<Eigen::Vector3d>& points, int neighbours,

@@ -1,2 +1,4 @@
 # Further sources of core/planning (included from core/CMakeLists.txt).
-target_sources(specscan_core PRIVATE ${CMAKE_CURRENT_LIST_DIR}/gap_fill.h ${CMAKE_CURRENT_LIST_DIR}/gap_fill.cpp)
+target_sources(specscan_core PRIVATE ${CMAKE_CURRENT_LIST_DIR}/gap_fill.h ${CMAKE_CURRENT_LIST_DIR}/gap_fill.cpp
+                                    ${CMAKE_CURRENT_LIST_DIR}/point_grid.h
+                                    ${CMAKE_CURRENT_LIST_DIR}/parallel_chunks.h)

@@ -4,16 +4,16 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
-#include <unordered_map>
+#include <unordered_set>
 
 #include "core/common/log.h"
 #include "core/geometry/ray_caster.h"
-#include "core/geometry/voxel_key.h"
 #include "core/mesh/mesh_stats.h"
 #include "core/planning/coverage.h"
 #include "core/planning/gap_fill.h"
 #include "core/planning/normal_estimator.h"
 #include "core/planning/optics.h"
+#include "core/planning/point_grid.h"
 
 namespace specscan::core {
 namespace {
@@ -44,6 +44,18 @@ class StageJob {
 constexpr double kDeg = M_PI / 180.0;
 // The dense sample around coverage gaps has this fraction of the planning sample spacing (16 x the density).
 constexpr double kGapSampleSpacingFraction = 0.25;
+// The coverage samples of the rounds before the last (those that find gaps for the gap fill) are this much
+// denser than the last one (the figure reported). A gap is a sliver of surface a few micrometres to a sample
+// spacing wide; each round's sample finds those it happens to hit, so the last, independent sample finds
+// fewer when the earlier ones were denser. 3: on the demo parts 0 / 0 / 2 check points are left (mirror,
+// mouse, bottle), against 6 / 1 / 8 with 1 and 1 / 0 / 4 with 2, for 11-15 % more passes.
+constexpr size_t kGapSearchDensityFactor = 3;
+// ...but never more than this many points (unless the last round's own sample is larger): the denser search
+// matters when the planning sample is coarse (its holes are wide); a planning sample of 1M points (4M check
+// points) is already finer than any search sample of the demo parts (at most 0.48M: the bottle), and
+// multiplying it would cost 12M points a round for slivers a few micrometres wide. The demo parts stay below
+// the cap, so their plans do not change.
+constexpr size_t kGapSearchMaxSamples = 1'000'000;
 
 // Drops the exterior points that lie on the face the part rests on: the camera cannot get under the table.
 size_t dropTableContact(const Mesh& mesh, const SurfaceSamples& samples, double tolerance,
@@ -65,11 +77,9 @@ size_t dropTableContact(const Mesh& mesh, const SurfaceSamples& samples, double 
 size_t addUncovered(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& normals,
                     const Coverage& coverage, double gamma, double spacing, ScanPlan& plan) {
   if (coverage.uncoveredIndices.empty() || !(spacing > 0.0)) return 0;
-  // Nearest planning point through a hash grid of cell = spacing (search the 27 neighbouring cells, then
-  // wider).
-  auto key = [&](const Eigen::Vector3d& q) { return voxelOf(q, spacing); };
-  std::unordered_map<VoxelKey, std::vector<int>, VoxelKeyHash> grid;
-  for (size_t i = 0; i < plan.points.size(); ++i) grid[key(plan.points[i])].push_back(static_cast<int>(i));
+  // Nearest planning point through a hash grid of cell = spacing (the 27 neighbouring cells, then wider).
+  PointGrid grid(plan.points, spacing);
+  grid.insertAll();
   const double cosGamma = std::cos(gamma);
   Segmentation& seg = plan.regions;
   std::vector<Eigen::Vector3d> sums(seg.regionCount(), Eigen::Vector3d::Zero());
@@ -77,23 +87,17 @@ size_t addUncovered(const std::vector<Eigen::Vector3d>& points, const std::vecto
   size_t added = 0;
   for (int u : coverage.uncoveredIndices) {
     const Eigen::Vector3d& q = points[u];
-    const VoxelKey k = key(q);
     int best = -1;
     double bestD = 1e300;
     for (int r = 1; r <= 3 && best < 0; ++r)
-      for (int64_t dx = -r; dx <= r; ++dx)
-        for (int64_t dy = -r; dy <= r; ++dy)
-          for (int64_t dz = -r; dz <= r; ++dz) {
-            const auto it = grid.find({k.x + dx, k.y + dy, k.z + dz});
-            if (it == grid.end()) continue;
-            for (int i : it->second) {
-              const double d = (plan.points[i] - q).squaredNorm();
-              if (d < bestD && plan.normals[i].dot(normals[u]) > cosGamma) {
-                bestD = d;
-                best = i;
-              }
-            }
-          }
+      grid.forEachInRings(q, r, [&](int i) {
+        const double d = (plan.points[i] - q).squaredNorm();
+        if (d < bestD && plan.normals[i].dot(normals[u]) > cosGamma) {
+          bestD = d;
+          best = i;
+        }
+        return true;
+      });
     if (best < 0) continue;
     const int region = seg.labels[best];
     const Eigen::Vector3d mean = (sums[region] + normals[u]).normalized();
@@ -117,32 +121,45 @@ size_t addUncovered(const std::vector<Eigen::Vector3d>& points, const std::vecto
 // A dense sample (16 x the planning density) of the surface within `reach` of the gaps (indices into the
 // check points), with the mesh's normals and without the table contact. Gap passes are planned on it, so
 // they hold the surface around each gap at a finer resolution than any check sample, and a fresh sample finds
-// no sliver of it left over.
+// no sliver of it left over. `checkExterior` maps the check points to samples of `check`: the exterior ones,
+// or, with `classify`, candidates whose exterior test is still to be done (those near a gap get it here, with
+// those parameters, so the triangles marked are the same).
 Result<void> sampleAroundGaps(const Mesh& mesh, const SurfaceSamples& check,
-                              const std::vector<int>& checkExterior, const std::vector<int>& gaps,
-                              double reach, double spacing, double tableTolerance, uint64_t seed,
-                              std::vector<Eigen::Vector3d>& points, std::vector<Eigen::Vector3d>& normals) {
+                              const std::vector<int>& checkExterior, const ExteriorParams* classify,
+                              const std::vector<int>& gaps, double reach, double spacing,
+                              double tableTolerance, uint64_t seed, std::vector<Eigen::Vector3d>& points,
+                              std::vector<Eigen::Vector3d>& normals) {
   points.clear();
   normals.clear();
   if (gaps.empty() || !(reach > 0.0) || !(spacing > 0.0)) return {};
-  std::unordered_map<VoxelKey, std::vector<int>, VoxelKeyHash> grid;
-  for (int g : gaps) grid[voxelOf(check.points[checkExterior[g]], reach)].push_back(checkExterior[g]);
-  auto nearGap = [&](const Eigen::Vector3d& q) {
-    const VoxelKey k = voxelOf(q, reach);
+  PointGrid gapGrid(check.points, reach);
+  for (int g : gaps) gapGrid.insert(checkExterior[g]);
+  // The cells of edge `reach` next to a gap: most points are far from every gap and are rejected with one
+  // look-up instead of the 27 of the neighbour search.
+  std::unordered_set<VoxelKey, VoxelKeyHash> nearCells;
+  for (int g : gaps) {
+    const VoxelKey k = voxelOf(check.points[checkExterior[g]], reach);
     for (int64_t dx = -1; dx <= 1; ++dx)
       for (int64_t dy = -1; dy <= 1; ++dy)
-        for (int64_t dz = -1; dz <= 1; ++dz) {
-          const auto it = grid.find({k.x + dx, k.y + dy, k.z + dz});
-          if (it == grid.end()) continue;
-          for (int i : it->second)
-            if ((check.points[i] - q).squaredNorm() <= reach * reach) return true;
-        }
-    return false;
+        for (int64_t dz = -1; dz <= 1; ++dz) nearCells.insert({k.x + dx, k.y + dy, k.z + dz});
+  }
+  auto nearGap = [&](const Eigen::Vector3d& q) {
+    return nearCells.count(voxelOf(q, reach)) > 0 && gapGrid.anyWithin(q, reach);
   };
   // The triangles under the exterior check points near a gap.
   std::vector<char> marked(mesh.triangles.size(), 0);
-  for (int i : checkExterior)
-    if (!marked[check.triangles[i]] && nearGap(check.points[i])) marked[check.triangles[i]] = 1;
+  if (classify) {
+    std::vector<int> near;
+    for (int i : checkExterior)
+      if (nearGap(check.points[i])) near.push_back(i);
+    std::sort(near.begin(), near.end());
+    auto exterior = filterExteriorSubset(mesh, check, near, *classify);
+    if (!exterior) return Error(exterior.error());
+    for (int i : *exterior) marked[check.triangles[i]] = 1;
+  } else {
+    for (int i : checkExterior)
+      if (!marked[check.triangles[i]] && nearGap(check.points[i])) marked[check.triangles[i]] = 1;
+  }
   Mesh local;
   local.vertices = mesh.vertices;
   std::vector<int> original;
@@ -274,6 +291,25 @@ Result<void> PlanParams::validate() const {
   return {};
 }
 
+double tourScanTime(const std::vector<Patch>& patches, const Tour& tour, const PlanParams& params,
+                    double* transferM) {
+  const double v = params.patches.speedMps, a = params.patches.accelerationMps2;
+  const double runUp = v * v / (2.0 * a);  // the camera reaches v before the first line
+  double time = 0.0, transfer = 0.0;
+  for (size_t k = 0; k < tour.order.size(); ++k) {
+    time += trapezoidTime(patches[static_cast<size_t>(tour.order[k])].lengthM + 2.0 * runUp, v, a);
+    if (k + 1 < tour.order.size()) {
+      const double d =
+          (tourStartPose(patches, tour, k + 1).translation() - tourEndPose(patches, tour, k).translation())
+              .norm();
+      transfer += d;
+      time += trapezoidTime(d + 2.0 * runUp, params.transferSpeedMps, params.transferAccelerationMps2);
+    }
+  }
+  if (transferM) *transferM = transfer;
+  return time;
+}
+
 Result<ScanPlan> planScan(const Mesh& meshIn, const PlanParams& params, JobContext& job) {
   const auto tStart = Clock::now();
   if (auto ok = params.validate(); !ok) return Error(ok.error()).withContext("checking plan parameters");
@@ -359,6 +395,9 @@ Result<ScanPlan> planScan(const Mesh& meshIn, const PlanParams& params, JobConte
   const int rounds = std::max(1, params.coverageRounds);
   double patchesS = 0.0, tourS = 0.0, coverageS = 0.0;
   bool replan = true;
+  // The check samples' buffers, reused from round to round (fresh pages cost more than the sampling).
+  SurfaceSamples coverSampleBuffer;
+  std::vector<Eigen::Vector3d> coverPoints, coverNormalBuffer;
   for (int round = 0; round < rounds; ++round) {
     const double share = 0.40 / rounds;
     const double base = 0.55 + round * share;
@@ -376,38 +415,91 @@ Result<ScanPlan> planScan(const Mesh& meshIn, const PlanParams& params, JobConte
 
     auto tc = Clock::now();
     StageJob covJob(job, base + 0.5 * share, base + 0.8 * share);
+    const bool last = round + 1 == rounds;
     SamplingParams cs;
-    cs.count = st.sampled * static_cast<size_t>(params.coverageSamplesPerPoint);
+    // The rounds before the last search for gaps on a denser sample than the figure is measured on, so the
+    // last round's fresh sample finds (almost) no sliver that no earlier sample hit.
+    const size_t checkCount = st.sampled * static_cast<size_t>(params.coverageSamplesPerPoint);
+    cs.count =
+        last ? checkCount
+             : std::max(checkCount, std::min(checkCount * kGapSearchDensityFactor, kGapSearchMaxSamples));
     cs.seed = sampling.seed ^ (0xC0FFEEULL + static_cast<uint64_t>(round));
-    auto coverSamples = sampleSurface(mesh, cs, covJob.get());
-    if (!coverSamples) return Error(coverSamples.error()).withContext("sampling for coverage");
+    SurfaceSamples* coverSamples = &coverSampleBuffer;
+    if (auto ok = sampleSurfaceInto(mesh, cs, coverSampleBuffer, covJob.get()); !ok)
+      return Error(ok.error()).withContext("sampling for coverage");
     ExteriorParams ce = params.exterior;
     ce.seed ^= 0xC0FFEEULL + static_cast<uint64_t>(round);
-    auto coverExterior = filterExterior(mesh, *coverSamples, ce, covJob.get());
-    if (!coverExterior) return Error(coverExterior.error()).withContext("coverage exterior");
-    dropTableContact(mesh, *coverSamples, params.tableContactToleranceM, *coverExterior);
-    auto coverNormals = estimateNormals(mesh, *coverSamples, *coverExterior, NormalSource::kMeshInterpolated,
-                                        0, covJob.get());
-    if (!coverNormals) return Error(coverNormals.error()).withContext("coverage normals");
-    std::vector<Eigen::Vector3d> coverPoints;
-    coverPoints.reserve(coverExterior->size());
-    for (int i : *coverExterior) coverPoints.push_back(coverSamples->points[i]);
+    // A search round only needs the gaps, the uncovered exterior points: it measures every sample off the
+    // table first and ray-casts the exterior test on the uncovered ones only (most of a search sample is
+    // covered; an interior point costs the test's 64 rays). The ray-cast test of a point does not depend on
+    // the others, so the gaps are those of the full filter. The last round, the figure, classifies all.
+    const bool search = !last && ce.mode == ExteriorMode::kRayCast;
+    std::vector<int> coverExterior;  // the samples measured (search: off the table; otherwise: exterior)
+    if (search) {
+      coverExterior.resize(coverSamples->size());
+      std::iota(coverExterior.begin(), coverExterior.end(), 0);
+    } else {
+      auto all = filterExterior(mesh, *coverSamples, ce, covJob.get());
+      if (!all) return Error(all.error()).withContext("coverage exterior");
+      coverExterior = std::move(*all);
+    }
+    dropTableContact(mesh, *coverSamples, params.tableContactToleranceM, coverExterior);
+    // At most one check point per sample: a later round of the same size then reuses the buffers as they are.
+    coverPoints.reserve(coverSamples->size());
+    coverNormalBuffer.reserve(coverSamples->size());
+    std::vector<Eigen::Vector3d>* coverNormals = &coverNormalBuffer;
+    if (auto ok = meshNormalsInto(mesh, *coverSamples, coverExterior, NormalSource::kMeshInterpolated,
+                                  coverNormalBuffer, covJob.get());
+        !ok)
+      return Error(ok.error()).withContext("coverage normals");
+    coverPoints.resize(coverExterior.size());
+    for (size_t k = 0; k < coverExterior.size(); ++k) coverPoints[k] = coverSamples->points[coverExterior[k]];
     auto coverage = measureCoverage(coverPoints, *coverNormals, plan.patches, params.patches, covJob.get());
     if (!coverage) return Error(coverage.error()).withContext("measuring coverage");
     plan.coverage = std::move(*coverage);
+    if (search) {
+      // Keep the exterior ones among the uncovered points (their figures are not reported: the last round's
+      // are).
+      std::vector<int> uncoveredSamples;
+      uncoveredSamples.reserve(plan.coverage.uncoveredIndices.size());
+      for (int u : plan.coverage.uncoveredIndices) uncoveredSamples.push_back(coverExterior[u]);
+      auto outer = filterExteriorSubset(mesh, *coverSamples, uncoveredSamples, ce, covJob.get());
+      if (!outer) return Error(outer.error()).withContext("coverage exterior");
+      std::vector<int> kept;
+      kept.reserve(outer->size());
+      size_t e = 0;
+      for (size_t k = 0; k < uncoveredSamples.size() && e < outer->size(); ++k)
+        if (uncoveredSamples[k] == (*outer)[e]) {
+          kept.push_back(plan.coverage.uncoveredIndices[k]);
+          ++e;
+        }
+      plan.coverage.uncoveredIndices = std::move(kept);
+    }
     const std::vector<int> gaps =
         classifyVisibility(*caster, coverPoints, *coverNormals, params.patches.optics.workingDistanceM,
                            patchParams.sampleSpacingM, plan.coverage);
     coverageS += seconds(tc, Clock::now());
-    st.coverageRounds = round + 1;
-    logDebug("coverage round " + std::to_string(round + 1) + ": " + std::to_string(plan.patches.size()) +
-             " passes, " + std::to_string(plan.coverage.uncoveredIndices.size()) + " of " +
+    ++st.coverageRounds;
+    logDebug(std::string(search ? "gap search round " : "coverage round ") + std::to_string(round + 1) +
+             ": " + std::to_string(plan.patches.size()) + " passes, " +
+             std::to_string(plan.coverage.uncoveredIndices.size()) + " of " +
              std::to_string(plan.coverage.samples) + " check points uncovered (" +
              std::to_string(plan.coverage.outsideEveryPass) + " outside, " +
              std::to_string(plan.coverage.outOfFocus) + " out of focus, " +
              std::to_string(plan.coverage.tooOblique) + " too oblique, " +
              std::to_string(plan.coverage.notVisible) + " not visible)");
-    if (gaps.empty() || round + 1 == rounds) break;
+    if (last) break;
+    // A search round that finds nothing to fill goes straight to the last round, whose fresh sample gives
+    // the figure (a search round's is not one: its sample was not all classified).
+    const auto toLastRound = [&]() {
+      if (!search) return false;
+      round = rounds - 2;
+      return true;
+    };
+    if (gaps.empty()) {
+      if (toLastRound()) continue;
+      break;
+    }
 
     auto tg = Clock::now();
     if (params.gapFill) {
@@ -423,7 +515,7 @@ Result<ScanPlan> planScan(const Mesh& meshIn, const PlanParams& params, JobConte
         gapPoints.push_back(coverPoints[g]);
         gapNormals.push_back((*coverNormals)[g]);
       }
-      if (auto ok = sampleAroundGaps(mesh, *coverSamples, *coverExterior, gaps, reach,
+      if (auto ok = sampleAroundGaps(mesh, *coverSamples, coverExterior, search ? &ce : nullptr, gaps, reach,
                                      patchParams.sampleSpacingM, params.tableContactToleranceM,
                                      sampling.seed ^ (0xF111ULL + static_cast<uint64_t>(round)), densePoints,
                                      denseNormals);
@@ -450,14 +542,21 @@ Result<ScanPlan> planScan(const Mesh& meshIn, const PlanParams& params, JobConte
       st.gapFillPoints += filled->points;
       st.gapFillSkipped += filled->skippedGaps;
       st.addedPoints += filled->points;
-      if (filled->patches == 0) break;
+      if (filled->patches == 0) {
+        if (toLastRound()) continue;
+        break;
+      }
       ++st.gapFillRounds;
     } else {
       const size_t added = addUncovered(coverPoints, *coverNormals, plan.coverage,
                                         params.segmentation.gammaRad, patchParams.sampleSpacingM, plan);
       st.addedPoints += added;
-      if (added == 0) break;
       replan = true;
+      if (added == 0) {
+        replan = false;
+        if (toLastRound()) continue;
+        break;
+      }
     }
   }
 
@@ -477,21 +576,7 @@ Result<ScanPlan> planScan(const Mesh& meshIn, const PlanParams& params, JobConte
   st.coverage = plan.coverage.fraction;
   st.pathLengthM = plan.tour.transferM + plan.tour.scanM;
   st.nearestNeighbourPathLengthM = plan.tour.nearestNeighbourTransferM + plan.tour.scanM;
-  {
-    const double v = params.patches.speedMps, a = params.patches.accelerationMps2;
-    const double runUp = v * v / (2.0 * a);  // the camera reaches v before the first line
-    double time = 0.0;
-    for (size_t k = 0; k < plan.tour.order.size(); ++k) {
-      time += trapezoidTime(plan.patches[plan.tour.order[k]].lengthM + 2.0 * runUp, v, a);
-      if (k + 1 < plan.tour.order.size()) {
-        const double d = (tourStartPose(plan.patches, plan.tour, k + 1).translation() -
-                          tourEndPose(plan.patches, plan.tour, k).translation())
-                             .norm();
-        time += trapezoidTime(d + 2.0 * runUp, params.transferSpeedMps, params.transferAccelerationMps2);
-      }
-    }
-    st.scanTimeS = time;
-  }
+  st.scanTimeS = tourScanTime(plan.patches, plan.tour, params);
   auto t7 = Clock::now();
   st.totalS = seconds(tStart, t7);
   job.progress(1.0, "plan ready");

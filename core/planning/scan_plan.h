@@ -72,7 +72,7 @@ struct Coverage {
   std::vector<Eigen::Vector3d> uncovered;  ///< where it is not covered (part frame), at most 10,000 points
   std::vector<int> uncoveredIndices;  ///< all uncovered check points, as indices into the measured points
   // Why the uncovered points are not covered (each counted once, by the first reason that applies):
-  size_t outsideEveryPass = 0;  ///< not under any pass's line and travel
+  size_t outsideEveryPass = 0;  ///< not under any pass's line and travel (within V_D / 2 + V_F / 2 of it)
   size_t outOfFocus = 0;        ///< under a pass, but farther than V_D / 2 from its focal plane
   size_t tooOblique = 0;        ///< in focus under a pass, but its normal is beta or more off the camera axis
   /// Of the uncovered points, those no pass of the method can cover: the line of sight along the point's
@@ -119,6 +119,14 @@ struct ScanPlan {
   Coverage coverage;
   PlanStats stats;
 };
+
+/// Scan time of a tour over `patches` (s): every pass at v with a run-up of v^2 / 2a before and after it
+/// (trapezoidal profiles, so every line is taken at v), plus the transfers between consecutive passes (from
+/// the end pose of one to the start pose of the next, in tour order and direction) at the plan's transfer
+/// speed and acceleration. `transferM`, when given, receives the summed transfer distance (m). The one
+/// definition of PlanStats::scanTimeS, also used after a plan is changed (pass variants). Pure function.
+double tourScanTime(const std::vector<Patch>& patches, const Tour& tour, const PlanParams& params,
+                    double* transferM = nullptr);
 
 /// Runs every stage with progress and cancellation (returns kCancelled within ~100 ms of a cancel).
 /// Errors carry the stage in their context. Thread-safe (no shared state).

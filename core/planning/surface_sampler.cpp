@@ -1,7 +1,10 @@
 #include "core/planning/surface_sampler.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+
+#include "core/planning/parallel_chunks.h"
 
 namespace specscan::core {
 namespace {
@@ -49,7 +52,8 @@ Eigen::Vector3d Rng::unitVector() {
   return {r * std::cos(phi), r * std::sin(phi), z};
 }
 
-Result<SurfaceSamples> sampleSurface(const Mesh& mesh, const SamplingParams& params, JobContext* job) {
+Result<void> sampleSurfaceInto(const Mesh& mesh, const SamplingParams& params, SurfaceSamples& out,
+                               JobContext* job) {
   if (mesh.triangles.empty()) return Error(ErrorCode::kEmpty, "the mesh has no triangles to sample");
   std::vector<double> prefix(mesh.triangles.size());
   double total = 0.0;
@@ -73,31 +77,71 @@ Result<SurfaceSamples> sampleSurface(const Mesh& mesh, const SamplingParams& par
   if (count > kMaxSamples)
     return Error(ErrorCode::kInvalidArgument, "more than 50 million sample points requested");
 
-  SurfaceSamples out;
+  // The triangle of a draw is the first whose cumulative area exceeds it (upper_bound over the prefix sums).
+  // A table of equal-width buckets over [0, total) narrows that search to the few triangles a bucket spans;
+  // the answer is checked against its neighbours and searched in full when rounding put it outside, so the
+  // draws and their triangles are exactly those of a plain binary search.
+  const size_t buckets = std::max<size_t>(1, std::min(prefix.size(), size_t{1} << 22));
+  const double bucketScale = static_cast<double>(buckets) / total;
+  std::vector<size_t> bucketBegin(buckets + 1);
+  for (size_t b = 0; b <= buckets; ++b)
+    bucketBegin[b] =
+        std::min(prefix.size(), static_cast<size_t>(std::upper_bound(prefix.begin(), prefix.end(),
+                                                                     static_cast<double>(b) / bucketScale) -
+                                                    prefix.begin()));
+  const auto triangleOf = [&](double pick) -> size_t {
+    const size_t b = std::min(buckets - 1, static_cast<size_t>(std::max(0.0, pick * bucketScale)));
+    const size_t lo = bucketBegin[b], hi = std::min(prefix.size(), bucketBegin[b + 1] + 1);
+    const size_t t =
+        static_cast<size_t>(std::upper_bound(prefix.begin() + static_cast<std::ptrdiff_t>(lo),
+                                             prefix.begin() + static_cast<std::ptrdiff_t>(hi), pick) -
+                            prefix.begin());
+    const bool valid = (t < hi || hi == prefix.size()) && (t == 0 || prefix[t - 1] <= pick);
+    if (valid) return t;
+    return static_cast<size_t>(std::upper_bound(prefix.begin(), prefix.end(), pick) - prefix.begin());
+  };
+
   out.points.resize(count);
   out.triangles.resize(count);
   Rng rng(params.seed);
-  const size_t checkEvery = 1 << 16;
-  for (size_t i = 0; i < count; ++i) {
-    if (job && (i % checkEvery) == 0) {
+  // In batches: the draws (one stream, in order, so the cloud is the seed's on every machine) on this
+  // thread, then the triangle look-ups and points, each sample from its own draws only, over the cores.
+  constexpr size_t kBatch = size_t{1} << 16;
+  std::vector<std::array<double, 3>> draws(std::min(count, kBatch));
+  for (size_t first = 0; first < count; first += kBatch) {
+    if (job) {
       if (job->cancelled()) return JobContext::cancelledError("sampling the surface");
-      job->progress(static_cast<double>(i) / static_cast<double>(count), "sampling");
+      job->progress(static_cast<double>(first) / static_cast<double>(count), "sampling");
     }
-    const double pick = rng.uniform() * total;
-    const size_t t = std::min<size_t>(
-        static_cast<size_t>(std::upper_bound(prefix.begin(), prefix.end(), pick) - prefix.begin()),
-        prefix.size() - 1);
-    double r1 = rng.uniform(), r2 = rng.uniform();
-    if (r1 + r2 > 1.0) {  // reflect into the triangle: uniform barycentric coordinates
-      r1 = 1.0 - r1;
-      r2 = 1.0 - r2;
+    const size_t n = std::min(kBatch, count - first);
+    for (size_t j = 0; j < n; ++j) {
+      const double pick = rng.uniform() * total;
+      const double r1 = rng.uniform();
+      draws[j] = {pick, r1, rng.uniform()};
     }
-    const auto& tri = mesh.triangles[t];
-    const Eigen::Vector3d& a = mesh.vertices[tri[0]];
-    out.points[i] = a + r1 * (mesh.vertices[tri[1]] - a) + r2 * (mesh.vertices[tri[2]] - a);
-    out.triangles[i] = static_cast<int>(t);
+    parallelChunks(n, 8192, [&](size_t begin, size_t end) {
+      for (size_t j = begin; j < end; ++j) {
+        const size_t t = std::min<size_t>(triangleOf(draws[j][0]), prefix.size() - 1);
+        double r1 = draws[j][1], r2 = draws[j][2];
+        if (r1 + r2 > 1.0) {  // reflect into the triangle: uniform barycentric coordinates
+          r1 = 1.0 - r1;
+          r2 = 1.0 - r2;
+        }
+        const auto& tri = mesh.triangles[t];
+        const Eigen::Vector3d& a = mesh.vertices[tri[0]];
+        out.points[first + j] = a + r1 * (mesh.vertices[tri[1]] - a) + r2 * (mesh.vertices[tri[2]] - a);
+        out.triangles[first + j] = static_cast<int>(t);
+      }
+      return true;
+    });
   }
   if (job) job->progress(1.0, "sampling");
+  return {};
+}
+
+Result<SurfaceSamples> sampleSurface(const Mesh& mesh, const SamplingParams& params, JobContext* job) {
+  SurfaceSamples out;
+  if (auto ok = sampleSurfaceInto(mesh, params, out, job); !ok) return ok.error();
   return out;
 }
 

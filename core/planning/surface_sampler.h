@@ -32,6 +32,11 @@ struct SamplingParams {
 Result<SurfaceSamples> sampleSurface(const Mesh& mesh, const SamplingParams& params,
                                      JobContext* job = nullptr);
 
+/// The same cloud as sampleSurface(), written into `out` (resized; its memory is reused, so a caller that
+/// samples several times in a row does not pay for fresh pages each time). `out` is unspecified on error.
+Result<void> sampleSurfaceInto(const Mesh& mesh, const SamplingParams& params, SurfaceSamples& out,
+                               JobContext* job = nullptr);
+
 /// A small, portable random source: splitmix64-seeded xoshiro256**; doubles in [0, 1) from the top 53 bits.
 /// Not thread-safe; one per thread.
 class Rng {

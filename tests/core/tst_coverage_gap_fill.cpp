@@ -1,11 +1,16 @@
 // Coverage gap fill: every gap point is covered by the added passes, which satisfy eqs. 6 and 7; the new
 // regions keep the gamma bound; deterministic; bad input is refused with a clear error.
 #include <QtTest>
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "core/mesh/demo_parts.h"
 #include "core/planning/coverage.h"
+#include "core/planning/exterior_filter.h"
 #include "core/planning/gap_fill.h"
+#include "core/planning/normal_estimator.h"
+#include "core/planning/point_grid.h"
 #include "core/planning/scan_plan.h"
 #include "core/planning/surface_sampler.h"
 
@@ -155,6 +160,150 @@ class TestCoverageGapFill : public QObject {
     QVERIFY(stats.ok());
     QCOMPARE(stats->patches, size_t(0));
     QVERIFY(plan.points.empty() && plan.patches.empty() && plan.regions.regionCount() == 0);
+  }
+
+  // The shared hash grid finds exactly the points a brute-force search finds, for radii below and above
+  // its cell size, and stops when asked.
+  void pointGridMatchesBruteForce() {
+    const Cloud c = sample(makeMouseShell(32), 3000, 5);
+    for (double cell : {0.002, 0.005}) {
+      PointGrid grid(c.points, cell);
+      grid.insertAll();
+      for (double radius : {0.001, 0.002, 0.0045, 0.011}) {
+        for (size_t q = 0; q < c.points.size(); q += 97) {
+          std::vector<int> found, expected;
+          grid.forEachWithin(c.points[q], radius, [&](int i) {
+            found.push_back(i);
+            return true;
+          });
+          for (size_t i = 0; i < c.points.size(); ++i)
+            if ((c.points[i] - c.points[q]).squaredNorm() <= radius * radius)
+              expected.push_back(static_cast<int>(i));
+          std::sort(found.begin(), found.end());
+          QCOMPARE(found, expected);
+          QVERIFY(grid.anyWithin(c.points[q], radius));
+        }
+      }
+      int visited = 0;
+      QVERIFY(!grid.forEachWithin(c.points[0], 0.05, [&](int) { return ++visited < 3; }));
+      QCOMPARE(visited, 3);
+      QVERIFY(!grid.anyWithin(Eigen::Vector3d(10.0, 10.0, 10.0), 0.01));
+    }
+  }
+  // measureCoverage's pass grid is only a shortcut: a point is covered exactly when a brute-force test of
+  // every pass covers it, and the reasons add up to the uncovered points.
+  void coverageGridMatchesBruteForce() {
+    const Mesh m = makeMouseShell(32);
+    PlanParams params;
+    params.sampling.count = 4000;
+    params.coverageRounds = 1;
+    JobContext job;
+    auto plan = planScan(m, params, job);
+    QVERIFY2(plan.ok(), plan.ok() ? "" : plan.error().message.c_str());
+    const Cloud check = sample(m, 30000, 21);
+    auto cov = measureCoverage(check.points, check.normals, plan->patches, params.patches, &job);
+    QVERIFY(cov.ok());
+    const double halfDepth = 0.5 * params.patches.optics.depthOfViewM();
+    const double kappa = params.patches.optics.pixelFootprintM();
+    const double cosBeta = std::cos(params.patches.betaRad);
+    std::vector<int> expected;
+    for (size_t i = 0; i < check.points.size(); ++i) {
+      bool seen = false;
+      for (const Patch& p : plan->patches) {
+        const Eigen::Vector3d q = p.T_part_patch.inverse() * check.points[i];
+        if (q.x() >= -1e-9 && q.x() <= p.lengthM + 1e-9 && std::abs(q.y()) <= 0.5 * p.roiWidthPx * kappa &&
+            std::abs(q.z()) <= halfDepth && check.normals[i].dot(p.normal) > cosBeta) {
+          seen = true;
+          break;
+        }
+      }
+      if (!seen) expected.push_back(static_cast<int>(i));
+    }
+    QVERIFY(!expected.empty());  // a sample of the whole part, table face included: not all covered
+    QCOMPARE(cov->uncoveredIndices, expected);
+    QCOMPARE(cov->outsideEveryPass + cov->outOfFocus + cov->tooOblique, expected.size());
+    QCOMPARE(cov->samples, check.points.size());
+    QVERIFY(std::abs(cov->fraction - (1.0 - static_cast<double>(expected.size()) / check.points.size())) <
+            1e-12);
+    // No passes: nothing is covered, everything is outside.
+    auto none = measureCoverage(check.points, check.normals, {}, params.patches);
+    QVERIFY(none.ok());
+    QCOMPARE(none->outsideEveryPass, check.points.size());
+    QCOMPARE(none->fraction, 0.0);
+    // Cancelled: an error, not a partial figure.
+    JobContext cancelled;
+    cancelled.cancel();
+    auto c = measureCoverage(check.points, check.normals, plan->patches, params.patches, &cancelled);
+    QVERIFY(!c.ok());
+    QCOMPARE(c.error().code, ErrorCode::kCancelled);
+  }
+
+  // The ray-cast exterior test of a subset answers what the full filter answers for those points.
+  void exteriorSubsetMatchesFullFilter() {
+    const Mesh m = makeBottle(48);
+    SamplingParams sp;
+    sp.count = 6000;
+    sp.seed = 3;
+    auto s = sampleSurface(m, sp);
+    QVERIFY(s.ok());
+    ExteriorParams ep;
+    ep.seed = 9;
+    auto full = filterExterior(m, *s, ep);
+    QVERIFY(full.ok());
+    std::vector<int> subset;
+    for (int i = 1; i < static_cast<int>(s->size()); i += 3) subset.push_back(i);
+    auto part = filterExteriorSubset(m, *s, subset, ep);
+    QVERIFY(part.ok());
+    std::vector<int> expected;
+    std::set_intersection(full->begin(), full->end(), subset.begin(), subset.end(),
+                          std::back_inserter(expected));
+    QCOMPARE(*part, expected);
+    auto empty = filterExteriorSubset(m, *s, {}, ep);
+    QVERIFY(empty.ok() && empty->empty());
+    auto expectBad = [&](const std::vector<int>& sub, const ExteriorParams& p, const char* what) {
+      auto r = filterExteriorSubset(m, *s, sub, p);
+      QVERIFY2(!r.ok(), what);
+      QCOMPARE(r.error().code, ErrorCode::kInvalidArgument);
+      QVERIFY(!r.error().message.empty());
+    };
+    expectBad({5, 3}, ep, "not ascending");
+    expectBad({2, 2}, ep, "duplicate");
+    expectBad({-1}, ep, "negative");
+    expectBad({static_cast<int>(s->size())}, ep, "past the end");
+    ExteriorParams line = ep;
+    line.mode = ExteriorMode::kLineEjection;
+    expectBad({0}, line, "line ejection");
+  }
+
+  // The in-place sampler and normals give bit for bit what the allocating ones give, into a reused buffer
+  // of another size too.
+  void inPlaceSamplingMatches() {
+    const Mesh m = makeMirrorHousing(32);
+    SurfaceSamples buffer;
+    std::vector<Eigen::Vector3d> normals;
+    for (size_t count : {size_t{200000}, size_t{70001}, size_t{150}}) {
+      SamplingParams sp;
+      sp.count = count;
+      sp.seed = 17 + count;
+      auto fresh = sampleSurface(m, sp);
+      QVERIFY(fresh.ok());
+      QVERIFY(sampleSurfaceInto(m, sp, buffer).ok());
+      QCOMPARE(buffer.size(), count);
+      QVERIFY(buffer.points == fresh->points);
+      QVERIFY(buffer.triangles == fresh->triangles);
+      std::vector<int> indices;
+      for (int i = 0; i < static_cast<int>(count); i += 2) indices.push_back(i);
+      auto n = estimateNormals(m, *fresh, indices, NormalSource::kMeshInterpolated, 0);
+      QVERIFY(n.ok());
+      QVERIFY(meshNormalsInto(m, buffer, indices, NormalSource::kMeshInterpolated, normals).ok());
+      QVERIFY(normals == *n);
+    }
+    auto pcl = meshNormalsInto(m, buffer, {0}, NormalSource::kPcl, normals);
+    QVERIFY(!pcl.ok());
+    QCOMPARE(pcl.error().code, ErrorCode::kInvalidArgument);
+    auto bad = meshNormalsInto(m, buffer, {-1}, NormalSource::kMeshFace, normals);
+    QVERIFY(!bad.ok());
+    QCOMPARE(bad.error().code, ErrorCode::kInvalidArgument);
   }
 
   void badInput() {

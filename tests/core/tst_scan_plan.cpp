@@ -47,6 +47,8 @@ void checkInvariants(const ScanPlan& plan) {
   for (int s : seen) QCOMPARE(s, 1);
   QVERIFY(plan.tour.transferM <= plan.tour.nearestNeighbourTransferM + 1e-9);
   QVERIFY(plan.stats.scanTimeS > 0);
+  // The one scan-time definition gives the plan's figure.
+  QVERIFY(std::abs(tourScanTime(plan.patches, plan.tour, plan.params) - plan.stats.scanTimeS) < 1e-9);
   // Coverage bookkeeping: the reasons add up, the uncoverable points are a subset of the uncovered ones.
   const Coverage& c = plan.coverage;
   QCOMPARE(c.outsideEveryPass + c.outOfFocus + c.tooOblique, c.uncoveredIndices.size());
@@ -83,11 +85,12 @@ class TestScanPlan : public QObject {
   void demoParts_data() {
     QTest::addColumn<QString>("part");
     QTest::addColumn<double>("minCoverable");
-    // The figures reached at the defaults (4 coverage rounds: adaptive-ROI passes, then 3 gap fills):
-    // 99.990 / 99.998 / 99.995 / 99.992 %.
-    QTest::newRow("mirror") << "demo:mirror" << 0.9999;
-    QTest::newRow("mouse") << "demo:mouse" << 0.9999;
-    QTest::newRow("bottle") << "demo:bottle" << 0.9999;
+    // The figures reached at the defaults (4 coverage rounds: adaptive-ROI passes, then 3 gap fills whose
+    // gap search samples are 3 x denser than the last, independent check sample): 100 / 100 / 99.9987 %
+    // (the bottle: 2 of 150,937 check points).
+    QTest::newRow("mirror") << "demo:mirror" << 1.0;
+    QTest::newRow("mouse") << "demo:mouse" << 1.0;
+    QTest::newRow("bottle") << "demo:bottle" << 0.99998;
     QTest::newRow("ycb-bottle") << "demo:ycb-bottle" << 0.9999;
   }
   void demoParts() {
@@ -130,13 +133,14 @@ class TestScanPlan : public QObject {
       const char* file;
       LengthUnit unit;
       // The figure reached at the defaults (coverage of what a camera can see): the scanned meshes (fuze, the
-      // pepper) have rough facets where the gap-pass budget stops the fill.
+      // pepper) have rough facets where the gap-pass budget stops the fill (fuze: 99.39 %; the denser gap
+      // search spends the same budget on the gaps it finds first).
       double minCoverable;
     };
     for (const M& m : {M{"trimesh/unit_sphere.STL", LengthUnit::kInch, 0.9999},
                        M{"trimesh/capsule.obj", LengthUnit::kInch, 0.9999},
                        M{"trimesh/round.stl", LengthUnit::kMillimetre, 0.9997},
-                       M{"trimesh/fuze.obj", LengthUnit::kMetre, 0.994},
+                       M{"trimesh/fuze.obj", LengthUnit::kMetre, 0.993},
                        M{"tri_bell_pepper/yellow_bell_pepper_no_stem_low.gltf", LengthUnit::kMetre, 0.997}}) {
       MeshLoadOptions o;
       o.units = m.unit;

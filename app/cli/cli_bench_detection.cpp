@@ -593,6 +593,7 @@ int simulatedScans(const SimOptions& opt) {
                   {"elongation", det.elongation},
                   {"solidity", det.solidity},
                   {"edge_sharpness", det.edgeSharpness},
+                  {"peak_ratio", det.peakRatio},
                   {"mean", det.meanIntensity},
                   {"max", det.maxIntensity},
                   {"png", dumpName("fp", det.box)}});
@@ -613,7 +614,8 @@ int simulatedScans(const SimOptions& opt) {
                                         {"area", det.areaPx},
                                         {"contrast", det.contrast},
                                         {"elongation", det.elongation},
-                                        {"edge_sharpness", det.edgeSharpness}});
+                                        {"edge_sharpness", det.edgeSharpness},
+                                        {"peak_ratio", det.peakRatio}});
             }
             for (size_t r = 0; r < truth.regions.size(); ++r) {
               if (ev.detectionOfTruth[r] >= 0) continue;

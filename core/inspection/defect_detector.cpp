@@ -65,12 +65,22 @@ DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy) 
     // smoothing kernel plus a pixel each side.
     p.backgroundOpeningCells = 10;
     p.mergeRelative = 0.5;
+    p.mergeCurveTurnDeg = 20.0;
     p.dustMaxExtentPx = 7;
     p.minEdgeStep = 6.0;
     // Highlights measured 0.04-0.16 (mouse and bottle, elongated ones up to 0.16), dents 0.146 and more,
     // scratches 0.337 and more (simulated scans, `bench detection --diagnose`).
     p.minEdgeSharpness = 0.12;
     p.minEdgeSharpnessElongated = 0.17;
+    // A dent cut down its length by the field's border measured 0.169 (mirror, pass 1754), elongated by
+    // the cut only.
+    p.minEdgeSharpnessCut = 0.15;
+    p.maxPeakRatio = 2.2;
+    p.minPeakEdgeSharpness = 0.25;
+    // Crossing scratches split along the skeleton (the Hough split cut bent scratches at their kinks and
+    // missed the bottle's curved, wide crossings; see docs/detection.md).
+    p.splitMinAngleDeg = 20.0;
+    p.splitBySkeleton = true;
   }
   if (preset == DetectorPreset::kBrightFieldPitting) {
     // Chosen by a sweep on BSData's 70 labelled images (no held-out split; see `bench detection`): pits are
@@ -123,13 +133,23 @@ Result<void> validateParams(const DetectorParams& p) {
   if (p.backgroundOpeningCells < 0 || p.backgroundOpeningCells > 64)
     return bad("backgroundOpeningCells must be in [0, 64]");
   if (!(p.mergeRelative >= 0.0 && p.mergeRelative <= 10.0)) return bad("mergeRelative must be in [0, 10]");
+  if (!(p.mergeCurveTurnDeg >= 0.0 && p.mergeCurveTurnDeg <= 45.0))
+    return bad("mergeCurveTurnDeg must be in [0, 45] degrees (0 = off)");
   if (p.dustMaxExtentPx < 0) return bad("dustMaxExtentPx must be >= 0");
   if (!(p.minEdgeStep >= 0.0 && p.minEdgeStep <= 255.0)) return bad("minEdgeStep must be in [0, 255]");
   if (!(p.minEdgeSharpness >= 0.0 && p.minEdgeSharpness <= 10.0))
     return bad("minEdgeSharpness must be in [0, 10]");
   if (!(p.minEdgeSharpnessElongated >= 0.0 && p.minEdgeSharpnessElongated <= 10.0))
     return bad("minEdgeSharpnessElongated must be in [0, 10]");
+  if (!(p.minEdgeSharpnessCut >= 0.0 && p.minEdgeSharpnessCut <= 10.0))
+    return bad("minEdgeSharpnessCut must be in [0, 10]");
   if (std::isnan(p.mergeDistancePx)) return bad("mergeDistancePx must be a number");
+  if (!(p.splitMinAngleDeg == 0.0 || (p.splitMinAngleDeg >= 5.0 && p.splitMinAngleDeg <= 90.0)))
+    return bad("splitMinAngleDeg must be 0 (off) or in [5, 90] degrees");
+  if (!(p.maxPeakRatio == 0.0 || (p.maxPeakRatio >= 1.0 && p.maxPeakRatio <= 100.0)))
+    return bad("maxPeakRatio must be 0 (off) or in [1, 100]");
+  if (!(p.minPeakEdgeSharpness >= 0.0 && p.minPeakEdgeSharpness <= 10.0))
+    return bad("minPeakEdgeSharpness must be in [0, 10]");
   if (!(p.scratchElongation >= 1.0)) return bad("scratchElongation must be >= 1");
   if (!(p.pitSolidity >= 0.0 && p.pitSolidity <= 1.0)) return bad("pitSolidity must be in [0, 1]");
   if (!(p.dustMinAreaPx >= 0.0)) return bad("dustMinAreaPx must be >= 0");
@@ -210,18 +230,22 @@ PixelBox toBox(const cv::Rect& r, int dy) {
   return PixelBox{r.x, r.y + dy, r.width, r.height};
 }
 
-// Fills region statistics of contour `i` (window coordinates) into `d`; returns the pixel count of the region
-// (filled contour AND `mask` when given).
+// The filled outline of contour `i` (window coordinates) drawn into a zero image covering `roi`.
+cv::Mat drawFilled(const std::vector<std::vector<cv::Point>>& contours, int i, const cv::Rect& roi) {
+  cv::Mat filled = cv::Mat::zeros(roi.size(), CV_8U);
+  cv::drawContours(filled, contours, i, cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(), INT_MAX,
+                   cv::Point(-roi.x, -roi.y));
+  return filled;
+}
+
+// Fills the grey-level statistics of the pixels of `region` (a mask covering `rect`) into `d`; returns the
+// pixel count. A degenerate contour (a line of pixels) fills nothing: its own pixels are used instead.
 double regionStats(const std::vector<std::vector<cv::Point>>& contours, int i, const cv::Rect& rect,
-                   const cv::Mat& src, const cv::Mat& mask, Detection& d, const cv::Mat& smooth8,
-                   double* smoothMean) {
-  cv::Mat region = cv::Mat::zeros(rect.size(), CV_8U);
-  cv::drawContours(region, contours, i, cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(), INT_MAX,
-                   cv::Point(-rect.x, -rect.y));
-  if (!mask.empty()) cv::bitwise_and(region, mask(rect), region);
+                   const cv::Mat& src, cv::Mat& region, Detection& d, const cv::Mat& smooth8,
+                   double* smoothMean, double* smoothMin, double* smoothMax) {
+  // smoothMin / smoothMax: the 5th / 95th percentile of the smoothed grey level over the region.
   const int count = cv::countNonZero(region);
   if (count == 0) {
-    // A degenerate contour (a line of pixels) fills nothing: use the contour's own pixels.
     region.setTo(0);
     cv::drawContours(region, contours, i, cv::Scalar(255), 1, cv::LINE_8, cv::noArray(), INT_MAX,
                      cv::Point(-rect.x, -rect.y));
@@ -231,49 +255,65 @@ double regionStats(const std::vector<std::vector<cv::Point>>& contours, int i, c
   d.meanIntensity = cv::mean(src(rect), region)[0];
   d.maxIntensity = maxV;
   if (smoothMean) *smoothMean = cv::mean(smooth8(rect), region)[0];
+  if (smoothMin || smoothMax) {
+    // 5th and 95th percentiles: robust to a few bright pixels (a crossing of two scratches adds up).
+    int hist[256] = {0};
+    int total = 0;
+    for (int y = 0; y < rect.height; ++y) {
+      const std::uint8_t* m = region.ptr<std::uint8_t>(y);
+      const std::uint8_t* v = smooth8.ptr<std::uint8_t>(rect.y + y) + rect.x;
+      for (int x = 0; x < rect.width; ++x)
+        if (m[x]) {
+          ++hist[v[x]];
+          ++total;
+        }
+    }
+    auto quantile = [&](double q) {
+      const int want = std::max(1, static_cast<int>(std::ceil(q * total)));
+      int acc = 0;
+      for (int g = 0; g < 256; ++g)
+        if ((acc += hist[g]) >= want) return static_cast<double>(g);
+      return 255.0;
+    };
+    if (smoothMin) *smoothMin = quantile(0.05);
+    if (smoothMax) *smoothMax = quantile(0.95);
+  }
   return count > 0 ? count : cv::countNonZero(region);
 }
 
-// Mean of the smoothed image in a band `b` px wide just inside region i's outline minus the mean in a band
-// just outside it: a defect's edge is a step (scratch walls, a dent's rim), shading that merely crosses the
-// threshold has a step of only its gradient times the band width.
-double edgeStep(const std::vector<std::vector<cv::Point>>& contours, int i, const cv::Rect& rect,
-                const cv::Mat& smooth8, int b) {
-  const cv::Rect roi =
-      (rect + cv::Size(2 * b, 2 * b) - cv::Point(b, b)) & cv::Rect(0, 0, smooth8.cols, smooth8.rows);
-  cv::Mat region = cv::Mat::zeros(roi.size(), CV_8U);
-  cv::drawContours(region, contours, i, cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(), INT_MAX,
-                   cv::Point(-roi.x, -roi.y));
+// The band half-width of the outline tests: edgeStep's bands and outlineGradient's 2 px + 1 px for Sobel.
+constexpr int kOutlineBand = 3;
+
+// Mean of the smoothed image in a band `kOutlineBand` px wide just inside a region's outline minus the mean
+// in a band just outside it: a defect's edge is a step (scratch walls, a dent's rim), shading that merely
+// crosses the threshold has a step of only its gradient times the band width. `filled` is the region's
+// filled outline over `roi`, which extends the region's box by kOutlineBand px (clipped to the image).
+double edgeStep(const cv::Mat& filled, const cv::Rect& roi, const cv::Mat& smooth8) {
+  constexpr int b = kOutlineBand;
   const cv::Mat se = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * b + 1, 2 * b + 1));
   cv::Mat grown, shrunk, inner, outer;
-  cv::dilate(region, grown, se);
-  cv::erode(region, shrunk, se, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(255));
-  cv::subtract(region, shrunk, inner);
-  cv::subtract(grown, region, outer);
-  if (cv::countNonZero(inner) == 0) inner = region;
+  cv::dilate(filled, grown, se);
+  cv::erode(filled, shrunk, se, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(255));
+  cv::subtract(filled, shrunk, inner);
+  cv::subtract(grown, filled, outer);
+  if (cv::countNonZero(inner) == 0) inner = filled;
   if (cv::countNonZero(outer) == 0) return 255.0;  // the region fills its surroundings: no edge to judge
   const cv::Mat patch = smooth8(roi);
   return cv::mean(patch, inner)[0] - cv::mean(patch, outer)[0];
 }
 
 // The 90th percentile of the gradient magnitude (Sobel, grey levels per pixel) of the smoothed image within
-// 2 px of region i's outline: how steep the region's edge is at its steepest parts (an arc of a dent may be
-// sharp on its rim side only, so not the mean).
+// 2 px of a region's outline: how steep the region's edge is at its steepest parts (an arc of a dent may be
+// sharp on its rim side only, so not the mean). `filled` / `roi` as for edgeStep.
 // The image's own borders are no edge of the region (a highlight cut by the frame would show its steep
 // flank there): band pixels within 3 px of the left / right border, and of the top / bottom when the window
 // holds the image's first / last row, are left out.
-double outlineGradient(const std::vector<std::vector<cv::Point>>& contours, int i, const cv::Rect& rect,
-                       const cv::Mat& smooth8, bool imageTop, bool imageBottom) {
-  constexpr int b = 3;  // 2 px band + 1 px for the Sobel kernel
-  const cv::Rect roi =
-      (rect + cv::Size(2 * b, 2 * b) - cv::Point(b, b)) & cv::Rect(0, 0, smooth8.cols, smooth8.rows);
-  cv::Mat region = cv::Mat::zeros(roi.size(), CV_8U);
-  cv::drawContours(region, contours, i, cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(), INT_MAX,
-                   cv::Point(-roi.x, -roi.y));
+double outlineGradient(const cv::Mat& filled, const cv::Rect& roi, const cv::Mat& smooth8, bool imageTop,
+                       bool imageBottom) {
   const cv::Mat se = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5));
   cv::Mat grown, shrunk, band;
-  cv::dilate(region, grown, se);
-  cv::erode(region, shrunk, se, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(255));
+  cv::dilate(filled, grown, se);
+  cv::erode(filled, shrunk, se, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(255));
   cv::subtract(grown, shrunk, band);
   cv::Mat gx, gy;
   cv::Sobel(smooth8(roi), gx, CV_32F, 1, 0, 3, 1.0 / 8.0, 0.0, cv::BORDER_REPLICATE);
@@ -297,10 +337,32 @@ double outlineGradient(const std::vector<std::vector<cv::Point>>& contours, int 
   return g[k];
 }
 
+// The minimum-area rectangle of `pts` (whole-image pixel centres) into d.orientedBox and d.elongation.
+void setOrientation(Detection& d, const std::vector<cv::Point>& pts) {
+  if (pts.empty()) return;
+  const cv::RotatedRect rr = cv::minAreaRect(pts);
+  const bool alongWidth = rr.size.width >= rr.size.height;
+  Detection::OrientedBox& o = d.orientedBox;
+  o.cx = rr.center.x;
+  o.cy = rr.center.y;
+  o.length = std::max(rr.size.width, rr.size.height);
+  o.width = std::min(rr.size.width, rr.size.height);
+  o.angle = (alongWidth ? rr.angle : rr.angle + 90.0) * CV_PI / 180.0;
+  // Contour points are pixel centres: a one-pixel-wide line has a zero-width rectangle, hence the +1.
+  d.elongation = (o.length + 1.0) / (o.width + 1.0);
+}
+
 std::vector<PixelPoint> toPoints(const std::vector<cv::Point>& c, int dy) {
   std::vector<PixelPoint> out;
   out.reserve(c.size());
   for (const auto& p : c) out.push_back(PixelPoint{p.x, p.y + dy});
+  return out;
+}
+
+std::vector<cv::Point> cvPoints(const std::vector<PixelPoint>& c) {
+  std::vector<cv::Point> out;
+  out.reserve(c.size());
+  for (const auto& p : c) out.emplace_back(p.x, p.y);
   return out;
 }
 
@@ -326,8 +388,10 @@ std::vector<Detection> paperRegions(const cv::Mat& src, int windowY0, int imageH
     Detection d;
     d.box = toBox(rect, windowY0);
     d.areaPx = area;
-    regionStats(contours, i, rect, src, cv::Mat(), d, smooth, nullptr);
+    cv::Mat region = drawFilled(contours, i, rect);
+    regionStats(contours, i, rect, src, region, d, smooth, nullptr, nullptr, nullptr);
     d.contour = toPoints(contours[i], windowY0);
+    setOrientation(d, cvPoints(d.contour));
     d.clipped = windowEndsEarly && rect.y + rect.height > src.rows - ctx;
     out.push_back(std::move(d));
   }
@@ -458,6 +522,485 @@ void openGrid(cv::Mat& grid8, int r, int op, bool padTop, bool padBottom) {
   padded(cv::Rect(r, r, cols, rows)).convertTo(grid8, CV_8U);
 }
 
+struct UnionFind {
+  std::vector<int> parent;
+  explicit UnionFind(int n) : parent(static_cast<size_t>(n)) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  }
+  void unite(int a, int b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+// Two crossing scratches are one connected region. Finds the two straight lines (Hough voting over the
+// region's pixels, each line a band about as wide as the region's strokes) that hold the region, and
+// returns the pixels (region coordinates) of each, or nothing when the region is not two crossing lines:
+// - the region fills less than half its minimum-area rectangle (a line or a blob fills it),
+// - each line holds minAreaPx pixels, runs at least scratchElongation times its band width and is
+//   continuous along its length (a band across a ring or a dent's arcs is not),
+// - together they hold 95 % of the pixels within their bands (straight strokes: two chords of one curved
+//   stroke leave its bulges out), at splitMinAngleDeg or more apart,
+// - they cross inside at least one of them (an X or a T; a bent scratch is two lines meeting at their
+//   ends, a V, and stays one), at a point of the region (tangents of one curved stroke meet off it).
+// Pixels in both bands (the crossing) belong to both lines; the others to the nearer line.
+std::vector<std::vector<cv::Point>> splitCrossingLines(const cv::Mat& region, const Detection& d,
+                                                       const DetectorParams& p) {
+  const Detection::OrientedBox& o = d.orientedBox;
+  if (d.areaPx > 0.5 * (o.length + 1.0) * (o.width + 1.0)) return {};
+  std::vector<cv::Point> pts;
+  cv::findNonZero(region, pts);
+  const int n = static_cast<int>(pts.size());
+  if (n < 2 * p.minAreaPx) return {};
+  // Band half-width: a stroke's distances to the background spread evenly up to half its width, so their
+  // median is about a quarter of it (the crossing, a small part, hardly moves the median); 1.5 px slack.
+  cv::Mat padded, dist;
+  cv::copyMakeBorder(region, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::distanceTransform(padded, dist, cv::DIST_L2, 3);
+  std::vector<float> dv(static_cast<size_t>(n));
+  for (int k = 0; k < n; ++k) dv[k] = dist.at<float>(pts[k].y + 1, pts[k].x + 1);
+  std::nth_element(dv.begin(), dv.begin() + n / 2, dv.end());
+  const double hw = 2.0 * dv[static_cast<size_t>(n / 2)] + 1.5;
+  const int R = static_cast<int>(std::ceil(std::hypot(region.cols, region.rows))) + 2;
+  const int win = std::max(1, static_cast<int>(std::lround(2.0 * hw)));
+  struct Line {
+    double theta = 0.0, rho = 0.0, c = 1.0, s = 0.0;
+    int votes = 0;
+  };
+  std::vector<int> hist(static_cast<size_t>(2 * R + 2));
+  auto strongest = [&](const std::vector<cv::Point>& q, const Line* other, double minSep) {
+    Line best;
+    for (int a = 0; a < 180; ++a) {
+      const double th = a * CV_PI / 180.0;
+      if (other) {
+        double sep = std::abs(th - other->theta);
+        sep = std::min(sep, CV_PI - sep);
+        if (sep < minSep) continue;
+      }
+      const double c = std::cos(th), sn = std::sin(th);
+      std::fill(hist.begin(), hist.end(), 0);
+      for (const cv::Point& pt : q) ++hist[static_cast<size_t>(std::floor(pt.x * c + pt.y * sn) + R)];
+      int sum = 0;
+      for (int b = 0; b < static_cast<int>(hist.size()); ++b) {
+        sum += hist[b];
+        if (b >= win) sum -= hist[b - win];
+        if (sum > best.votes) best = Line{th, b + 1 - 0.5 * win - R, c, sn, sum};
+      }
+    }
+    // The window may lean towards the other stroke's pixels: centre it on the bins of this stroke (those
+    // holding at least half the fullest bin's count).
+    std::fill(hist.begin(), hist.end(), 0);
+    for (const cv::Point& pt : q) ++hist[static_cast<size_t>(std::floor(pt.x * best.c + pt.y * best.s) + R)];
+    const int b0 = std::max(0, static_cast<int>(std::floor(best.rho - 0.5 * win)) + R);
+    const int b1 =
+        std::min(static_cast<int>(hist.size()) - 1, static_cast<int>(std::ceil(best.rho + 0.5 * win)) + R);
+    int peak = 0;
+    for (int b = b0; b <= b1; ++b) peak = std::max(peak, hist[b]);
+    double wsum = 0.0, rsum = 0.0;
+    for (int b = b0; b <= b1; ++b)
+      if (2 * hist[b] >= peak) {
+        wsum += hist[b];
+        rsum += hist[b] * (b - R + 0.5);
+      }
+    if (wsum > 0.0) best.rho = rsum / wsum;
+    return best;
+  };
+  auto distTo = [](const Line& l, const cv::Point& pt) { return std::abs(pt.x * l.c + pt.y * l.s - l.rho); };
+  const Line l1 = strongest(pts, nullptr, 0.0);
+  std::vector<cv::Point> rest;
+  for (const cv::Point& pt : pts)
+    if (distTo(l1, pt) > hw) rest.push_back(pt);
+  if (static_cast<double>(rest.size()) < p.minAreaPx) return {};
+  const Line l2 = strongest(rest, &l1, p.splitMinAngleDeg * CV_PI / 180.0);
+  if (static_cast<double>(l2.votes) < p.minAreaPx) return {};
+  int covered = 0;
+  for (const cv::Point& pt : pts) covered += std::min(distTo(l1, pt), distTo(l2, pt)) <= hw;
+  if (covered < 0.95 * n) return {};
+  // Extent along each line (t: the coordinate along its direction) and continuity in 2 px steps.
+  struct Extent {
+    double t0 = 1e30, t1 = -1e30;
+    int count = 0;
+  };
+  auto along = [](const Line& l, double x, double y) { return -x * l.s + y * l.c; };
+  const Line* lines[2] = {&l1, &l2};
+  Extent ext[2];
+  for (int k = 0; k < 2; ++k) {
+    const Line& l = *lines[k];
+    std::vector<double> ts;
+    for (const cv::Point& pt : pts)
+      if (distTo(l, pt) <= hw) ts.push_back(along(l, pt.x, pt.y));
+    if (static_cast<double>(ts.size()) < p.minAreaPx) return {};
+    Extent& e = ext[k];
+    for (double t : ts) {
+      e.t0 = std::min(e.t0, t);
+      e.t1 = std::max(e.t1, t);
+    }
+    e.count = static_cast<int>(ts.size());
+    if (e.t1 - e.t0 < p.scratchElongation * 2.0 * hw) return {};
+    const int bins = static_cast<int>((e.t1 - e.t0) / 2.0) + 1;
+    std::vector<char> used(static_cast<size_t>(bins), 0);
+    for (double t : ts) used[std::min(bins - 1, static_cast<int>((t - e.t0) / 2.0))] = 1;
+    if (std::count(used.begin(), used.end(), 1) < 0.8 * bins) return {};
+  }
+  // Where they cross, in each line's own coordinate: inside one of them by two band widths, measured on the
+  // pixels only that line holds (a bend at a small angle stays within both bands beyond the bend).
+  const double det = l1.c * l2.s - l1.s * l2.c;
+  if (std::abs(det) < 1e-6) return {};
+  const double X = (l1.rho * l2.s - l2.rho * l1.s) / det, Y = (l1.c * l2.rho - l2.c * l1.rho) / det;
+  bool inside = false;
+  for (int k = 0; k < 2; ++k) {
+    const Line &l = *lines[k], &other = *lines[1 - k];
+    const double t = along(l, X, Y);
+    bool before = false, after = false;
+    for (const cv::Point& pt : pts) {
+      if (distTo(l, pt) > hw || distTo(other, pt) <= hw) continue;
+      const double tp = along(l, pt.x, pt.y);
+      before = before || tp <= t - 2.0 * hw;
+      after = after || tp >= t + 2.0 * hw;
+    }
+    inside = inside || (before && after);
+  }
+  if (!inside) return {};
+  // And on the region: two tangents of one curved stroke meet off it, on its convex side.
+  double nearest = 1e30;
+  for (const cv::Point& pt : pts) nearest = std::min(nearest, std::hypot(pt.x - X, pt.y - Y));
+  if (nearest > 1.5) return {};
+  std::vector<std::vector<cv::Point>> out(2);
+  for (const cv::Point& pt : pts) {
+    const double d1 = distTo(l1, pt), d2 = distTo(l2, pt);
+    if (d1 <= hw || d1 <= d2) out[0].push_back(pt);
+    if (d2 <= hw || d2 < d1) out[1].push_back(pt);
+  }
+  return out;
+}
+
+// Zhang-Suen thinning of a binary mask (255 = set) in place: a one-pixel-wide, 8-connected centre line.
+// The mask's outermost rows and columns must be clear.
+void thinMask(cv::Mat& m) {
+  cv::Mat b;
+  cv::threshold(m, b, 0, 1, cv::THRESH_BINARY);
+  std::vector<cv::Point> drop;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int pass = 0; pass < 2; ++pass) {
+      drop.clear();
+      for (int y = 1; y < b.rows - 1; ++y) {
+        const std::uint8_t* up = b.ptr<std::uint8_t>(y - 1);
+        const std::uint8_t* r = b.ptr<std::uint8_t>(y);
+        const std::uint8_t* dn = b.ptr<std::uint8_t>(y + 1);
+        for (int x = 1; x < b.cols - 1; ++x) {
+          if (!r[x]) continue;
+          // Neighbours clockwise from north: p2 .. p9.
+          const int q[8] = {up[x], up[x + 1], r[x + 1], dn[x + 1], dn[x], dn[x - 1], r[x - 1], up[x - 1]};
+          const int n = q[0] + q[1] + q[2] + q[3] + q[4] + q[5] + q[6] + q[7];
+          if (n < 2 || n > 6) continue;
+          int a = 0;
+          for (int k = 0; k < 8; ++k) a += q[k] == 0 && q[(k + 1) % 8] == 1;
+          if (a != 1) continue;
+          if (pass == 0 ? (q[0] * q[2] * q[4] == 0 && q[2] * q[4] * q[6] == 0)
+                        : (q[0] * q[2] * q[6] == 0 && q[0] * q[4] * q[6] == 0))
+            drop.emplace_back(x, y);
+        }
+      }
+      for (const cv::Point& pt : drop) b.at<std::uint8_t>(pt) = 0;
+      changed = changed || !drop.empty();
+    }
+  }
+  m = b * 255;
+}
+
+// Two crossing scratches are one connected region; curved or wide strokes defeat straight-line voting. This
+// reads the region's centre line instead: the skeleton (thinning) is a graph of branches between end points
+// and junctions. Branches shorter than three stroke half-widths that end freely are spurs (a wide stroke's
+// ends and bulges) and are dropped; junctions joined by a branch shorter than two band widths are one
+// crossing (wide strokes crossing at a shallow angle thin into two forks). The region is split when exactly
+// one crossing remains, every other node is a free end (no loop: a dent's ring is one), and its arms pair up
+// by direction continuity (each pair bends by at most kMaxBendDeg through the crossing; a T's third arm is
+// a line on its own) into two lines at least splitMinAngleDeg apart, each at least scratchElongation band
+// widths long. A bent scratch has no junction and stays one. Arm directions are read between two and six
+// half-widths from the crossing (the skeleton bends towards a junction within about a half-width), so a
+// curved stroke is followed by its local tangent. Each pixel goes to the line whose centre line is nearer;
+// pixels within a band half-width of both (the crossing) belong to both.
+constexpr double kMaxBendDeg = 35.0;
+
+std::vector<std::vector<cv::Point>> splitCrossingSkeleton(const cv::Mat& region, const Detection& d,
+                                                          const DetectorParams& p) {
+  const Detection::OrientedBox& o = d.orientedBox;
+  if (d.areaPx > 0.5 * (o.length + 1.0) * (o.width + 1.0)) return {};
+  std::vector<cv::Point> pts;
+  cv::findNonZero(region, pts);
+  const int n = static_cast<int>(pts.size());
+  if (n < 2 * p.minAreaPx) return {};
+  cv::Mat padded, dist;
+  cv::copyMakeBorder(region, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::distanceTransform(padded, dist, cv::DIST_L2, 3);
+  std::vector<float> dv(static_cast<size_t>(n));
+  for (int k = 0; k < n; ++k) dv[k] = dist.at<float>(pts[k].y + 1, pts[k].x + 1);
+  std::nth_element(dv.begin(), dv.begin() + n / 2, dv.end());
+  const double hw = 2.0 * dv[static_cast<size_t>(n / 2)] + 1.5;  // band half-width, as for the Hough split
+
+  cv::Mat skel = padded.clone();
+  thinMask(skel);
+  const int W = skel.cols, H = skel.rows;
+  static const int kDx[8] = {0, 1, 1, 1, 0, -1, -1, -1}, kDy[8] = {-1, -1, 0, 1, 1, 1, 0, -1};
+  auto on = [&](int x, int y) { return x >= 0 && y >= 0 && x < W && y < H && skel.at<std::uint8_t>(y, x); };
+  // Node pixels: free ends (one neighbour) and junctions (three or more 0 -> 1 transitions around it, which
+  // a staircase step of a thin line does not have).
+  cv::Mat kind = cv::Mat::zeros(H, W, CV_8U);  // 1 line, 2 end, 3 junction
+  std::vector<cv::Point> skelPts;
+  for (int y = 1; y < H - 1; ++y)
+    for (int x = 1; x < W - 1; ++x) {
+      if (!on(x, y)) continue;
+      skelPts.emplace_back(x, y);
+      int nb = 0, trans = 0;
+      for (int k = 0; k < 8; ++k) {
+        nb += on(x + kDx[k], y + kDy[k]);
+        trans += !on(x + kDx[k], y + kDy[k]) && on(x + kDx[(k + 1) % 8], y + kDy[(k + 1) % 8]);
+      }
+      kind.at<std::uint8_t>(y, x) = nb <= 1 ? 2 : trans >= 3 ? 3 : 1;
+    }
+  if (skelPts.size() < 8) return {};
+  // Junction pixels that touch are one junction; every node gets an id.
+  cv::Mat junction = kind == 3, labels;
+  const int nJ = cv::connectedComponents(junction, labels, 8, CV_32S) - 1;
+  if (nJ < 1) return {};
+  cv::Mat nodeId(H, W, CV_32S, cv::Scalar(-1));
+  int nodes = nJ;
+  for (const cv::Point& q : skelPts) {
+    const std::uint8_t k = kind.at<std::uint8_t>(q);
+    if (k == 3) nodeId.at<int>(q) = labels.at<int>(q) - 1;
+    if (k == 2) nodeId.at<int>(q) = nodes++;
+  }
+  struct Branch {
+    int a = -1, b = -1;
+    std::vector<cv::Point> path;  // from node a's side to node b's side, node pixels excluded
+  };
+  std::vector<Branch> branches;
+  cv::Mat visited = cv::Mat::zeros(H, W, CV_8U);
+  for (const cv::Point& s : skelPts) {
+    const int a = nodeId.at<int>(s);
+    if (a < 0) continue;
+    for (int k = 0; k < 8; ++k) {
+      cv::Point cur(s.x + kDx[k], s.y + kDy[k]);
+      if (!on(cur.x, cur.y)) continue;
+      const int c = nodeId.at<int>(cur);
+      if (c == a) continue;  // the same junction
+      Branch br;
+      br.a = a;
+      if (c >= 0) {
+        // Two nodes side by side: a branch of no length (only once per pair).
+        if (c < a) continue;
+        br.b = c;
+        branches.push_back(std::move(br));
+        continue;
+      }
+      if (visited.at<std::uint8_t>(cur)) continue;
+      cv::Point prev = s;
+      for (;;) {
+        visited.at<std::uint8_t>(cur) = 1;
+        br.path.push_back(cur);
+        cv::Point next(-1, -1);
+        int nextNode = -1;
+        for (int j = 0; j < 8; ++j) {
+          const cv::Point q(cur.x + kDx[j], cur.y + kDy[j]);
+          if (q == prev || !on(q.x, q.y)) continue;
+          const int id = nodeId.at<int>(q);
+          if (id >= 0 && !(id == a && br.path.size() < 2)) {
+            nextNode = id;
+            next = q;
+            break;
+          }
+          if (id < 0 && !visited.at<std::uint8_t>(q) && (next.x < 0 || (j % 2 == 0))) next = q;
+        }
+        if (nextNode >= 0) {
+          br.b = nextNode;
+          break;
+        }
+        if (next.x < 0) break;  // ran into pixels traced already: a stray step, no branch
+        prev = cur;
+        cur = next;
+      }
+      if (br.b >= 0) branches.push_back(std::move(br));
+    }
+  }
+  const int N = nodes;
+  auto isEnd = [&](int id) { return id >= nJ; };
+  // Spurs: free-ending branches shorter than three half-widths.
+  const double spur = 3.0 * hw;
+  std::vector<char> keep(branches.size(), 1);
+  for (size_t i = 0; i < branches.size(); ++i) {
+    const Branch& br = branches[i];
+    if ((isEnd(br.a) || isEnd(br.b)) && static_cast<double>(br.path.size()) < spur) keep[i] = 0;
+  }
+  // Junctions joined by a short branch are one crossing.
+  UnionFind uf(N);
+  for (size_t i = 0; i < branches.size(); ++i) {
+    const Branch& br = branches[i];
+    if (keep[i] && !isEnd(br.a) && !isEnd(br.b) && static_cast<double>(br.path.size()) < 2.0 * hw) {
+      uf.unite(br.a, br.b);
+      keep[i] = 2;  // part of the crossing
+    }
+  }
+  std::vector<int> degree(static_cast<size_t>(N), 0);
+  for (size_t i = 0; i < branches.size(); ++i) {
+    if (keep[i] != 1) continue;
+    const int a = uf.find(branches[i].a), b = uf.find(branches[i].b);
+    if (a == b) return {};  // a loop: a ring, not two lines
+    ++degree[a];
+    ++degree[b];
+  }
+  int crossing = -1;
+  for (int id = 0; id < nJ; ++id) {
+    if (uf.find(id) != id || degree[id] <= 2) continue;
+    if (crossing >= 0 || degree[id] > 4) return {};  // more than one crossing, or a star
+    crossing = id;
+  }
+  if (crossing < 0) return {};
+  // Arms: from the crossing outwards, through junctions left with two branches (a spur pruned), to a free
+  // end; every arm must end freely (a tree with one crossing).
+  std::vector<std::vector<int>> incident(static_cast<size_t>(N));
+  for (size_t i = 0; i < branches.size(); ++i) {
+    if (keep[i] != 1) continue;
+    incident[uf.find(branches[i].a)].push_back(static_cast<int>(i));
+    incident[uf.find(branches[i].b)].push_back(static_cast<int>(i));
+  }
+  std::vector<std::vector<cv::Point>> armPaths;
+  std::vector<char> used(branches.size(), 0);
+  for (int first : incident[crossing]) {
+    std::vector<cv::Point> path;
+    int from = crossing, i = first;
+    for (;;) {
+      if (used[i]) return {};
+      used[i] = 1;
+      const Branch& br = branches[i];
+      const bool forward = uf.find(br.a) == from;
+      if (forward)
+        path.insert(path.end(), br.path.begin(), br.path.end());
+      else
+        path.insert(path.end(), br.path.rbegin(), br.path.rend());
+      const int to = uf.find(forward ? br.b : br.a);
+      if (to == crossing) return {};  // back to the crossing: a loop
+      if (isEnd(to) || degree[to] <= 1) break;
+      if (degree[to] != 2) return {};
+      i = incident[to][0] == i ? incident[to][1] : incident[to][0];
+      from = to;
+    }
+    if (path.empty()) return {};
+    armPaths.push_back(std::move(path));
+  }
+  // The crossing's centre: the mean of its junction pixels.
+  cv::Point2d centre(0.0, 0.0);
+  int cn = 0;
+  std::vector<cv::Point> crossPix;
+  for (const cv::Point& q : skelPts) {
+    const int id = nodeId.at<int>(q);
+    if (id >= 0 && id < nJ && uf.find(id) == crossing) {
+      centre += cv::Point2d(q.x, q.y);
+      ++cn;
+      crossPix.push_back(q);
+    }
+  }
+  for (size_t i = 0; i < branches.size(); ++i)
+    if (keep[i] == 2 && uf.find(branches[i].a) == crossing)
+      for (const cv::Point& q : branches[i].path) crossPix.push_back(q);
+  if (cn == 0) return {};
+  centre *= 1.0 / cn;
+  // Each arm ordered from the crossing outwards; its direction from two to six half-widths out.
+  struct Arm {
+    std::vector<cv::Point> path;
+    cv::Point2d dir;
+  };
+  std::vector<Arm> armInfo;
+  for (std::vector<cv::Point>& path : armPaths) {
+    Arm arm;
+    arm.path = std::move(path);
+    const int len = static_cast<int>(arm.path.size());
+    const int i0 = std::min(len - 1, static_cast<int>(2.0 * hw)),
+              i1 = std::min(len - 1, static_cast<int>(6.0 * hw));
+    cv::Point2d m(0.0, 0.0);
+    for (int k = i0; k <= i1; ++k) m += cv::Point2d(arm.path[k].x, arm.path[k].y);
+    m *= 1.0 / (i1 - i0 + 1);
+    const cv::Point2d v = m - centre;
+    const double nv = std::hypot(v.x, v.y);
+    if (nv < 1e-6) return {};
+    arm.dir = v * (1.0 / nv);
+    armInfo.push_back(std::move(arm));
+  }
+  const double straight = std::cos(kMaxBendDeg * CV_PI / 180.0);
+  const double minSep = p.splitMinAngleDeg * CV_PI / 180.0;
+  auto through = [&](int i, int j) { return -armInfo[i].dir.dot(armInfo[j].dir); };  // 1: straight on
+  auto lineDir = [&](int i, int j) {
+    cv::Point2d v = armInfo[i].dir - armInfo[j].dir;
+    return v * (1.0 / std::max(1e-9, std::hypot(v.x, v.y)));
+  };
+  auto apart = [&](const cv::Point2d& u, const cv::Point2d& v) {
+    const double c = std::min(1.0, std::abs(u.dot(v)));
+    return std::acos(c);
+  };
+  std::vector<std::vector<int>> lineArms;
+  if (armInfo.size() == 4) {
+    const int pairs[3][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2}};
+    double best = -2.0;
+    int bi = -1;
+    for (int k = 0; k < 3; ++k) {
+      const double s = std::min(through(pairs[k][0], pairs[k][1]), through(pairs[k][2], pairs[k][3]));
+      if (s > best) {
+        best = s;
+        bi = k;
+      }
+    }
+    if (best < straight) return {};
+    const int* q = pairs[bi];
+    if (apart(lineDir(q[0], q[1]), lineDir(q[2], q[3])) < minSep) return {};
+    lineArms = {{q[0], q[1]}, {q[2], q[3]}};
+  } else if (armInfo.size() == 3) {
+    const int pairs[3][3] = {{0, 1, 2}, {0, 2, 1}, {1, 2, 0}};
+    double best = -2.0;
+    int bi = -1;
+    for (int k = 0; k < 3; ++k) {
+      const double s = through(pairs[k][0], pairs[k][1]);
+      if (s > best) {
+        best = s;
+        bi = k;
+      }
+    }
+    if (best < straight) return {};
+    const int* q = pairs[bi];
+    const cv::Point2d bar = lineDir(q[0], q[1]);
+    if (apart(bar, armInfo[q[2]].dir) < minSep) return {};
+    lineArms = {{q[0], q[1]}, {q[2]}};
+  } else {
+    return {};
+  }
+  // Centre lines of the two lines; each must be long enough for a scratch.
+  std::vector<cv::Mat> far(2);
+  for (int k = 0; k < 2; ++k) {
+    cv::Mat line(H, W, CV_8U, cv::Scalar(255));
+    double len = 0.0;
+    for (int ai : lineArms[k]) {
+      const Arm& arm = armInfo[ai];
+      len += static_cast<double>(arm.path.size());
+      for (const cv::Point& q : arm.path) line.at<std::uint8_t>(q) = 0;
+      cv::line(line, cv::Point(cvRound(centre.x), cvRound(centre.y)), arm.path.front(), cv::Scalar(0));
+    }
+    for (const cv::Point& q : crossPix) line.at<std::uint8_t>(q) = 0;
+    if (len < p.scratchElongation * 2.0 * hw) return {};
+    cv::distanceTransform(line, far[k], cv::DIST_L2, 3);
+  }
+  std::vector<std::vector<cv::Point>> out(2);
+  for (const cv::Point& pt : pts) {
+    const double d1 = far[0].at<float>(pt.y + 1, pt.x + 1), d2 = far[1].at<float>(pt.y + 1, pt.x + 1);
+    if (d1 <= hw || d1 <= d2) out[0].push_back(pt);
+    if (d2 <= hw || d2 < d1) out[1].push_back(pt);
+  }
+  for (const auto& line : out)
+    if (static_cast<double>(line.size()) < p.minAreaPx) return {};
+  return out;
+}
+
 std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imageHeight, int ownY0, int ownY1,
                                       const DetectorParams& p) {
   const cv::Mat src8 = to8bit(src, p.mono16Shift);
@@ -552,32 +1095,88 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
     const int top = rect.y + windowY0;
     if (top < ownY0 || top >= ownY1) continue;
     if (static_cast<double>(rect.area()) < keepArea) continue;  // cannot hold enough pixels: dust or noise
+    // The filled outline is drawn once, kOutlineBand px beyond the box: the region's pixels (AND the
+    // mask: holes stay out) for its statistics, the outline for the edge tests.
+    const cv::Rect roi =
+        (rect + cv::Size(2 * kOutlineBand, 2 * kOutlineBand) - cv::Point(kOutlineBand, kOutlineBand)) &
+        cv::Rect(0, 0, w, h);
+    const cv::Mat filled = drawFilled(contours, i, roi);
+    cv::Mat region;
+    cv::bitwise_and(filled(rect - roi.tl()), mask(rect), region);
     Detection d;
-    double smoothMean = 0.0;
-    d.areaPx = regionStats(contours, i, rect, src, mask, d, smooth, &smoothMean);
+    double smoothMean = 0.0, smoothMin = 0.0, smoothMax = 0.0;
+    const bool wantPeak = p.maxPeakRatio > 0.0;
+    d.areaPx = regionStats(contours, i, rect, src, region, d, smooth, &smoothMean,
+                           wantPeak ? &smoothMin : nullptr, wantPeak ? &smoothMax : nullptr);
     if (d.areaPx < keepArea) continue;
     d.box = toBox(rect, windowY0);
+    d.contour = toPoints(contours[i], windowY0);
+    setOrientation(d, cvPoints(d.contour));
     const int ccx = std::min((rect.x + rect.width / 2) / f, ncx - 1);
     const int ccy = std::min((rect.y + rect.height / 2) / f, ncy - 1);
-    d.contrast = std::abs(smoothMean - bg8.at<std::uint8_t>(ccy, ccx));
-    if (p.minEdgeStep > 0.0 && d.areaPx >= p.minAreaPx) {
-      const double step = edgeStep(contours, i, rect, smooth, 3);
-      const bool bright = smoothMean >= bg8.at<std::uint8_t>(ccy, ccx);
+    const double bg = bg8.at<std::uint8_t>(ccy, ccx);
+    const bool bright = smoothMean >= bg;
+    d.contrast = std::abs(smoothMean - bg);
+    const bool judged = d.areaPx >= p.minAreaPx;  // dust candidates are judged by their extent only
+    if (p.minEdgeStep > 0.0 && judged) {
+      const double step = edgeStep(filled, roi, smooth);
       if ((bright ? step : -step) < p.minEdgeStep) continue;  // shading, not a defect
     }
-    if (p.minEdgeSharpness > 0.0 && d.areaPx >= p.minAreaPx) {
-      d.edgeSharpness =
-          outlineGradient(contours, i, rect, smooth, windowY0 == 0, windowY0 + h >= imageHeight) /
-          std::max(1.0, d.contrast);
-      const cv::RotatedRect rr = cv::minAreaRect(contours[i]);
-      const double a = rr.size.width + 1.0, b = rr.size.height + 1.0;
-      const bool elongated = std::max(a, b) / std::min(a, b) >= p.scratchElongation;
-      const double limit =
+    if (p.minEdgeSharpness > 0.0 && judged) {
+      d.edgeSharpness = outlineGradient(filled, roi, smooth, windowY0 == 0, windowY0 + h >= imageHeight) /
+                        std::max(1.0, d.contrast);
+      const bool elongated = d.elongation >= p.scratchElongation;
+      // A region cut by the frame's left or right border has the shape of the cut, not its own (a dent
+      // cut down its length looks elongated).
+      const bool cut = rect.x == 0 || rect.x + rect.width >= w;
+      const double byShape =
           elongated && p.minEdgeSharpnessElongated > 0.0 ? p.minEdgeSharpnessElongated : p.minEdgeSharpness;
+      const double limit =
+          cut && p.minEdgeSharpnessCut > 0.0 ? std::min(byShape, p.minEdgeSharpnessCut) : byShape;
       if (d.edgeSharpness < limit) continue;  // a specular highlight, not a defect
     }
-    d.contour = toPoints(contours[i], windowY0);
+    if (wantPeak && judged) {
+      d.peakRatio = (bright ? smoothMax - bg : bg - smoothMin) / std::max(1.0, d.contrast);
+      // A glint: the lobe peaks in its middle and its flanks are a small part of the peak's height. A peaked
+      // region with walls steep for its peak (a dent cut by the frame, showing its bright ring) is kept.
+      if (d.peakRatio > p.maxPeakRatio && d.edgeSharpness < p.minPeakEdgeSharpness * d.peakRatio) continue;
+    }
     d.clipped = windowEndsEarly && rect.y + rect.height > h - ctx;
+    if (p.splitMinAngleDeg > 0.0 && judged && d.areaPx >= 2.0 * p.minAreaPx) {
+      std::vector<std::vector<cv::Point>> lines =
+          p.splitBySkeleton ? splitCrossingSkeleton(region, d, p) : splitCrossingLines(region, d, p);
+      if (lines.size() == 2) {
+        const long long key = (static_cast<long long>(top) << 32) | (static_cast<long long>(rect.x) << 16) |
+                              (rect.width & 0xffff);
+        for (int k = 0; k < 2; ++k) {
+          Detection part = d;
+          cv::Mat lineMask = cv::Mat::zeros(rect.size(), CV_8U);
+          for (const cv::Point& q : lines[k]) lineMask.at<std::uint8_t>(q) = 255;
+          const cv::Rect lr = cv::boundingRect(lineMask) + rect.tl();
+          cv::Mat lm = lineMask(lr - rect.tl());
+          double minV = 0.0, maxV = 0.0;
+          cv::minMaxLoc(src(lr), &minV, &maxV, nullptr, nullptr, lm);
+          part.meanIntensity = cv::mean(src(lr), lm)[0];
+          part.maxIntensity = maxV;
+          part.areaPx = static_cast<double>(lines[k].size());
+          part.box = toBox(lr, windowY0);
+          const int lcx = std::min((lr.x + lr.width / 2) / f, ncx - 1);
+          const int lcy = std::min((lr.y + lr.height / 2) / f, ncy - 1);
+          part.contrast = std::abs(cv::mean(smooth(lr), lm)[0] - bg8.at<std::uint8_t>(lcy, lcx));
+          std::vector<cv::Point> pts = lines[k], hull;
+          for (cv::Point& q : pts) q += cv::Point(rect.x, rect.y + windowY0);
+          cv::convexHull(pts, hull);
+          part.contour.clear();
+          for (const cv::Point& q : hull) part.contour.push_back(PixelPoint{q.x, q.y});
+          setOrientation(part, hull);
+          part.splitGroup = key;
+          part.splitLine = k;
+          part.clipped = windowEndsEarly && lr.y + lr.height > h - ctx;
+          out.push_back(std::move(part));
+        }
+        continue;
+      }
+    }
     out.push_back(std::move(d));
   }
   return out;
@@ -585,20 +1184,10 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
 
 // ---- stage 2 ----------------------------------------------------------------------------------------------
 
-std::vector<cv::Point> cvPoints(const std::vector<PixelPoint>& c) {
-  std::vector<cv::Point> out;
-  out.reserve(c.size());
-  for (const auto& p : c) out.emplace_back(p.x, p.y);
-  return out;
-}
-
+// Solidity from the outline's convex hull; the elongation was set with the outline (setOrientation).
 void shapeFeatures(Detection& d, bool pixelArea) {
   const std::vector<cv::Point> pts = cvPoints(d.contour);
   if (pts.empty()) return;
-  const cv::RotatedRect rr = cv::minAreaRect(pts);
-  // Contour points are pixel centres: a one-pixel-wide line has a zero-width rectangle, hence the +1.
-  const double a = rr.size.width + 1.0, b = rr.size.height + 1.0;
-  d.elongation = std::max(a, b) / std::min(a, b);
   std::vector<cv::Point> hull;
   cv::convexHull(pts, hull);
   const double hullArea = cv::contourArea(hull);
@@ -606,20 +1195,6 @@ void shapeFeatures(Detection& d, bool pixelArea) {
   const double hullPixels = pixelArea ? hullArea + hullLen / 2.0 + 1.0 : hullArea;
   d.solidity = hullPixels > 0.0 ? std::min(1.0, d.areaPx / hullPixels) : 1.0;
 }
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(int n) : parent(static_cast<size_t>(n)) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  }
-  void unite(int a, int b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
 
 bool boxOrder(const Detection& a, const Detection& b) {
   if (a.box.y != b.box.y) return a.box.y < b.box.y;
@@ -641,6 +1216,7 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
     cv::Point2f centre;
     cv::Point2f axis;  // unit direction of the long side
     double halfWidth = 0.0;
+    double halfLength = 0.0;
   };
   std::vector<Shape> shapes(static_cast<size_t>(n));
   int largest = 0;
@@ -651,27 +1227,63 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
     Shape& sh = shapes[i];
     sh.size = std::max(d.box.width, d.box.height);
     if (p.mergeRelative <= 0.0 || d.contour.empty()) continue;
-    const cv::RotatedRect rr = cv::minAreaRect(cvPoints(d.contour));
-    const double a = rr.size.width + 1.0, b = rr.size.height + 1.0;
-    sh.compact = std::max(a, b) / std::min(a, b) < p.scratchElongation;
-    const double ang = (a >= b ? rr.angle : rr.angle + 90.0) * CV_PI / 180.0;
-    sh.axis = cv::Point2f(static_cast<float>(std::cos(ang)), static_cast<float>(std::sin(ang)));
-    sh.centre = rr.center;
-    sh.halfWidth = 0.5 * std::min(a, b);
+    const Detection::OrientedBox& o = d.orientedBox;
+    sh.compact = d.elongation < p.scratchElongation;
+    sh.axis = cv::Point2f(static_cast<float>(std::cos(o.angle)), static_cast<float>(std::sin(o.angle)));
+    sh.centre = cv::Point2f(static_cast<float>(o.cx), static_cast<float>(o.cy));
+    sh.halfWidth = 0.5 * (o.width + 1.0);
+    sh.halfLength = 0.5 * o.length;
   }
   auto relativeReach = [&](int i, int j) {
     const Shape &a = shapes[i], &b = shapes[j];
     if (p.mergeRelative <= 0.0) return 0.0;
     if (!a.compact && !b.compact) {
+      const double reach = p.mergeRelative * std::max(a.size, b.size);
       // Collinear dashes: parallel within ~15 degrees, each centre on the other's axis line.
-      if (std::abs(a.axis.dot(b.axis)) < 0.966f) return 0.0;
-      const cv::Point2f d = b.centre - a.centre;
-      const double offA = std::abs(d.x * a.axis.y - d.y * a.axis.x);
-      const double offB = std::abs(d.x * b.axis.y - d.y * b.axis.x);
-      const double tol = std::max(a.halfWidth, b.halfWidth) + 3.0;
-      return offA <= tol && offB <= tol ? p.mergeRelative * std::max(a.size, b.size) : 0.0;
+      if (std::abs(a.axis.dot(b.axis)) >= 0.966f) {
+        const cv::Point2f d = b.centre - a.centre;
+        const double offA = std::abs(d.x * a.axis.y - d.y * a.axis.x);
+        const double offB = std::abs(d.x * b.axis.y - d.y * b.axis.x);
+        const double tol = std::max(a.halfWidth, b.halfWidth) + 3.0;
+        if (offA <= tol && offB <= tol) return reach;
+      }
+      if (p.mergeCurveTurnDeg <= 0.0) return 0.0;
+      // Dashes of one curved scratch: the gap between their nearest ends continues both smoothly (a
+      // circular arc turns by the same angle at either end of a chord), each turning by at most
+      // mergeCurveTurnDeg; and the gap is no longer than the reach.
+      const double cosTurn = std::cos(p.mergeCurveTurnDeg * CV_PI / 180.0);
+      double best = 1e30;
+      cv::Point2f ea, eb, ua, ub;
+      for (int sa = -1; sa <= 1; sa += 2)
+        for (int sb = -1; sb <= 1; sb += 2) {
+          const cv::Point2f pa = a.centre + a.axis * static_cast<float>(sa * a.halfLength);
+          const cv::Point2f pb = b.centre + b.axis * static_cast<float>(sb * b.halfLength);
+          const double dist = cv::norm(pb - pa);
+          if (dist < best) {
+            best = dist;
+            ea = pa;
+            eb = pb;
+            ua = a.axis * static_cast<float>(sa);   // out of a at its end
+            ub = b.axis * static_cast<float>(-sb);  // into b at its end
+          }
+        }
+      if (best > reach) return 0.0;
+      if (best < 1.0) return ua.dot(ub) >= 2.0 * cosTurn * cosTurn - 1.0 ? reach : 0.0;
+      const cv::Point2f g = (eb - ea) * static_cast<float>(1.0 / best);
+      return ua.dot(g) >= cosTurn && g.dot(ub) >= cosTurn ? reach : 0.0;
     }
     return p.mergeRelative * std::max(a.compact ? a.size : 0.0, b.compact ? b.size : 0.0);
+  };
+  // Lines split from one region (crossing scratches) stay apart, also through a fragment near both.
+  std::vector<std::vector<std::pair<long long, int>>> splitTags(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i)
+    if (dets[i].splitGroup >= 0) splitTags[i].emplace_back(dets[i].splitGroup, dets[i].splitLine);
+  auto compatible = [&](int i, int j) {
+    const auto &a = splitTags[uf.find(i)], &b = splitTags[uf.find(j)];
+    for (const auto& x : a)
+      for (const auto& y : b)
+        if (x.first == y.first && x.second != y.second) return false;
+    return true;
   };
   // The reach of the largest region bounds every gap (sorted by top row, so a sweep suffices).
   const double maxGap = std::max(p.mergeDistancePx, p.mergeRelative * largest);
@@ -685,7 +1297,15 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
       const double dx = std::max({0, b.x - a.right(), a.x - b.right()});
       const double dy = std::max({0, b.y - a.bottom(), a.y - b.bottom()});
       const double gap = std::max(dx, dy);
-      if (gap <= p.mergeDistancePx || gap <= relativeReach(i, j)) uf.unite(i, j);
+      if ((gap <= p.mergeDistancePx || gap <= relativeReach(i, j)) && compatible(i, j)) {
+        const int ri = uf.find(i), rj = uf.find(j);
+        uf.unite(ri, rj);
+        const int root = uf.find(ri), other = root == ri ? rj : ri;
+        if (root != other) {
+          auto& t = splitTags[root];
+          t.insert(t.end(), splitTags[other].begin(), splitTags[other].end());
+        }
+      }
     }
   }
   std::vector<std::vector<int>> groups(static_cast<size_t>(n));
@@ -713,6 +1333,7 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
       sumContrast += d.contrast * d.areaPx;
       maxI = std::max(maxI, d.maxIntensity);
       m.edgeSharpness = std::max(m.edgeSharpness, d.edgeSharpness);
+      m.peakRatio = std::max(m.peakRatio, d.peakRatio);
       m.clipped = m.clipped || d.clipped;
       for (const auto& q : d.contour) pts.emplace_back(q.x, q.y);
     }
@@ -725,6 +1346,7 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
     m.maxIntensity = maxI;
     m.contour.reserve(hull.size());
     for (const auto& q : hull) m.contour.push_back(PixelPoint{q.x, q.y});
+    setOrientation(m, hull);
     out.push_back(std::move(m));
   }
   std::sort(out.begin(), out.end(), boxOrder);

@@ -79,6 +79,21 @@ struct Detection {
   /// the region's outline (90th percentile, grey levels per pixel) divided by its contrast; merged: the
   /// largest of its fragments. 0 when not measured.
   double edgeSharpness = 0.0;
+  /// Default strategy with DetectorParams::maxPeakRatio set: (peak - background) / (mean - background) of
+  /// the smoothed grey level over the region, the peak being its 95th percentile (>= 1; merged: the largest
+  /// of its fragments). A defect scatters about evenly over its width behind steep walls (a plateau: ~1-1.5);
+  /// a specular glint is the lobe seen through a curving normal, rising to a peak in its middle (~3). 0 when
+  /// not measured.
+  double peakRatio = 0.0;
+  /// Minimum-area rectangle of the outline (pixel centres, whole-image coordinates): centre, long and short
+  /// side in pixels, direction of the long side in radians (x right, y down). Set with the outline.
+  struct OrientedBox {
+    double cx = 0.0, cy = 0.0, length = 0.0, width = 0.0, angle = 0.0;
+  } orientedBox;
+  /// Default strategy: lines split from one region (two crossing scratches) share this key and are never
+  /// merged back into one detection; -1 for a region that was not split.
+  long long splitGroup = -1;
+  int splitLine = 0;  ///< which line of its split region (0 or 1)
 };
 
 /// Every knob of detection; a recipe stores one of these. Units: pixels and 8-bit grey levels (a Mono16 input
@@ -116,6 +131,11 @@ struct DetectorParams {
   /// cannot join on a large dent); two elongated regions only when collinear (parallel within ~15 degrees,
   /// each centre on the other's axis: dashes of one faint scratch); 0 = off.
   double mergeRelative = 0.0;
+  /// With mergeRelative: two elongated regions also merge when they are dashes of one curved scratch: the
+  /// gap between their nearest ends (no longer than the relative reach) continues each of them, turning
+  /// from its direction by at most this many degrees (a circular arc turns equally at both ends of a
+  /// chord). 0 = off (straight dashes only); else in (0, 45].
+  double mergeCurveTurnDeg = 0.0;
   /// Regions whose box fits in this many pixels in both directions are point-like (a particle smaller than
   /// a pixel, spread only by the optics and the smoothing kernel): dust, whatever their pixel count; 0 = off.
   int dustMaxExtentPx = 0;
@@ -135,6 +155,27 @@ struct DetectorParams {
   /// frame; a highlight on a curved part is elongated along the surface's lines of equal normal, so it is
   /// the shape highlights take most, and a stricter limit costs no scratch.
   double minEdgeSharpnessElongated = 0.0;
+  /// The limit for regions that touch the image's left or right border where it is lower than the limit by
+  /// elongation above; 0 = off. The border cuts such a region, so its elongation is the cut's, not its own: a
+  /// dent cut down its length by a narrow field is elongated but shades like a dent (its rim is steep only on
+  /// the side the field keeps).
+  double minEdgeSharpnessCut = 0.0;
+  /// Regions whose pixels lie along two straight lines that cross (an X or a T: the crossing point inside at
+  /// least one of them) at an angle of at least this many degrees are split into one detection per line:
+  /// two scratches that cross are one connected region otherwise. 0 = off; else in [5, 90].
+  double splitMinAngleDeg = 0.0;
+  /// How crossing lines are found (with splitMinAngleDeg set): false = Hough voting for two straight bands
+  /// (straight strokes only); true = the region's skeleton, one crossing whose arms pair up by direction
+  /// continuity into two lines (follows curved strokes; see docs/detection.md, Crossing scratches).
+  bool splitBySkeleton = false;
+  /// Regions with Detection::peakRatio above this are specular glints, not defects, unless their outline is
+  /// steep for their peak (below); 0 = off, else in [1, 100].
+  double maxPeakRatio = 0.0;
+  /// A peaked region (peakRatio > maxPeakRatio) is kept when edgeSharpness / peakRatio (the outline's
+  /// gradient over the peak's height above the background) reaches this: a dent cut by the frame shows its
+  /// bright ring, peaked but behind a steep rim (measured 0.36), a glint's flanks are a small part of its
+  /// peak (0.06-0.16). edgeSharpness is only measured with minEdgeSharpness set (0 otherwise). In [0, 10].
+  double minPeakEdgeSharpness = 0.0;
   double scratchElongation = 4.0;  ///< elongation at or above which a region is a scratch
   double pitSolidity = 0.7;        ///< solidity at or above which a compact region is a pit / dent
   bool reportDust = false;         ///< also report regions in [dustMinAreaPx, minAreaPx) as kDust

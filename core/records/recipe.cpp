@@ -241,6 +241,12 @@ Result<void> readDetection(const json& obj, DetectorParams& d, std::vector<std::
   SPECSCAN_TRY(r.number("min_edge_step", d.minEdgeStep));
   SPECSCAN_TRY(r.number("min_edge_sharpness", d.minEdgeSharpness));
   SPECSCAN_TRY(r.number("min_edge_sharpness_elongated", d.minEdgeSharpnessElongated));
+  SPECSCAN_TRY(r.number("max_peak_ratio", d.maxPeakRatio));
+  SPECSCAN_TRY(r.number("min_peak_edge_sharpness", d.minPeakEdgeSharpness));
+  SPECSCAN_TRY(r.number("split_min_angle_deg", d.splitMinAngleDeg));
+  SPECSCAN_TRY(r.boolean("split_by_skeleton", d.splitBySkeleton));
+  SPECSCAN_TRY(r.number("merge_curve_turn_deg", d.mergeCurveTurnDeg));
+  SPECSCAN_TRY(r.number("min_edge_sharpness_cut", d.minEdgeSharpnessCut));
   SPECSCAN_TRY(r.number("scratch_elongation", d.scratchElongation));
   SPECSCAN_TRY(r.number("pit_solidity", d.pitSolidity));
   SPECSCAN_TRY(r.boolean("report_dust", d.reportDust));
@@ -308,6 +314,12 @@ json detectionJson(const DetectorParams& d) {
               {"min_edge_step", d.minEdgeStep},
               {"min_edge_sharpness", d.minEdgeSharpness},
               {"min_edge_sharpness_elongated", d.minEdgeSharpnessElongated},
+              {"max_peak_ratio", d.maxPeakRatio},
+              {"min_peak_edge_sharpness", d.minPeakEdgeSharpness},
+              {"split_min_angle_deg", d.splitMinAngleDeg},
+              {"split_by_skeleton", d.splitBySkeleton},
+              {"merge_curve_turn_deg", d.mergeCurveTurnDeg},
+              {"min_edge_sharpness_cut", d.minEdgeSharpnessCut},
               {"scratch_elongation", d.scratchElongation},
               {"pit_solidity", d.pitSolidity},
               {"report_dust", d.reportDust},
@@ -480,6 +492,15 @@ Result<void> validateRecipe(const Recipe& r) {
   SPECSCAN_TRY(atLeast("detection.min_edge_step", d.minEdgeStep, 0.0));
   SPECSCAN_TRY(inClosed("detection.min_edge_sharpness", d.minEdgeSharpness, 0.0, 10.0));
   SPECSCAN_TRY(inClosed("detection.min_edge_sharpness_elongated", d.minEdgeSharpnessElongated, 0.0, 10.0));
+  SPECSCAN_TRY(inClosed("detection.min_peak_edge_sharpness", d.minPeakEdgeSharpness, 0.0, 10.0));
+  SPECSCAN_TRY(inClosed("detection.merge_curve_turn_deg", d.mergeCurveTurnDeg, 0.0, 45.0));
+  SPECSCAN_TRY(inClosed("detection.min_edge_sharpness_cut", d.minEdgeSharpnessCut, 0.0, 10.0));
+  if (!(d.maxPeakRatio == 0.0 || (d.maxPeakRatio >= 1.0 && d.maxPeakRatio <= 100.0)))
+    return fieldError("detection.max_peak_ratio",
+                      "must be 0 (off) or in [1, 100], got " + std::to_string(d.maxPeakRatio));
+  if (!(d.splitMinAngleDeg == 0.0 || (d.splitMinAngleDeg >= 5.0 && d.splitMinAngleDeg <= 90.0)))
+    return fieldError("detection.split_min_angle_deg",
+                      "must be 0 (off) or in [5, 90] degrees, got " + std::to_string(d.splitMinAngleDeg));
   SPECSCAN_TRY(atLeast("detection.scratch_elongation", d.scratchElongation, 1.0));
   SPECSCAN_TRY(inClosed("detection.pit_solidity", d.pitSolidity, 0.0, 1.0));
   SPECSCAN_TRY(atLeast("detection.dust_min_area_px", d.dustMinAreaPx, 0.0));

@@ -56,6 +56,16 @@ void addAt(Image& img, int x, int y, double v) {
   img.row(y)[x] = static_cast<std::uint8_t>(std::min(255.0, img.row(y)[x] + v));
 }
 
+// Adds a straight stroke (step walls) of `width` px from (x0, y0) to (x1, y1).
+void stroke(Image& img, double x0, double y0, double x1, double y1, double width, double v) {
+  const double dx = x1 - x0, dy = y1 - y0, len2 = dx * dx + dy * dy;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) {
+      const double t = std::clamp(((x - x0) * dx + (y - y0) * dy) / len2, 0.0, 1.0);
+      if (std::hypot(x - (x0 + t * dx), y - (y0 + t * dy)) <= 0.5 * width) addAt(img, x, y, v);
+    }
+}
+
 }  // namespace
 
 class TestDefectDetector : public QObject {
@@ -221,6 +231,7 @@ class TestDefectDetector : public QObject {
     DetectorParams p = params(DetectorStrategy::kDefault);
     DetectorParams noExtent = p;
     noExtent.dustMaxExtentPx = 0;
+    noExtent.maxPeakRatio = 0.0;  // a blurred point is peaked as well: judge it by its extent alone
     const int byArea = static_cast<int>(detect(img, noExtent).size());
     qInfo("%d particles: %d pass the area threshold alone", particles, byArea);
     QVERIFY(byArea > 0);
@@ -270,6 +281,7 @@ class TestDefectDetector : public QObject {
     DetectorParams noSharpness = params(DetectorStrategy::kDefault);
     noSharpness.minEdgeSharpness = 0.0;
     noSharpness.minEdgeSharpnessElongated = 0.0;
+    noSharpness.maxPeakRatio = 0.0;  // the glint's peaked profile alone rejects it too
     QCOMPARE(static_cast<int>(detect(img, noSharpness).size()), 2);
   }
 
@@ -301,6 +313,168 @@ class TestDefectDetector : public QObject {
     QVERIFY(qAbs(dets[0].box.y - 399) <= 3);
   }
 
+  void crossingScratchesAreTwoDetections() {
+    // Two scratches 6 px wide crossing at 60 degrees (an X) are one connected region: split into one
+    // detection per line, each a scratch whose box matches its own line.
+    DetectorParams split = params(DetectorStrategy::kDefault);
+    split.splitMinAngleDeg = 20.0;
+    split.splitBySkeleton = false;  // the Hough split (the preset uses the skeleton's)
+    Image img = darkSurface(1024, 1024, 31);
+    stroke(img, 200, 300, 700, 300, 6, 70);  // horizontal
+    stroke(img, 300, 100, 550, 533, 6, 70);  // 60 degrees, crossing the first near x = 415
+    const auto dets = detect(img, split);
+    QCOMPARE(static_cast<int>(dets.size()), 2);
+    for (const auto& d : dets) QCOMPARE(d.defectClass, DefectClass::kScratch);
+    GroundTruth truth;
+    truth.width = truth.height = 1024;
+    truth.regions.push_back(TruthRegion::fromBox(BoxF{197, 297, 703, 303}, "scratch"));
+    truth.regions.push_back(TruthRegion::fromBox(BoxF{297, 97, 553, 536}, "scratch"));
+    const ImageEvaluation ev = evaluateImage(dets, truth);
+    QCOMPARE(ev.counts.tp, 2);
+    QCOMPARE(ev.counts.fp, 0);
+    DetectorParams noSplit = split;
+    noSplit.splitMinAngleDeg = 0.0;
+    QCOMPARE(static_cast<int>(detect(img, noSplit).size()), 1);
+    // A T (one scratch ending on the other) splits too; a bent scratch (a V: two lines meeting at their
+    // ends) and a single straight one stay one detection.
+    Image t = darkSurface(1024, 1024, 32);
+    stroke(t, 200, 300, 700, 300, 6, 70);
+    stroke(t, 450, 303, 450, 700, 6, 70);
+    QCOMPARE(static_cast<int>(detect(t, split).size()), 2);
+    Image v = darkSurface(1024, 1024, 33);
+    stroke(v, 200, 300, 500, 300, 6, 70);
+    stroke(v, 500, 300, 750, 600, 6, 70);
+    QCOMPARE(static_cast<int>(detect(v, split).size()), 1);
+    Image one = darkSurface(1024, 1024, 34);
+    stroke(one, 200, 200, 700, 650, 6, 70);
+    QCOMPARE(static_cast<int>(detect(one, split).size()), 1);
+  }
+
+  void dashesOfACurvedScratchAreOneDetection() {
+    // A scratch 6 px wide along an arc of radius 400 px, broken into dashes of ~120 px with gaps of ~40 px
+    // (beyond mergeDistancePx): successive dashes turn by ~23 degrees, too much for the straight collinear
+    // rule, but each gap continues both dashes smoothly. Two dashes meeting at 60 degrees across a gap of the
+    // same size stay apart.
+    DetectorParams p = params(DetectorStrategy::kDefault);
+    QVERIFY(p.mergeCurveTurnDeg > 0.0);
+    Image img = darkSurface(1024, 1024, 49);
+    const double cx = 100.0, cy = 500.0, r = 400.0;
+    for (int y = 0; y < 1024; ++y)
+      for (int x = 0; x < 1024; ++x) {
+        const double a = std::atan2(y - cy, x - cx);
+        if (a < -0.8 || a > 0.8) continue;
+        const double s = (a + 0.8) * r;  // arc length from the start
+        if (std::fmod(s, 160.0) > 120.0) continue;
+        if (std::abs(std::hypot(x - cx, y - cy) - r) <= 3.0) addAt(img, x, y, 70.0);
+      }
+    QCOMPARE(static_cast<int>(detect(img, p).size()), 1);
+    DetectorParams straightOnly = p;
+    straightOnly.mergeCurveTurnDeg = 0.0;
+    QVERIFY(detect(img, straightOnly).size() > 1);
+    Image v = darkSurface(1024, 1024, 50);
+    stroke(v, 200, 500, 400, 500, 6, 70);
+    stroke(v, 440 + 20, 500 - 35, 440 + 120, 500 - 208, 6, 70);
+    QCOMPARE(static_cast<int>(detect(v, p).size()), 2);
+  }
+
+  void cutRegionIsJudgedByTheCutLimit() {
+    // A large dent cut down its length by the frame's right border: 40 px of it inside a frame 320 px wide,
+    // 240 px tall, so elongated (~6) by the cut only. The elongated limit (set impossibly high here) does
+    // not judge it when a limit for cut regions is set; the same shape away from the border still meets the
+    // elongated limit.
+    DetectorParams p = params(DetectorStrategy::kDefault);
+    p.minEdgeSharpnessElongated = 5.0;
+    p.minEdgeSharpnessCut = 0.0;
+    Image img = darkSurface(320, 1024, 47);
+    for (int y = 0; y < 1024; ++y)
+      for (int x = 0; x < 320; ++x)
+        if (std::hypot(x - 480.0, y - 500.0) < 200.0) addAt(img, x, y, 90.0);
+    QCOMPARE(static_cast<int>(detect(img, p).size()), 0);
+    p.minEdgeSharpnessCut = 0.12;
+    const auto dets = detect(img, p);
+    QCOMPARE(static_cast<int>(dets.size()), 1);
+    QVERIFY(dets[0].box.right() >= 319);
+    Image inside = darkSurface(320, 1024, 48);
+    for (int y = 300; y < 540; ++y)
+      for (int x = 140; x < 180; ++x) addAt(inside, x, y, 90.0);
+    QCOMPARE(static_cast<int>(detect(inside, p).size()), 0);
+  }
+
+  void crossingScratchesSplitByTheirSkeleton() {
+    // The skeleton split follows curved and wide strokes: a wide (10 px) arc crossing a straight scratch is
+    // two detections, each matching its own stroke; an X and a T of straight strokes split as well; a bent
+    // scratch (a V), a single arc, a straight scratch and a dent's ring (a loop) stay one.
+    DetectorParams split = params(DetectorStrategy::kDefault);
+    split.splitMinAngleDeg = 20.0;
+    split.splitBySkeleton = true;
+    auto arc = [](Image& img, double cx, double cy, double r, double a0, double a1, double width, double v) {
+      for (int y = 0; y < img.height(); ++y)
+        for (int x = 0; x < img.width(); ++x) {
+          const double a = std::atan2(y - cy, x - cx);
+          if (a < a0 || a > a1) continue;
+          if (std::abs(std::hypot(x - cx, y - cy) - r) <= 0.5 * width) addAt(img, x, y, v);
+        }
+    };
+    Image curved = darkSurface(1024, 1024, 41);
+    stroke(curved, 150, 500, 850, 500, 6, 70);      // straight, horizontal
+    arc(curved, 200, 500, 350, -1.2, 1.2, 10, 70);  // an arc of radius 350 px crossing it at x = 550
+    const auto dets = detect(curved, split);
+    QCOMPARE(static_cast<int>(dets.size()), 2);
+    GroundTruth truth;
+    truth.width = truth.height = 1024;
+    truth.regions.push_back(TruthRegion::fromBox(BoxF{147, 497, 853, 503}, "scratch"));
+    truth.regions.push_back(TruthRegion::fromBox(
+        BoxF{200 + 345 * std::cos(1.2), 500 - 355 * std::sin(1.2), 555, 500 + 355 * std::sin(1.2)},
+        "scratch"));
+    const ImageEvaluation ev = evaluateImage(dets, truth);
+    QCOMPARE(ev.counts.tp, 2);
+    QCOMPARE(ev.counts.fp, 0);
+    DetectorParams hough = split;
+    hough.splitBySkeleton = false;
+    QCOMPARE(static_cast<int>(detect(curved, hough).size()), 1);  // two chords do not cover the arc
+
+    Image x = darkSurface(1024, 1024, 42);
+    stroke(x, 200, 300, 700, 300, 6, 70);
+    stroke(x, 300, 100, 550, 533, 6, 70);
+    QCOMPARE(static_cast<int>(detect(x, split).size()), 2);
+    Image t = darkSurface(1024, 1024, 43);
+    stroke(t, 200, 300, 700, 300, 6, 70);
+    stroke(t, 450, 303, 450, 700, 6, 70);
+    QCOMPARE(static_cast<int>(detect(t, split).size()), 2);
+    Image v = darkSurface(1024, 1024, 44);
+    stroke(v, 200, 300, 500, 300, 6, 70);
+    stroke(v, 500, 300, 750, 600, 6, 70);
+    QCOMPARE(static_cast<int>(detect(v, split).size()), 1);
+    Image single = darkSurface(1024, 1024, 45);
+    arc(single, 200, 500, 350, -1.2, 1.2, 10, 70);
+    QCOMPARE(static_cast<int>(detect(single, split).size()), 1);
+    Image ring = darkSurface(1024, 1024, 46);
+    arc(ring, 500, 500, 120, -M_PI, M_PI, 8, 70);
+    stroke(ring, 620, 500, 640, 500, 6, 70);  // a short spur on the ring
+    QCOMPARE(static_cast<int>(detect(ring, split).size()), 1);
+  }
+
+  void glintProfileIsRejectedPlateauKept() {
+    // A narrow glint (the lobe on a tightly curved surface: 12 px across, peaked across and along, its flanks
+    // steep enough for the sharpness test) and a scratch 6 px wide with a flat top.
+    Image img = darkSurface(1024, 512, 36);
+    for (int y = 0; y < 512; ++y)
+      for (int x = 300; x < 700; ++x) {
+        const double d = std::abs(y - 150.0) / 6.0;
+        const double along = (x - 500.0) / 90.0;
+        if (d < 1.0) addAt(img, x, y, 240.0 * std::exp(-0.5 * along * along) * (1.0 - d) * (1.0 - d));
+        if (y >= 347 && y < 353) addAt(img, x, y, 80.0);
+      }
+    const auto dets = detect(img, params(DetectorStrategy::kDefault));
+    QCOMPARE(static_cast<int>(dets.size()), 1);
+    QVERIFY(qAbs(dets[0].box.y - 347) <= 3);
+    QVERIFY(dets[0].peakRatio >= 1.0 && dets[0].peakRatio < 1.6);
+    DetectorParams noProfile = params(DetectorStrategy::kDefault);
+    noProfile.maxPeakRatio = 0.0;
+    const auto both = detect(img, noProfile);
+    QCOMPARE(static_cast<int>(both.size()), 2);  // only the profile test rejects the glint
+  }
+
   void newParametersAreValidated() {
     DetectorParams s;
     s.minEdgeSharpness = -0.1;
@@ -321,12 +495,44 @@ class TestDefectDetector : public QObject {
     p = DetectorParams{};
     p.dustMaxExtentPx = -2;
     QCOMPARE(validateParams(p).error().code, ErrorCode::kInvalidArgument);
+    for (double bad : {-1.0, 2.0, 91.0, std::nan("")}) {
+      p = DetectorParams{};
+      p.splitMinAngleDeg = bad;
+      QCOMPARE(validateParams(p).error().code, ErrorCode::kInvalidArgument);
+      QVERIFY(validateParams(p).error().message.find("splitMinAngleDeg") != std::string::npos);
+    }
+    for (double bad : {-1.0, 0.5, 101.0, std::nan("")}) {
+      p = DetectorParams{};
+      p.maxPeakRatio = bad;
+      QCOMPARE(validateParams(p).error().code, ErrorCode::kInvalidArgument);
+      QVERIFY(validateParams(p).error().message.find("maxPeakRatio") != std::string::npos);
+    }
+    p = DetectorParams{};
+    p.minPeakEdgeSharpness = -0.5;
+    QVERIFY(validateParams(p).error().message.find("minPeakEdgeSharpness") != std::string::npos);
+    for (double bad : {-0.1, 11.0, std::nan("")}) {
+      p = DetectorParams{};
+      p.minEdgeSharpnessCut = bad;
+      QCOMPARE(validateParams(p).error().code, ErrorCode::kInvalidArgument);
+      QVERIFY(validateParams(p).error().message.find("minEdgeSharpnessCut") != std::string::npos);
+    }
+    for (double bad : {-1.0, 46.0, std::nan("")}) {
+      p = DetectorParams{};
+      p.mergeCurveTurnDeg = bad;
+      QCOMPARE(validateParams(p).error().code, ErrorCode::kInvalidArgument);
+      QVERIFY(validateParams(p).error().message.find("mergeCurveTurnDeg") != std::string::npos);
+    }
     // The paper's strategy stays the published pipeline.
     const DetectorParams paper = params(DetectorStrategy::kPaper);
     QCOMPARE(paper.backgroundOpeningCells, 0);
     QCOMPARE(paper.mergeRelative, 0.0);
     QCOMPARE(paper.dustMaxExtentPx, 0);
     QCOMPARE(paper.minEdgeStep, 0.0);
+    QCOMPARE(paper.splitMinAngleDeg, 0.0);
+    QCOMPARE(paper.maxPeakRatio, 0.0);
+    QCOMPARE(paper.minEdgeSharpnessCut, 0.0);
+    QCOMPARE(paper.splitBySkeleton, false);
+    QCOMPARE(paper.mergeCurveTurnDeg, 0.0);
   }
 
   void invalidInputsAreErrors() {

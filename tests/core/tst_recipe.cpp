@@ -111,6 +111,12 @@ class TestRecipe : public QObject {
     QCOMPARE(presetBack->recipe.detection.mergeRelative, dark.mergeRelative);
     QCOMPARE(presetBack->recipe.detection.dustMaxExtentPx, dark.dustMaxExtentPx);
     QCOMPARE(presetBack->recipe.detection.minEdgeStep, dark.minEdgeStep);
+    QCOMPARE(presetBack->recipe.detection.maxPeakRatio, dark.maxPeakRatio);
+    QCOMPARE(presetBack->recipe.detection.minPeakEdgeSharpness, dark.minPeakEdgeSharpness);
+    QCOMPARE(presetBack->recipe.detection.splitMinAngleDeg, dark.splitMinAngleDeg);
+    QCOMPARE(presetBack->recipe.detection.splitBySkeleton, dark.splitBySkeleton);
+    QCOMPARE(presetBack->recipe.detection.mergeCurveTurnDeg, dark.mergeCurveTurnDeg);
+    QCOMPARE(presetBack->recipe.detection.minEdgeSharpnessCut, dark.minEdgeSharpnessCut);
     QCOMPARE(presetBack->recipe.plan.gapFill, false);
     QCOMPARE(b.verdict.maxDefectsPerClass.at("pit"), 2);
     QCOMPARE(b.cellFile, std::string("cell.json"));
@@ -177,6 +183,21 @@ class TestRecipe : public QObject {
     QTest::newRow("sharpness") << "detection.min_edge_sharpness"
                                << "-0.5"
                                << "detection.min_edge_sharpness must be in [0, 10]";
+    QTest::newRow("peakRatio") << "detection.max_peak_ratio"
+                               << "0.5"
+                               << "detection.max_peak_ratio must be 0 (off) or in [1, 100]";
+    QTest::newRow("peakSharpness") << "detection.min_peak_edge_sharpness"
+                                   << "11"
+                                   << "detection.min_peak_edge_sharpness must be in [0, 10]";
+    QTest::newRow("splitAngle") << "detection.split_min_angle_deg"
+                                << "3"
+                                << "detection.split_min_angle_deg must be 0 (off) or in [5, 90]";
+    QTest::newRow("curveTurn") << "detection.merge_curve_turn_deg"
+                               << "50"
+                               << "detection.merge_curve_turn_deg must be in [0, 45]";
+    QTest::newRow("cutSharpness") << "detection.min_edge_sharpness_cut"
+                                  << "-1"
+                                  << "detection.min_edge_sharpness_cut must be in [0, 10]";
     QTest::newRow("opening") << "detection.background_opening_cells"
                              << "100"
                              << "detection.background_opening_cells must be in [0, 64]";

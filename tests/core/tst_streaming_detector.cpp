@@ -1,6 +1,7 @@
 // Block-wise detection on worker threads equals whole-image detection; border-straddling defects found once.
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/inspection/defect_detector.h"
@@ -170,6 +171,41 @@ class TestStreamingDetector : public QObject {
       const auto dets = streamed(img, p, block, o);
       QString why;
       QVERIFY2(sameDetections(dets, ref, why), qPrintable(why));
+    }
+  }
+
+  void crossingScratchesAcrossATileBorderSplitOnce() {
+    // Two scratches crossing (an X) on a tile border: split into the same two lines as on the whole frame.
+    Image img(1024, 1600);
+    unsigned state = 19;
+    for (int y = 0; y < img.height(); ++y)
+      for (int x = 0; x < img.width(); ++x) {
+        state = state * 1664525u + 1013904223u;
+        double v = 18 + (state >> 29);
+        auto near = [&](double x0, double y0, double x1, double y1) {
+          const double dx = x1 - x0, dy = y1 - y0;
+          const double t = std::clamp(((x - x0) * dx + (y - y0) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+          return std::hypot(x - (x0 + t * dx), y - (y0 + t * dy)) <= 3.0;
+        };
+        if (near(200, 512, 700, 512)) v += 70;
+        if (near(300, 300, 550, 733)) v += 70;
+        img.at8(x, y) = static_cast<std::uint8_t>(std::min(255.0, v));
+      }
+    // Both ways of splitting: Hough lines and the skeleton (the preset's).
+    for (bool skeleton : {false, true}) {
+      DetectorParams p = params(DetectorStrategy::kDefault);
+      p.splitMinAngleDeg = 20.0;
+      p.splitBySkeleton = skeleton;
+      const auto ref = whole(img, p);
+      QCOMPARE(static_cast<int>(ref.size()), 2);
+      StreamingOptions o;
+      o.tileRows = 512;
+      o.maxDefectRows = 512;
+      for (int block : {512, 77}) {
+        const auto dets = streamed(img, p, block, o);
+        QString why;
+        QVERIFY2(sameDetections(dets, ref, why), qPrintable(why));
+      }
     }
   }
 

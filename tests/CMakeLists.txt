@@ -54,7 +54,7 @@ target_compile_definitions(tst_app_CliDetect PRIVATE SPECSCAN_CLI_PATH="$<TARGET
 add_dependencies(tst_app_CliDetect specscan-cli)
 
 if(SPECSCAN_BUILD_UI)
-  foreach(area ui ui_review ui_history ui_users)
+  foreach(area ui ui_review ui_history ui_users ui_view)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
   endforeach()
 endif()

@@ -95,28 +95,34 @@ void runRenderBenchmark(specscan::ui::MainWindow& window, int frames, int sample
             std::sort(ms.begin(), ms.end());
             p95 = ms.empty() ? 0.0 : ms[std::min(ms.size() - 1, static_cast<size_t>(0.95 * ms.size()))];
           };
-          const std::vector<double> ms = window.partView()->benchmarkOrbit(frames, true);
-          double mean = 0, p95 = 0;
+          specscan::ui::PartView::OrbitStats drag;
+          const std::vector<double> ms = window.partView()->benchmarkOrbit(frames, true, &drag);
+          double mean = 0, p95 = 0, cpuMean = 0, cpuP95 = 0;
           summarise(ms, mean, p95);
+          summarise(drag.cpuMs, cpuMean, cpuP95);
           // The full-detail frame is what the user sees once the view stops; fewer frames, as it is slow.
+          specscan::ui::PartView::OrbitStats stillStats;
           const std::vector<double> still =
-              window.partView()->benchmarkOrbit(std::max(4, frames / 10), false);
-          double stillMean = 0, stillP95 = 0;
+              window.partView()->benchmarkOrbit(std::max(4, frames / 10), false, &stillStats);
+          double stillMean = 0, stillP95 = 0, stillCpuMean = 0, stillCpuP95 = 0;
           summarise(still, stillMean, stillP95);
+          summarise(stillStats.cpuMs, stillCpuMean, stillCpuP95);
           const double bigWorkerS = window.currentPlan()->wallS;
           const auto& s = window.currentPlan()->plan.stats;
           const QSize size = window.partView()->size() * window.devicePixelRatioF();
           std::printf(
               "{\"benchmark\":\"render\",\"part\":\"demo:mirror\",\"frames\":%zu,\"frame_ms_mean\":%.2f,"
-              "\"frame_ms_p95\":%.2f,\"viewport\":[%d,%d],\"cloud_points\":%zu,\"patches\":%zu,\"regions\":%"
+              "\"frame_ms_p95\":%.2f,\"frame_cpu_ms_mean\":%.2f,\"viewport\":[%d,%d],\"drag_viewport\":[%d,%"
+              "d],\"cloud_points\":%zu,\"patches\":%zu,\"regions\":%"
               "zu,"
               "\"default_plan_patches\":%zu,\"default_plan_click_to_shown_s\":%.3f,"
               "\"default_plan_worker_s\":%.3f,\"big_plan_samples\":%zu,"
               "\"big_plan_click_to_shown_s\":%.3f,\"big_plan_worker_s\":%.3f,\"still_frames\":%zu,"
-              "\"still_frame_ms_mean\":%.2f,\"still_frame_ms_p95\":%.2f}\n",
-              ms.size(), mean, p95, size.width(), size.height(), s.exterior, s.patches, s.regions,
-              state->defaultPatches, state->defaultPlanS, state->defaultWorkerS, s.sampled, bigPlanS,
-              bigWorkerS, still.size(), stillMean, stillP95);
+              "\"still_frame_ms_mean\":%.2f,\"still_frame_ms_p95\":%.2f,\"still_frame_cpu_ms_mean\":%.2f}\n",
+              ms.size(), mean, p95, cpuMean, size.width(), size.height(), drag.renderedSize.width(),
+              drag.renderedSize.height(), s.exterior, s.patches, s.regions, state->defaultPatches,
+              state->defaultPlanS, state->defaultWorkerS, s.sampled, bigPlanS, bigWorkerS, still.size(),
+              stillMean, stillP95, stillCpuMean);
           std::fflush(stdout);
           QCoreApplication::exit(0);
         });

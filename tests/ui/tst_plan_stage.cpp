@@ -62,6 +62,7 @@ class TestPlanStage : public QObject {
   void initTestCase();
   void plansDemoMirrorInTheBackground();
   void viewShowsRegionColours();
+  void unreachablePassesAreShownInRed();
   void pickingAPatchShowsItsNumbers();
   void defectMarkersHighlightPickAndRecolour();
   void dragShowsTheLevelOfDetailThenFullDetail();
@@ -165,6 +166,44 @@ void TestPlanStage::viewShowsRegionColours() {
   QVERIFY(seen.size() >= std::min(3, regions));
   for (int k = 0; k < specscan::ui::kPlanLayerCount; ++k)
     window_->layerAction(k)->setChecked(k == 0 || k == 1 || k == 5 || k == 6);
+}
+
+void TestPlanStage::unreachablePassesAreShownInRed() {
+  // The plan is checked on the cell's arm; the passes it cannot follow are counted in the dock, drawn red.
+  const auto plan = window_->currentPlan();
+  QVERIFY(plan && plan->reachability);
+  const specscan::core::ReachabilityReport& reach = *plan->reachability;
+  QCOMPARE(reach.patches.size(), plan->plan.tour.order.size());
+  QVERIFY(reach.unreachable > 0);  // the default cell cannot reach the mirror's far side
+  specscan::ui::PartView* view = window_->partView();
+  QCOMPARE(view->unreachablePatchCount(), static_cast<int>(reach.unreachable));
+  QTableWidget* table = window_->planDock()->resultsTable();
+  const QString row = table->item(7, 1)->text();
+  QVERIFY2(row.contains(QLocale().toString(static_cast<qulonglong>(reach.reachable))), qPrintable(row));
+  // Only the unreachable layer on: red outlines, and nothing red with the layer off.
+  auto redPixels = [&] {
+    const QImage frame = view->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+    int red = 0;
+    for (int y = 0; y < frame.height(); ++y) {
+      const QRgb* line = reinterpret_cast<const QRgb*>(frame.constScanLine(y));
+      for (int x = 0; x < frame.width(); ++x)
+        red += qRed(line[x]) > 180 && qGreen(line[x]) < 90 && qBlue(line[x]) < 90 ? 1 : 0;
+    }
+    return red;
+  };
+  for (int k = 0; k < specscan::ui::kPlanLayerCount; ++k)
+    window_->layerAction(k)->setChecked(k == static_cast<int>(PlanLayer::kUnreachable));
+  QVERIFY(view->layerVisible(PlanLayer::kUnreachable));
+  view->grabFramebuffer().save(outputDir() + QStringLiteral("/plan_unreachable.png"));
+  const int withLayer = redPixels();
+  window_->layerAction(static_cast<int>(PlanLayer::kUnreachable))->setChecked(false);
+  const int without = redPixels();
+  qInfo("%zu of %zu passes unreachable; %d red pixels with the layer, %d without", reach.unreachable,
+        reach.patches.size(), withLayer, without);
+  QVERIFY(withLayer > 200);
+  QVERIFY(without * 20 < withLayer);  // the axes marker's x axis is red too
+  for (int k = 0; k < specscan::ui::kPlanLayerCount; ++k)
+    window_->layerAction(k)->setChecked(k == 0 || k == 1 || k == 5 || k == 6 || k == 7);
 }
 
 void TestPlanStage::pickingAPatchShowsItsNumbers() {

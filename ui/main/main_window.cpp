@@ -355,15 +355,17 @@ void MainWindow::retranslateUi() {
   stageToolBar_->setWindowTitle(tr("Workflow"));
   layerToolBar_->setWindowTitle(tr("Layers"));
   layersMenu_->setTitle(tr("&Layers"));
-  const QString layerNames[kPlanLayerCount] = {tr("Regions"),  tr("Patches"), tr("Cameras"), tr("Tour"),
-                                               tr("Coverage"), tr("Cell"),    tr("Robot")};
+  const QString layerNames[kPlanLayerCount] = {tr("Regions"), tr("Patches"),    tr("Cameras"),
+                                               tr("Tour"),    tr("Coverage"),   tr("Cell"),
+                                               tr("Robot"),   tr("Unreachable")};
   const QString layerTips[kPlanLayerCount] = {tr("Exterior points coloured by region"),
                                               tr("Patch outlines with their scan direction"),
                                               tr("The line camera at the start of every pass"),
                                               tr("The tour through the passes, numbered"),
                                               tr("Passes covering each point; uncovered points in red"),
                                               tr("Table, robot base and depth camera"),
-                                              tr("The arm at the path preview's pose")};
+                                              tr("The arm at the path preview's pose"),
+                                              tr("Passes the arm cannot follow where the part lies, in red")};
   for (int k = 0; k < kPlanLayerCount; ++k) {
     layerActions_[k]->setText(layerNames[k]);
     layerActions_[k]->setToolTip(layerTips[k]);
@@ -552,7 +554,7 @@ void MainWindow::createWorkflow() {
   layersMenu_->setObjectName(QStringLiteral("layersMenu"));
   const char* layerNames[kPlanLayerCount] = {
       "layerRegionsAction",  "layerPatchesAction", "layerFrustumsAction", "layerTourAction",
-      "layerCoverageAction", "layerCellAction",    "layerRobotAction"};
+      "layerCoverageAction", "layerCellAction",    "layerRobotAction",    "layerUnreachableAction"};
   for (int k = 0; k < kPlanLayerCount; ++k) {
     auto* a = new QAction(this);
     a->setObjectName(QLatin1String(layerNames[k]));
@@ -689,6 +691,16 @@ void MainWindow::onPatchPicked(int patch) {
   for (size_t k = 0; k < order.size(); ++k) {
     if (order[k] == patch) step = static_cast<int>(k);
   }
+  // Whether the arm can follow it (the plan's reachability check, tour position `step`).
+  QString reach;
+  if (const core::ReachabilityReport* r = plan_->reachability.get()) {
+    if (step >= 0 && static_cast<size_t>(step) < r->patches.size()) {
+      const core::PatchReachability& pr = r->patches[static_cast<size_t>(step)];
+      reach = pr.reachable ? tr("<br>Reachable by the arm")
+                           : tr("<br><span style='color:#e62828'>Unreachable:</span> %1")
+                                 .arg(QString::fromStdString(pr.message).toHtmlEscaped());
+    }
+  }
   planDock_->showPickInfo(
       tr("<b>Patch %1</b> (region %2, pass %3 of the tour)<br>%4 × %5 mm, depth %6 mm, max. angle %7°<br>"
          "%8 points, %9 lines at %10 kHz, ROI %11 px from %12")
@@ -702,7 +714,8 @@ void MainWindow::onPatchPicked(int patch) {
           .arg(p.lines)
           .arg(l.toString(p.lineRateHz / 1000.0, 'f', 2))
           .arg(p.roiWidthPx)
-          .arg(p.roiOffsetPx));
+          .arg(p.roiOffsetPx) +
+      reach);
 }
 
 void MainWindow::onRegionPicked(int region) {

@@ -29,6 +29,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kProgressSteps = 1000;
+constexpr int kResultRows = 16;  ///< rows of the results table (Table I, patches, coverage, ..., timings)
 
 struct FieldSpec {
   double min, max, step, defaultValue;
@@ -144,14 +145,14 @@ PlanDock::PlanDock(QUndoStack* undoStack, QWidget* parent) : QDockWidget(parent)
   staleLabel_->setVisible(false);
   column->addWidget(staleLabel_);
 
-  results_ = new QTableWidget(15, 2, content);
+  results_ = new QTableWidget(kResultRows, 2, content);
   results_->setObjectName(QStringLiteral("planResultsTable"));
   results_->verticalHeader()->setVisible(false);
   results_->horizontalHeader()->setStretchLastSection(true);
   results_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
   results_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   results_->setSelectionMode(QAbstractItemView::ContiguousSelection);
-  results_->setMinimumHeight(15 * results_->verticalHeader()->defaultSectionSize() + 30);
+  results_->setMinimumHeight(kResultRows * results_->verticalHeader()->defaultSectionSize() + 30);
   for (int r = 0; r < results_->rowCount(); ++r) {
     results_->setItem(r, 0, new QTableWidgetItem);
     auto* v = new QTableWidgetItem(QStringLiteral("—"));
@@ -217,22 +218,23 @@ void PlanDock::retranslateUi() {
   cancelButton_->setText(tr("Cancel"));
   cancelButton_->setToolTip(tr("Cancel planning (Esc)"));
   results_->setHorizontalHeaderLabels({tr("Quantity"), tr("Value")});
-  const QString rows[15] = {tr("N_M: sampled points"),
-                            tr("N_E: exterior points"),
-                            tr("N_R: regions"),
-                            tr("Patches (passes)"),
-                            tr("Coverage"),
-                            tr("Path length"),
-                            tr("Scan time"),
-                            tr("Sampling"),
-                            tr("Exterior filter"),
-                            tr("Normals"),
-                            tr("Segmentation"),
-                            tr("Patch planning"),
-                            tr("Tour"),
-                            tr("Coverage check"),
-                            tr("Planning time")};
-  for (int r = 0; r < 15; ++r) results_->item(r, 0)->setText(rows[r]);
+  const QString rows[kResultRows] = {tr("N_M: sampled points"),
+                                     tr("N_E: exterior points"),
+                                     tr("N_R: regions"),
+                                     tr("Patches (passes)"),
+                                     tr("Coverage"),
+                                     tr("Path length"),
+                                     tr("Scan time"),
+                                     tr("Reachable passes"),
+                                     tr("Sampling"),
+                                     tr("Exterior filter"),
+                                     tr("Normals"),
+                                     tr("Segmentation"),
+                                     tr("Patch planning"),
+                                     tr("Tour"),
+                                     tr("Coverage check"),
+                                     tr("Planning time")};
+  for (int r = 0; r < kResultRows; ++r) results_->item(r, 0)->setText(rows[r]);
   staleLabel_->setText(tr("Parameters changed since this plan was made: plan again before scanning."));
   if (!hasResult_)
     pickInfo_->setText(tr("Click a patch or a region point in the 3D view to see its numbers."));
@@ -355,22 +357,29 @@ void PlanDock::showResult(const PlannedPart& result) {
   const QLocale l;
   const core::PlanStats& s = result.plan.stats;
   auto seconds = [&l](double v) { return tr("%1 s").arg(l.toString(v, 'f', 3)); };
-  const QString values[15] = {l.toString(static_cast<qulonglong>(s.sampled)),
-                              l.toString(static_cast<qulonglong>(s.exterior)),
-                              l.toString(static_cast<qulonglong>(s.regions)),
-                              l.toString(static_cast<qulonglong>(s.patches)),
-                              tr("%1 %").arg(l.toString(s.coverage * 100.0, 'f', 1)),
-                              tr("%1 m").arg(l.toString(s.pathLengthM, 'f', 2)),
-                              tr("%1 min").arg(l.toString(s.scanTimeS / 60.0, 'f', 1)),
-                              seconds(s.samplingS),
-                              seconds(s.exteriorS),
-                              seconds(s.normalsS),
-                              seconds(s.segmentationS),
-                              seconds(s.patchesS),
-                              seconds(s.tourS),
-                              seconds(s.coverageS),
-                              seconds(s.totalS)};
-  for (int r = 0; r < 15; ++r) results_->item(r, 1)->setText(values[r]);
+  QString reachable = tr("not checked");
+  if (const core::ReachabilityReport* reach = result.reachability.get())
+    reachable = tr("%1 of %2 (%3 %)")
+                    .arg(l.toString(static_cast<qulonglong>(reach->reachable)))
+                    .arg(l.toString(static_cast<qulonglong>(reach->patches.size())))
+                    .arg(l.toString(reach->reachableFraction() * 100.0, 'f', 1));
+  const QString values[kResultRows] = {l.toString(static_cast<qulonglong>(s.sampled)),
+                                       l.toString(static_cast<qulonglong>(s.exterior)),
+                                       l.toString(static_cast<qulonglong>(s.regions)),
+                                       l.toString(static_cast<qulonglong>(s.patches)),
+                                       tr("%1 %").arg(l.toString(s.coverage * 100.0, 'f', 1)),
+                                       tr("%1 m").arg(l.toString(s.pathLengthM, 'f', 2)),
+                                       tr("%1 min").arg(l.toString(s.scanTimeS / 60.0, 'f', 1)),
+                                       reachable,
+                                       seconds(s.samplingS),
+                                       seconds(s.exteriorS),
+                                       seconds(s.normalsS),
+                                       seconds(s.segmentationS),
+                                       seconds(s.patchesS),
+                                       seconds(s.tourS),
+                                       seconds(s.coverageS),
+                                       seconds(s.totalS)};
+  for (int r = 0; r < kResultRows; ++r) results_->item(r, 1)->setText(values[r]);
   hasResult_ = true;
   stale_ = false;
   staleLabel_->setVisible(false);

@@ -107,10 +107,21 @@ void PlanJob::start(const QString& source, std::shared_ptr<const core::Mesh> mes
       auto result = std::make_shared<PlannedPart>();
       result->source = source;
       result->plan = std::move(plan).value();
+      channel->post([id](PlanJob* j) { j->deliverProgress(id, 0.95, QStringLiteral("reachability")); });
+      // Which passes the arm can follow with the part where the cell puts it (about 0.1 s for 3,000 passes).
+      std::vector<int> unreachable;
+      auto reach = core::checkReachability(result->plan, cell, core::ReachabilityParams{}, job);
+      if (reach) {
+        for (const core::PatchReachability& p : reach->patches)
+          if (!p.reachable) unreachable.push_back(p.patch);
+        result->reachability = std::make_shared<const core::ReachabilityReport>(std::move(reach).value());
+      } else if (reach.error().code != core::ErrorCode::kCancelled) {
+        core::logWarning("plan: the reachability check failed: " + reach.error().toString());
+      }
       channel->post([id](PlanJob* j) { j->deliverProgress(id, 0.96, QStringLiteral("preparing view")); });
       QElapsedTimer prepare;
       prepare.start();
-      result->view = PartView::preparePlan(result->plan, cell);
+      result->view = PartView::preparePlan(result->plan, cell, result->reachability ? &unreachable : nullptr);
       core::logDebug("plan worker: planning " + std::to_string(timer.elapsed() - prepare.elapsed()) +
                      " ms, preparing the view " + std::to_string(prepare.elapsed()) + " ms");
       if (job.cancelled()) {

@@ -9,6 +9,7 @@
 
 #include "core/cell/cell_description.h"
 #include "core/common/result.h"
+#include "core/kinematics/reachability.h"
 #include "core/mesh/mesh.h"
 #include "core/planning/scan_plan.h"
 #include "ui/views/part_view.h"
@@ -33,7 +34,10 @@ struct PlannedPart {
   QString source;
   core::ScanPlan plan;
   std::shared_ptr<const PartView::PreparedPlan> view;
-  double wallS = 0.0;  ///< planning + preparing the view, wall-clock seconds
+  /// Every pass checked on the cell's arm with the part at its nominal pose (core::checkReachability); the
+  /// unreachable ones are the view's kUnreachable layer. Null when the check failed (logged).
+  std::shared_ptr<const core::ReachabilityReport> reachability;
+  double wallS = 0.0;  ///< planning, the reachability check and preparing the view, wall-clock seconds
 };
 
 /// The path preview's poses of a plan; computed after the plan is shown (inverse kinematics of every pose).

@@ -49,6 +49,8 @@
 #include <QMouseEvent>
 #include <QTimer>
 
+#include <time.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -84,6 +86,7 @@ class PartView::PreparedPlan {
   Eigen::Isometry3d T_flange_camera = Eigen::Isometry3d::Identity();
   int regionCount = 0;
   int patchCount = 0;
+  int unreachableCount = -1;  ///< passes the arm cannot follow (-1: not checked)
   double gammaDeg = 0.0;
   double coverage = 0.0;
 };
@@ -93,10 +96,12 @@ namespace {
 constexpr double kMmPerMetre = 1000.0;
 // Normals are split across edges sharper than this so flanges and mounting faces keep crisp edges.
 constexpr double kFeatureAngleDeg = 35.0;
-// Point layers above this many points get a level of detail of kLodPoints for interaction: about what a
-// software OpenGL (Mesa llvmpipe) draws within a frame budget of 33 ms next to the part.
-constexpr vtkIdType kLodThreshold = 120000;
-constexpr vtkIdType kLodPoints = 80000;
+// Point layers above this many points get a level of detail of kLodPoints for interaction: under a software
+// OpenGL (Mesa llvmpipe) the points' setup, not their pixels, is most of a moving frame (measured at the
+// half interaction resolution with a 1 M point plan: 80,000 points 47 ms CPU per frame, 40,000 27 ms,
+// 20,000 21 ms); 40,000 points of 1.5 px at half resolution still cover the part's surface.
+constexpr vtkIdType kLodThreshold = 60000;
+constexpr vtkIdType kLodPoints = 40000;
 // Plans with more patches than this draw a subset of about this many patch outlines (1 px, no arrows)
 // while the user drags.
 constexpr size_t kLodPatches = 1000;
@@ -106,6 +111,18 @@ constexpr int kStillDelayMs = 150;
 constexpr double kDefectMarkerPx = 13.0;
 constexpr double kHighlightMarkerPx = 22.0;
 constexpr double kHighlightRingPx = 19.0;
+// Point sizes of the overlay layers in px (times the device pixel ratio): depth cloud, table plane,
+// boundaries before / after ICP, defects.
+constexpr double kOverlayPointPx[kOverlayLayerCount] = {2.0, 1.0, 4.0, 4.0, kDefectMarkerPx};
+// Point sizes of the region and coverage clouds in px: the full cloud, and its sparser level of detail,
+// drawn slightly bigger so the surface still looks filled while it moves.
+constexpr double kCloudPointPx = 2.0;
+constexpr double kLodCloudPointPx = 3.0;
+// While the user drags, the view is drawn into a framebuffer this fraction of the widget's device pixels
+// wide and high, which Qt's blit scales up to the widget: under a software OpenGL the fill (the gradient,
+// the part's lit fragments, the table) is most of a frame's cost, and a quarter of the pixels cost about a
+// quarter. Every pixel size (points, rings, the scale bar) follows, so the picture keeps its proportions.
+constexpr double kInteractionPixelScale = 0.5;
 
 /// A fixed random subset (seeded: the same every time) of at most `maxPoints` points of a cloud made of one
 /// vertex cell per point, with every point and cell array carried along. Null when the cloud is small.
@@ -260,8 +277,9 @@ QColor PartView::regionColour(int index) {
   return QColor::fromHsvF(hue / 360.0, 0.62, value);
 }
 
-std::shared_ptr<const PartView::PreparedPlan> PartView::preparePlan(const core::ScanPlan& plan,
-                                                                    const core::CellDescription& cell) {
+std::shared_ptr<const PartView::PreparedPlan> PartView::preparePlan(
+    const core::ScanPlan& plan, const core::CellDescription& cell,
+    const std::vector<int>* unreachablePatches) {
   auto out = std::make_shared<PreparedPlan>();
   // N_R as in Table I: the segmentation's regions (gap-fill passes add small regions of their own).
   out->regionCount = static_cast<int>(plan.stats.regions);
@@ -306,6 +324,24 @@ std::shared_ptr<const PartView::PreparedPlan> PartView::preparePlan(const core::
     out->layers[static_cast<int>(PlanLayer::kPatches)] = b.finish();
     if (plan.patches.size() > kLodPatches)
       out->lod[static_cast<int>(PlanLayer::kPatches)] = outlines.finish();
+  }
+  {  // unreachable passes: their outline in red with a cross, lifted 0.2 mm off the patch plane so it draws
+     // over the white outline
+    LayerBuilder b;
+    const QColor red(230, 40, 40);
+    const std::vector<int> none;
+    for (int k : unreachablePatches ? *unreachablePatches : none) {
+      if (k < 0 || static_cast<size_t>(k) >= plan.patches.size()) continue;
+      const core::Patch& p = plan.patches[static_cast<size_t>(k)];
+      const Eigen::Isometry3d& T = p.T_part_patch;
+      const double l = p.lengthM, w = std::max(p.widthM, 1e-4) / 2.0;
+      auto at = [&](double x, double y) { return mm(T * Eigen::Vector3d(x, y, 0.0002)); };
+      b.polyline({at(0, -w), at(l, -w), at(l, w), at(0, w), at(0, -w)}, red, k);
+      b.polyline({at(0, -w), at(l, w)}, red, k);
+      b.polyline({at(0, w), at(l, -w)}, red, k);
+    }
+    if (unreachablePatches) out->unreachableCount = static_cast<int>(unreachablePatches->size());
+    out->layers[static_cast<int>(PlanLayer::kUnreachable)] = b.finish();
   }
   {  // frustums at each pass start: apex at the camera, base on the focal plane (V_F wide, 1/4 V_F deep)
     LayerBuilder b;
@@ -419,7 +455,7 @@ struct PartView::Impl {
   // Level of detail of the large point layers, shown instead of the full layer while interacting.
   vtkNew<vtkPolyDataMapper> lodMappers[kPlanLayerCount];
   vtkNew<vtkActor> lodActors[kPlanLayerCount];
-  bool layerOn[kPlanLayerCount] = {true, true, false, false, false, true, true};
+  bool layerOn[kPlanLayerCount] = {true, true, false, false, false, true, true, true};
   std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> tourLabels;
   std::shared_ptr<const PreparedPlan> plan;
   vtkNew<vtkPolyData> robotSkeleton;
@@ -445,6 +481,7 @@ struct PartView::Impl {
   vtkNew<vtkActor2D> ring;
   // Interaction: level of detail on while the user drags or zooms, full detail again after kStillDelayMs.
   bool interacting = false;
+  bool reducedResolution = false;  // drawing at kInteractionPixelScale (while interacting)
   // The light kit (key, fill, back and head lights) of a still frame, and the one headlight that replaces
   // it while the view moves: each light is a loop iteration in every lit fragment.
   vtkNew<vtkLightCollection> kitLights;
@@ -504,14 +541,90 @@ struct PartView::Impl {
     }
   }
 
+  /// Qt's device pixel ratio of the view (1 on a normal screen, 2 on a 200 % one).
+  double qtPixelRatio() const { return widget ? widget->devicePixelRatioF() : 1.0; }
+  /// Render-window pixels per widget pixel now: Qt's ratio, times kInteractionPixelScale while the view
+  /// moves. Every size given in px is multiplied by this.
+  double renderPixelRatio() const {
+    return qtPixelRatio() * (reducedResolution ? kInteractionPixelScale : 1.0);
+  }
+
+  /// The highlight ring (a circle of `radius` render-window pixels around the origin).
+  void buildRing(double radius) {
+    vtkNew<vtkPoints> pts;
+    vtkNew<vtkCellArray> lines;
+    const int segments = 48;
+    std::vector<vtkIdType> ids;
+    for (int i = 0; i <= segments; ++i) {
+      const double a = 2.0 * vtkMath::Pi() * i / segments;
+      ids.push_back(pts->InsertNextPoint(radius * std::cos(a), radius * std::sin(a), 0.0));
+    }
+    lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    ringGeometry->SetPoints(pts);
+    ringGeometry->SetLines(lines);
+    ringGeometry->Modified();
+  }
+
+  /// Sets every size given in px (points, marker, ring) for the current render-window pixel ratio.
+  void applyPixelSizes() {
+    const double r = renderPixelRatio();
+    auto px = [r](double size) { return static_cast<float>(std::max(1.0, size * r)); };
+    for (int k : {static_cast<int>(PlanLayer::kRegions), static_cast<int>(PlanLayer::kCoverage)}) {
+      layerActors[k]->GetProperty()->SetPointSize(px(kCloudPointPx));
+      lodActors[k]->GetProperty()->SetPointSize(px(kLodCloudPointPx));
+    }
+    for (int k = 0; k < kOverlayLayerCount; ++k)
+      overlayActors[k]->GetProperty()->SetPointSize(px(kOverlayPointPx[k]));  // the subset shares it
+    highlightActor->GetProperty()->SetPointSize(px(kHighlightMarkerPx));
+    buildRing(kHighlightRingPx * r);
+    ringShadow->GetProperty()->SetLineWidth(px(5.0));
+    ring->GetProperty()->SetLineWidth(px(2.5));
+  }
+
+  /// Draws into a smaller framebuffer while the view moves (kInteractionPixelScale), at full resolution
+  /// otherwise. Renders nothing itself.
+  void setReducedResolution(bool on) {
+    if (reducedResolution == on || !widget) return;
+    vtkRenderWindow* renderWindow = widget->renderWindow();
+    const int widthBefore = renderWindow->GetSize()[0];
+    const int heightBefore = renderWindow->GetSize()[1];
+    reducedResolution = on;
+    widget->setCustomDevicePixelRatio(on ? qtPixelRatio() * kInteractionPixelScale : 0.0);
+    // VTK 9.1 applies a new ratio to the render window (size, DPI, mouse coordinates) on the next resize
+    // only: resize it now, so the next frame, a pick or a screenshot already uses the new size.
+    QMetaObject::invokeMethod(widget, "updateSize", Qt::DirectConnection);
+    // The press that started the drag was recorded in the old pixels (origin bottom left): convert it, or
+    // the first mouse move would read as a jump of half the view and spin the camera.
+    const int widthAfter = renderWindow->GetSize()[0];
+    const int heightAfter = renderWindow->GetSize()[1];
+    vtkRenderWindowInteractor* interactor = widget->interactor();
+    if (interactor && widthBefore > 0 && heightBefore > 0 &&
+        (widthAfter != widthBefore || heightAfter != heightBefore)) {
+      const double sx = static_cast<double>(widthAfter) / widthBefore;
+      const double sy = static_cast<double>(heightAfter) / heightBefore;
+      auto convert = [&](const int* p, int* out) {
+        out[0] = static_cast<int>(std::lround(p[0] * sx));
+        out[1] = heightAfter - 1 - static_cast<int>(std::lround((heightBefore - 1 - p[1]) * sy));
+      };
+      int position[2], last[2];
+      convert(interactor->GetEventPosition(), position);
+      convert(interactor->GetLastEventPosition(), last);
+      interactor->SetEventPosition(position);
+      interactor->SetLastEventPosition(last[0], last[1]);
+    }
+    applyPixelSizes();
+  }
+
   /// Swaps between the level of detail and the full view; renders nothing itself.
   void setInteracting(bool on) {
     if (interacting == on) return;
     interacting = on;
+    setReducedResolution(on);
     // FXAA is a full-screen pass: worth it on a still frame, not while the view moves.
     renderer->SetUseFXAA(!on);
     // Lines wider than 1 px go through a geometry shader, slow under a software OpenGL: 1 px while moving.
-    for (int k : {static_cast<int>(PlanLayer::kFrustums), static_cast<int>(PlanLayer::kTour)})
+    for (int k : {static_cast<int>(PlanLayer::kFrustums), static_cast<int>(PlanLayer::kTour),
+                  static_cast<int>(PlanLayer::kUnreachable)})
       layerActors[k]->GetProperty()->SetLineWidth(on ? 1.0F : lineWidth(static_cast<PlanLayer>(k)));
     // The part's shading with the light kit costs about twice that with one headlight under a software
     // OpenGL; the headlight keeps the shape readable while it moves.
@@ -525,7 +638,9 @@ struct PartView::Impl {
     applyLayerVisibility();
   }
 
-  static float lineWidth(PlanLayer layer) { return layer == PlanLayer::kTour ? 2.0F : 1.5F; }
+  static float lineWidth(PlanLayer layer) {
+    return layer == PlanLayer::kTour || layer == PlanLayer::kUnreachable ? 2.0F : 1.5F;
+  }
 
   /// Shows the full detail (the still timer's job, or before a pick); renders at once if asked.
   void endInteraction(bool renderNow) {
@@ -571,8 +686,7 @@ struct PartView::Impl {
     const int k = static_cast<int>(OverlayLayer::kDefects);
     const auto& o = overlays[k];
     if (!o || !overlayActors[k]->GetVisibility() || o->count == 0) return -1;
-    const double dpr = widget ? widget->devicePixelRatioF() : 1.0;
-    const double radius = (kDefectMarkerPx / 2.0 + 3.0) * dpr;
+    const double radius = (kDefectMarkerPx / 2.0 + 3.0) * renderPixelRatio();
     int best = -1;
     double bestDepth = 2.0;
     vtkPoints* pts = o->polyData->GetPoints();
@@ -613,7 +727,7 @@ struct PartView::Impl {
       scaleText->SetVisibility(false);
       return;
     }
-    const double dpr = widget ? widget->devicePixelRatioF() : 1.0;
+    const double dpr = renderPixelRatio();
     const double targetPx = std::clamp(size[0] / 6.0, 60.0 * dpr, 220.0 * dpr);
     const double raw = targetPx * mmPerPixel;
     const double decade = std::pow(10.0, std::floor(std::log10(raw)));
@@ -800,7 +914,6 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
     if (layer == PlanLayer::kRegions || layer == PlanLayer::kCoverage) {
       // Plain unlit vertices coloured per point; 1 M of them at 2 px stay affordable under a software OpenGL.
       m->SetScalarModeToUsePointData();
-      p->SetPointSize(static_cast<float>(2.0 * devicePixelRatioF()));
       p->LightingOff();
       vtkPolyDataMapper* lm = d_->lodMappers[k];
       lm->SetScalarModeToUsePointData();
@@ -810,8 +923,6 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
       la->SetMapper(lm);
       la->PickableOff();
       la->SetVisibility(false);
-      // The subset is sparser: slightly bigger points keep the surface looking filled while it moves.
-      la->GetProperty()->SetPointSize(static_cast<float>(3.0 * devicePixelRatioF()));
       la->GetProperty()->LightingOff();
       r->AddActor(la);
     } else if (layer == PlanLayer::kCell) {
@@ -843,6 +954,7 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
   d_->layerActors[static_cast<int>(PlanLayer::kRegions)]->PickableOn();
   d_->layerActors[static_cast<int>(PlanLayer::kPatches)]->PickableOn();
   d_->layerActors[static_cast<int>(PlanLayer::kFrustums)]->PickableOn();
+  d_->layerActors[static_cast<int>(PlanLayer::kUnreachable)]->PickableOn();  // ids are patch indices
   d_->robotTubes->SetInputData(d_->robotSkeleton);
   d_->robotTubes->SetRadius(28.0);
   d_->robotTubes->SetNumberOfSides(16);
@@ -857,7 +969,6 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
   d_->marker3d->PickableOff();
   r->AddActor(d_->marker3d);
   // Overlays: the cloud as small points, boundaries and defects as shaded spheres, the plane translucent.
-  const double pointSizes[kOverlayLayerCount] = {2.0, 1.0, 4.0, 4.0, kDefectMarkerPx};
   for (int k = 0; k < kOverlayLayerCount; ++k) {
     vtkMapper* m = d_->overlayMappers[k];
     m->SetScalarModeToUsePointFieldData();
@@ -867,7 +978,6 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
     vtkActor* a = d_->overlayActors[k];
     a->SetMapper(m);
     a->PickableOff();
-    a->GetProperty()->SetPointSize(static_cast<float>(pointSizes[k] * devicePixelRatioF()));
     a->GetProperty()->SetRenderPointsAsSpheres(k >= static_cast<int>(OverlayLayer::kBoundaryBefore));
     a->GetProperty()->LightingOff();
     if (k == static_cast<int>(OverlayLayer::kTablePlane)) a->GetProperty()->SetOpacity(0.28);
@@ -893,25 +1003,9 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
   d_->highlightActor->SetMapper(d_->highlightMapper);
   d_->highlightActor->PickableOff();
   d_->highlightActor->GetProperty()->SetColor(1.0, 0.92, 0.23);
-  d_->highlightActor->GetProperty()->SetPointSize(
-      static_cast<float>(kHighlightMarkerPx * devicePixelRatioF()));
   d_->highlightActor->GetProperty()->SetRenderPointsAsSpheres(true);
   d_->highlightActor->SetVisibility(false);
   r->AddActor(d_->highlightActor);
-  {
-    vtkNew<vtkPoints> pts;
-    vtkNew<vtkCellArray> lines;
-    const int segments = 48;
-    const double radius = kHighlightRingPx * devicePixelRatioF();
-    std::vector<vtkIdType> ids;
-    for (int i = 0; i <= segments; ++i) {
-      const double a = 2.0 * vtkMath::Pi() * i / segments;
-      ids.push_back(pts->InsertNextPoint(radius * std::cos(a), radius * std::sin(a), 0.0));
-    }
-    lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-    d_->ringGeometry->SetPoints(pts);
-    d_->ringGeometry->SetLines(lines);
-  }
   vtkActor2D* rings[2] = {d_->ringShadow, d_->ring};
   for (int i = 0; i < 2; ++i) {
     vtkNew<vtkPolyDataMapper2D> ringMapper;
@@ -919,7 +1013,6 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
     ringMapper->ScalarVisibilityOff();
     rings[i]->SetMapper(ringMapper);
     rings[i]->GetPositionCoordinate()->SetCoordinateSystemToWorld();
-    rings[i]->GetProperty()->SetLineWidth(static_cast<float>((i == 0 ? 5.0 : 2.5) * devicePixelRatioF()));
     if (i == 0) {
       rings[i]->GetProperty()->SetColor(0.10, 0.10, 0.12);
     } else {
@@ -929,6 +1022,7 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
     rings[i]->SetVisibility(false);
     r->AddActor2D(rings[i]);
   }
+  d_->applyPixelSizes();
   d_->actor->PickableOff();
   d_->picker->SetTolerance(0.004);
   d_->picker->PickFromListOff();
@@ -1055,12 +1149,18 @@ void PartView::showPlan(std::shared_ptr<const PreparedPlan> plan) {
       d_->tourLabels.emplace_back(a);
     }
     const QLocale locale;
-    d_->legend->setText(tr("Regions N<sub>R</sub> = %1 (γ = %2°)<br>Patches: %3<br>Coverage: %4 %"
-                           "<br><span style='color:#f28b82'>■</span> not covered (coverage layer)")
-                            .arg(p->regionCount)
-                            .arg(locale.toString(p->gammaDeg, 'f', 0))
-                            .arg(p->patchCount)
-                            .arg(locale.toString(p->coverage * 100.0, 'f', 1)));
+    QString legend = tr("Regions N<sub>R</sub> = %1 (γ = %2°)<br>Patches: %3<br>Coverage: %4 %"
+                        "<br><span style='color:#f28b82'>■</span> not covered (coverage layer)")
+                         .arg(p->regionCount)
+                         .arg(locale.toString(p->gammaDeg, 'f', 0))
+                         .arg(p->patchCount)
+                         .arg(locale.toString(p->coverage * 100.0, 'f', 1));
+    if (p->unreachableCount >= 0)
+      legend += QStringLiteral("<br>") + tr("<span style='color:#e62828'>☒</span> unreachable where the part "
+                                            "lies: %1 of %2 passes")
+                                             .arg(locale.toString(p->unreachableCount))
+                                             .arg(locale.toString(p->patchCount));
+    d_->legend->setText(legend);
   }
   d_->legend->setVisible(p != nullptr && !d_->planSuppressed);
   d_->applyLayerVisibility();
@@ -1068,6 +1168,10 @@ void PartView::showPlan(std::shared_ptr<const PreparedPlan> plan) {
   // Drawn at the next event-loop turn, not inside the caller's slot: the docks and the status bar update
   // first, and the render (the one that uploads the new layers to the GPU) is the window's only wait.
   d_->scheduleRender();
+}
+
+int PartView::unreachablePatchCount() const {
+  return d_->plan ? d_->plan->unreachableCount : -1;
 }
 
 bool PartView::hasPlan() const {
@@ -1286,7 +1390,12 @@ bool PartView::isInteracting() const {
   return d_->interacting;
 }
 
-std::vector<double> PartView::benchmarkOrbit(int frames, bool interactive) {
+QSize PartView::renderSize() const {
+  const int* size = d_->widget->renderWindow()->GetSize();
+  return QSize(size[0], size[1]);
+}
+
+std::vector<double> PartView::benchmarkOrbit(int frames, bool interactive, OrbitStats* stats) {
   std::vector<double> ms;
   if (frames <= 0) return ms;
   vtkCamera* camera = d_->renderer->GetActiveCamera();
@@ -1298,14 +1407,25 @@ std::vector<double> PartView::benchmarkOrbit(int frames, bool interactive) {
     window->SetDesiredUpdateRate(d_->widget->interactor()->GetDesiredUpdateRate());
   }
   window->Render();
+  if (stats) {
+    stats->renderedSize = renderSize();
+    stats->cpuMs.clear();
+  }
+  auto cpuNowMs = [] {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
+  };
   QElapsedTimer timer;
   for (int i = 0; i < frames; ++i) {
     camera->Azimuth(360.0 / frames);
     d_->renderer->ResetCameraClippingRange();
+    const double cpuStart = cpuNowMs();
     timer.start();
     window->Render();
     window->WaitForCompletion();
     ms.push_back(static_cast<double>(timer.nsecsElapsed()) / 1.0e6);
+    if (stats) stats->cpuMs.push_back(cpuNowMs() - cpuStart);
   }
   if (interactive) {
     window->SetDesiredUpdateRate(d_->widget->interactor()->GetStillUpdateRate());
@@ -1329,12 +1449,13 @@ bool PartView::eventFilter(QObject* watched, QEvent* event) {
       auto* e = static_cast<QMouseEvent*>(event);
       d_->pressed = false;
       if ((e->pos() - d_->pressPos).manhattanLength() <= 3) {
-        const double dpr = d_->widget->devicePixelRatioF();
+        // Pick on what a still frame shows, at full resolution (the press switched to the level of
+        // detail and the smaller framebuffer), so the window size below is the full one.
+        d_->endInteraction(false);
+        const double dpr = d_->renderPixelRatio();
         const int* size = d_->renderer->GetRenderWindow()->GetSize();
         const double x = e->pos().x() * dpr;
         const double y = size[1] - 1 - e->pos().y() * dpr;
-        // Pick on what a still frame shows (the press switched to the level of detail).
-        d_->endInteraction(false);
         const int defect = d_->defectAt(x, y);
         if (defect >= 0) {
           emit defectPicked(defect);
@@ -1362,6 +1483,7 @@ void PartView::setPlaceholderText(const QString& text) {
 }
 
 QImage PartView::grabFramebuffer() {
+  d_->endInteraction(false);  // a screenshot shows the full detail at full resolution
   return d_->widget->grabFramebuffer();
 }
 

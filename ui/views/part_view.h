@@ -21,15 +21,16 @@ namespace ui {
 
 /// Layers of a plan drawn over the part (each one actor: a 1,000-patch plan or 1 M points stay interactive).
 enum class PlanLayer {
-  kRegions = 0,   ///< exterior points coloured by region
-  kPatches = 1,   ///< patch outlines with their scan direction (arrow)
-  kFrustums = 2,  ///< the line camera at the start of each pass, as a small frustum
-  kTour = 3,      ///< the tour as a polyline, every k-th pass numbered
-  kCoverage = 4,  ///< passes covering each point as a heat map; uncovered check points in red
-  kCell = 5,      ///< table, robot base, depth camera
-  kRobot = 6,     ///< the UR arm at the path preview's joints
+  kRegions = 0,      ///< exterior points coloured by region
+  kPatches = 1,      ///< patch outlines with their scan direction (arrow)
+  kFrustums = 2,     ///< the line camera at the start of each pass, as a small frustum
+  kTour = 3,         ///< the tour as a polyline, every k-th pass numbered
+  kCoverage = 4,     ///< passes covering each point as a heat map; uncovered check points in red
+  kCell = 5,         ///< table, robot base, depth camera
+  kRobot = 6,        ///< the UR arm at the path preview's joints
+  kUnreachable = 7,  ///< outlines of the passes the arm cannot follow where the part lies, red
 };
-constexpr int kPlanLayerCount = 7;
+constexpr int kPlanLayerCount = 8;
 
 /// Layers of the Localise and Scan stages (each one actor), drawn in the part frame like the plan layers.
 enum class OverlayLayer {
@@ -43,11 +44,13 @@ constexpr int kOverlayLayerCount = 5;
 
 /// Shows one part with a calm grey-blue metallic look on a grey gradient, an axes orientation marker
 /// (bottom left) and a scale bar (bottom right). Everything inside is in millimetres.
-/// While the user drags or zooms, large point layers (the region and coverage clouds, the depth cloud) are
-/// drawn as a fixed random subset built on the worker (level of detail), a large plan's patches as a subset
-/// of about 1,000 outlines without arrows, every line 1 px wide, the tour numbers hidden, the part lit by one
-/// headlight instead of the light kit, and anti-aliasing is off, so a frame stays cheap under a software
-/// OpenGL; the full detail is drawn again 150 ms after the interaction ends. The cell (table, robot base,
+/// While the user drags or zooms, the view is drawn at half the resolution (a quarter of the pixels, scaled
+/// up to the widget by Qt's blit), large point layers (the region and coverage clouds, the depth cloud) are
+/// drawn as a fixed random subset of 40,000 points built on the worker (level of detail), a large plan's
+/// patches as a subset of about 1,000 outlines without arrows, every line 1 px wide, the tour numbers
+/// hidden, the part lit by one headlight instead of the light kit, and anti-aliasing is off, so a frame
+/// stays cheap under a software OpenGL; the full detail at full resolution is drawn again 150 ms after the
+/// interaction ends, and before a pick or a screenshot. The cell (table, robot base,
 /// depth camera) is always drawn unlit with its shading baked in on the worker.
 /// GUI thread only, except the static prepare functions, which any thread may call.
 class PartView : public QWidget {
@@ -64,9 +67,13 @@ class PartView : public QWidget {
   /// Render-ready plan layers and the robot / cell model (mm, part frame). Opaque; immutable once built.
   class PreparedPlan;
   /// Builds every plan layer and the cell model (`cell` places robot, table and depth camera relative to the
-  /// part). Pure and thread-safe: call it on the planning worker.
-  static std::shared_ptr<const PreparedPlan> preparePlan(const core::ScanPlan& plan,
-                                                         const core::CellDescription& cell);
+  /// part); `unreachablePatches` (indices into plan.patches; null: reachability not checked) make the
+  /// kUnreachable layer and the legend's count. Pure and thread-safe: call it on the planning worker.
+  static std::shared_ptr<const PreparedPlan> preparePlan(
+      const core::ScanPlan& plan, const core::CellDescription& cell,
+      const std::vector<int>* unreachablePatches = nullptr);
+  /// Passes of the shown plan drawn in the kUnreachable layer (-1: none shown, or not checked).
+  int unreachablePatchCount() const;
   /// The colour of region `index` (distinct neighbours; red is kept for "not covered").
   static QColor regionColour(int index);
 
@@ -137,12 +144,23 @@ class PartView : public QWidget {
   /// Highlights the camera pose T_part_camera (m) of the path preview; nullptr hides the marker.
   void setPreviewCamera(const Eigen::Isometry3d* T_part_camera);
 
+  /// What benchmarkOrbit measured besides the wall-clock frame times.
+  struct OrbitStats {
+    QSize renderedSize;         ///< the framebuffer size the frames were drawn at (device pixels)
+    std::vector<double> cpuMs;  ///< CPU time of the whole process per frame (all threads, ms)
+  };
   /// Orbits the camera once around the part in `frames` steps, rendering each, and returns each frame's
   /// render time in ms (GPU finished). interactive = true renders the frames as during a mouse drag (level
-  /// of detail, then one still frame at the end, not counted), false at full detail. For the benchmark.
-  std::vector<double> benchmarkOrbit(int frames, bool interactive = false);
+  /// of detail at the reduced interaction resolution, then one still frame at the end, not counted), false
+  /// at full detail and resolution. `stats`, if given, receives the framebuffer size and the CPU time per
+  /// frame (under a software OpenGL the render is CPU work, and the CPU time is less disturbed by other
+  /// processes on a busy machine than the wall-clock time). For the benchmark.
+  std::vector<double> benchmarkOrbit(int frames, bool interactive = false, OrbitStats* stats = nullptr);
   /// True while the level of detail of an interaction is shown.
   bool isInteracting() const;
+  /// The size the view is drawn at now (device pixels): the widget's while still, kInteractionPixelScale
+  /// (one half) of it in each direction while the user drags or zooms.
+  QSize renderSize() const;
 
   /// Frames the whole part (isometric, from the front-right-top).
   void resetCamera();

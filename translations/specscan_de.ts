@@ -4,7 +4,7 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/specscan_main.cpp" line="+160"/>
+        <location filename="../app/gui/specscan_main.cpp" line="+166"/>
         <source>SpecScan: robotic line-scan inspection of glossy free-form parts.</source>
         <translation>SpecScan: robotergestützte Zeilenkamera-Inspektion glänzender Freiformteile.</translation>
     </message>
@@ -920,7 +920,7 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
 <context>
     <name>specscan::ui::HelpBrowser</name>
     <message>
-        <location filename="../ui/main/main_window_records.cpp" line="+345"/>
+        <location filename="../ui/main/main_window_records.cpp" line="+347"/>
         <location filename="../ui/users/help_browser.cpp" line="+100"/>
         <source>&amp;User Guide</source>
         <translation>&amp;Benutzerhandbuch</translation>
@@ -946,57 +946,57 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
     <name>specscan::ui::HistoryPage</name>
     <message>
         <location filename="../ui/history/history_page.cpp" line="+65"/>
-        <location line="+385"/>
+        <location line="+361"/>
         <source>Pass</source>
         <translation>i. O.</translation>
     </message>
     <message>
-        <location line="-383"/>
+        <location line="-359"/>
         <source>FAIL</source>
         <translation>N. I. O.</translation>
     </message>
     <message>
         <location line="+4"/>
-        <location line="+381"/>
+        <location line="+357"/>
         <source>Undecided</source>
         <translation>Ohne Urteil</translation>
     </message>
     <message>
-        <location line="-377"/>
+        <location line="-353"/>
         <source>Interrupted</source>
         <translation>Unterbrochen</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+377"/>
+        <location line="+353"/>
         <source>Processing</source>
         <translation>In Bearbeitung</translation>
     </message>
     <message>
-        <location line="-375"/>
-        <location line="+376"/>
+        <location line="-351"/>
+        <location line="+352"/>
         <source>Completed</source>
         <translation>Abgeschlossen</translation>
     </message>
     <message>
-        <location line="-374"/>
-        <location line="+375"/>
+        <location line="-350"/>
+        <location line="+351"/>
         <source>Aborted</source>
         <translation>Abgebrochen</translation>
     </message>
     <message>
-        <location line="-373"/>
-        <location line="+374"/>
+        <location line="-349"/>
+        <location line="+350"/>
         <source>Failed</source>
         <translation>Fehlgeschlagen</translation>
     </message>
     <message>
-        <location line="-367"/>
+        <location line="-343"/>
         <source>%1: %2 (%3)</source>
         <translation>%1: %2 (%3)</translation>
     </message>
     <message>
-        <location line="+52"/>
+        <location line="+34"/>
         <source>Created</source>
         <translation>Angelegt</translation>
     </message>
@@ -1096,7 +1096,7 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
         <translation>In der simulierten Zelle aufgezeichnet</translation>
     </message>
     <message>
-        <location line="+193"/>
+        <location line="+187"/>
         <source>From</source>
         <translation>Von</translation>
     </message>
@@ -1926,12 +1926,12 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
         <translation>Kameras</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Tour</source>
         <translation>Tour</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>Coverage</source>
         <translation>Abdeckung</translation>
     </message>
@@ -1941,9 +1941,14 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
         <translation>Zelle</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Robot</source>
         <translation>Roboter</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Unreachable</source>
+        <translation>Unerreichbar</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1979,6 +1984,11 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
         <location line="+1"/>
         <source>The arm at the path preview&apos;s pose</source>
         <translation>Der Arm in der Pose der Bahnvorschau</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Passes the arm cannot follow where the part lies, in red</source>
+        <translation>Bahnen, denen der Arm an der Lage des Teils nicht folgen kann, rot</translation>
     </message>
     <message>
         <location line="+5"/>
@@ -2056,7 +2066,7 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
         <translation>Prüfen (Strg+5): Es ist keine Datensatz-Datenbank geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/main/main_window_records.cpp" line="-205"/>
+        <location filename="../ui/main/main_window_records.cpp" line="-209"/>
         <source>Recipe saved as version %1 in %2</source>
         <translation>Rezept als Version %1 in %2 gespeichert</translation>
     </message>
@@ -2066,7 +2076,7 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
         <translation>Sichtprüfung von %1 abgeschlossen: %2</translation>
     </message>
     <message>
-        <location line="+77"/>
+        <location line="+81"/>
         <source>No records database is open: there are no accounts to log in to.</source>
         <translation>Es ist keine Datensatz-Datenbank geöffnet: Es gibt keine Konten zum Anmelden.</translation>
     </message>
@@ -2172,12 +2182,12 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
     </message>
     <message>
         <location filename="../ui/main/main_window.cpp" line="+37"/>
-        <location line="+119"/>
+        <location line="+130"/>
         <source>Cancelling...</source>
         <translation>Wird abgebrochen...</translation>
     </message>
     <message>
-        <location line="-90"/>
+        <location line="-101"/>
         <source>Planned %1: %2 regions, %3 patches</source>
         <translation>%1 geplant: %2 Regionen, %3 Patches</translation>
     </message>
@@ -2192,12 +2202,22 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
         <translation>Planung fehlgeschlagen</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+18"/>
+        <source>&lt;br&gt;Reachable by the arm</source>
+        <translation>&lt;br&gt;Für den Arm erreichbar</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&lt;br&gt;&lt;span style=&apos;color:#e62828&apos;&gt;Unreachable:&lt;/span&gt; %1</source>
+        <translation>&lt;br&gt;&lt;span style=&apos;color:#e62828&apos;&gt;Unerreichbar:&lt;/span&gt; %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>&lt;b&gt;Patch %1&lt;/b&gt; (region %2, pass %3 of the tour)&lt;br&gt;%4 × %5 mm, depth %6 mm, max. angle %7°&lt;br&gt;%8 points, %9 lines at %10 kHz, ROI %11 px from %12</source>
         <translation>&lt;b&gt;Patch %1&lt;/b&gt; (Region %2, Bahn %3 der Tour)&lt;br&gt;%4 × %5 mm, Tiefe %6 mm, max. Winkel %7°&lt;br&gt;%8 Punkte, %9 Zeilen bei %10 kHz, ROI %11 px ab %12</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+25"/>
         <source>&lt;b&gt;&lt;span style=&apos;color:%1&apos;&gt;■&lt;/span&gt; Region %2&lt;/b&gt;&lt;br&gt;%3 points, %4 patches, max. angle to the mean normal %5°&lt;br&gt;mean normal (%6, %7, %8)</source>
         <translation>&lt;b&gt;&lt;span style=&apos;color:%1&apos;&gt;■&lt;/span&gt; Region %2&lt;/b&gt;&lt;br&gt;%3 Punkte, %4 Patches, max. Winkel zur mittleren Normalen %5°&lt;br&gt;mittlere Normale (%6, %7, %8)</translation>
     </message>
@@ -2447,22 +2467,27 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
 <context>
     <name>specscan::ui::PartView</name>
     <message>
-        <location filename="../ui/views/part_view.cpp" line="+649"/>
+        <location filename="../ui/views/part_view.cpp" line="+766"/>
         <source>%1 mm</source>
         <translation>%1 mm</translation>
     </message>
     <message>
         <location line="+108"/>
-        <location line="+609"/>
+        <location line="+623"/>
         <source>No part loaded.
 Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file here.</source>
         <translation>Kein Teil geladen.
 Öffnen Sie eine Netz- oder CAD-Datei mit Datei ▸ Öffnen…, wählen Sie ein Demoteil oder ziehen Sie eine Datei hierher.</translation>
     </message>
     <message>
-        <location line="-311"/>
+        <location line="-345"/>
         <source>Regions N&lt;sub&gt;R&lt;/sub&gt; = %1 (γ = %2°)&lt;br&gt;Patches: %3&lt;br&gt;Coverage: %4 %&lt;br&gt;&lt;span style=&apos;color:#f28b82&apos;&gt;■&lt;/span&gt; not covered (coverage layer)</source>
         <translation>Regionen N&lt;sub&gt;R&lt;/sub&gt; = %1 (γ = %2°)&lt;br&gt;Patches: %3&lt;br&gt;Abdeckung: %4 %&lt;br&gt;&lt;span style=&apos;color:#f28b82&apos;&gt;■&lt;/span&gt; nicht abgedeckt (Ebene Abdeckung)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&lt;span style=&apos;color:#e62828&apos;&gt;☒&lt;/span&gt; unreachable where the part lies: %1 of %2 passes</source>
+        <translation>&lt;span style=&apos;color:#e62828&apos;&gt;☒&lt;/span&gt; an der Lage des Teils unerreichbar: %1 von %2 Bahnen</translation>
     </message>
 </context>
 <context>
@@ -2543,7 +2568,7 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
 <context>
     <name>specscan::ui::PlanDock</name>
     <message>
-        <location filename="../ui/plan/plan_dock.cpp" line="+179"/>
+        <location filename="../ui/plan/plan_dock.cpp" line="+180"/>
         <location line="+36"/>
         <source>Plan</source>
         <translation>Planen</translation>
@@ -2730,6 +2755,11 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
     </message>
     <message>
         <location line="+1"/>
+        <source>Reachable passes</source>
+        <translation>Erreichbare Bahnen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Sampling</source>
         <translation>Abtastung</translation>
     </message>
@@ -2775,12 +2805,12 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
     </message>
     <message>
         <location line="+2"/>
-        <location line="+139"/>
+        <location line="+146"/>
         <source>Click a patch or a region point in the 3D view to see its numbers.</source>
         <translation>Einen Patch oder Regionspunkt in der 3D-Ansicht anklicken, um seine Werte zu sehen.</translation>
     </message>
     <message>
-        <location line="-117"/>
+        <location line="-124"/>
         <source>Change %1</source>
         <translation>%1 ändern</translation>
     </message>
@@ -2816,7 +2846,17 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
         <translation>%1 s</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+1"/>
+        <source>not checked</source>
+        <translation>nicht geprüft</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 of %2 (%3 %)</source>
+        <translation>%1 von %2 (%3 %)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
@@ -3184,18 +3224,18 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
         <translation>Es ist keine Datensatz-Datenbank geöffnet.</translation>
     </message>
     <message>
-        <location line="+33"/>
-        <location line="+29"/>
+        <location line="+41"/>
+        <location line="+32"/>
         <source>No run is open for review.</source>
         <translation>Es ist kein Lauf zur Sichtprüfung geöffnet.</translation>
     </message>
     <message>
-        <location line="-26"/>
+        <location line="-29"/>
         <source>Log in to record review decisions (the review records who decided).</source>
         <translation>Melden Sie sich an, um Entscheidungen der Sichtprüfung zu speichern (die Sichtprüfung hält fest, wer entschieden hat).</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+9"/>
         <source>Defect %1 is not listed in this review.</source>
         <translation>Fehler %1 ist in dieser Sichtprüfung nicht aufgeführt.</translation>
     </message>
@@ -3208,7 +3248,7 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
 <context>
     <name>specscan::ui::ReviewPage</name>
     <message>
-        <location filename="../ui/review/review_page.cpp" line="+29"/>
+        <location filename="../ui/review/review_page.cpp" line="+30"/>
         <source>Scratch</source>
         <translation>Kratzer</translation>
     </message>
@@ -3304,7 +3344,7 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
         <translation>Offen</translation>
     </message>
     <message>
-        <location line="+62"/>
+        <location line="+55"/>
         <source>%1  %2 mm  %3</source>
         <translation>%1  %2 mm  %3</translation>
     </message>
@@ -3349,7 +3389,7 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
         <translation>Die Sichtprüfung wurde nicht abgeschlossen: %1</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>image not available
 %1</source>
         <translation>Bild nicht verfügbar
@@ -3357,12 +3397,12 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
     </message>
     <message>
         <location line="+17"/>
-        <location line="+45"/>
+        <location line="+41"/>
         <source>Open a finished run to review its defects.</source>
         <translation>Öffnen Sie einen abgeschlossenen Lauf, um seine Fehler zu sichten.</translation>
     </message>
     <message>
-        <location line="-39"/>
+        <location line="-35"/>
         <source>&amp;Accept (A)</source>
         <translation>A&amp;kzeptieren (A)</translation>
     </message>
@@ -3452,7 +3492,7 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
         <translation>Tasten: A akzeptieren, R verwerfen, U unsicher, N / P oder Pfeiltasten nächster / vorheriger, Pos1 / Ende, O Overlay, F einpassen, +/- Zoom, Enter Kommentar</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+37"/>
         <source>Opening run %1…</source>
         <translation>Lauf %1 wird geöffnet…</translation>
     </message>
@@ -3464,12 +3504,12 @@ the defect has no stored image</source>
 zu diesem Fehler ist kein Bild gespeichert</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+6"/>
         <source>Loading image…</source>
         <translation>Bild wird geladen…</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+7"/>
         <source>No run open for review.</source>
         <translation>Kein Lauf zur Sichtprüfung geöffnet.</translation>
     </message>
@@ -4238,7 +4278,7 @@ zu diesem Fehler ist kein Bild gespeichert</translation>
 <context>
     <name>specscan::ui::UsersDialog</name>
     <message>
-        <location filename="../ui/users/users_dialog.cpp" line="+55"/>
+        <location filename="../ui/users/users_dialog.cpp" line="+49"/>
         <source>&amp;User name:</source>
         <translation>&amp;Benutzername:</translation>
     </message>

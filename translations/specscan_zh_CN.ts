@@ -4,7 +4,7 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/specscan_main.cpp" line="+160"/>
+        <location filename="../app/gui/specscan_main.cpp" line="+166"/>
         <source>SpecScan: robotic line-scan inspection of glossy free-form parts.</source>
         <translation>SpecScan：光泽自由曲面零件的机器人线扫描检测。</translation>
     </message>
@@ -920,7 +920,7 @@ Frames %5, lines %6, incomplete %7, dropped %8</source>
 <context>
     <name>specscan::ui::HelpBrowser</name>
     <message>
-        <location filename="../ui/main/main_window_records.cpp" line="+345"/>
+        <location filename="../ui/main/main_window_records.cpp" line="+347"/>
         <location filename="../ui/users/help_browser.cpp" line="+100"/>
         <source>&amp;User Guide</source>
         <translation>用户指南(&amp;U)</translation>
@@ -946,57 +946,57 @@ Frames %5, lines %6, incomplete %7, dropped %8</source>
     <name>specscan::ui::HistoryPage</name>
     <message>
         <location filename="../ui/history/history_page.cpp" line="+65"/>
-        <location line="+385"/>
+        <location line="+361"/>
         <source>Pass</source>
         <translation>合格</translation>
     </message>
     <message>
-        <location line="-383"/>
+        <location line="-359"/>
         <source>FAIL</source>
         <translation>不合格</translation>
     </message>
     <message>
         <location line="+4"/>
-        <location line="+381"/>
+        <location line="+357"/>
         <source>Undecided</source>
         <translation>未判定</translation>
     </message>
     <message>
-        <location line="-377"/>
+        <location line="-353"/>
         <source>Interrupted</source>
         <translation>已中断</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+377"/>
+        <location line="+353"/>
         <source>Processing</source>
         <translation>处理中</translation>
     </message>
     <message>
-        <location line="-375"/>
-        <location line="+376"/>
+        <location line="-351"/>
+        <location line="+352"/>
         <source>Completed</source>
         <translation>已完成</translation>
     </message>
     <message>
-        <location line="-374"/>
-        <location line="+375"/>
+        <location line="-350"/>
+        <location line="+351"/>
         <source>Aborted</source>
         <translation>已中止</translation>
     </message>
     <message>
-        <location line="-373"/>
-        <location line="+374"/>
+        <location line="-349"/>
+        <location line="+350"/>
         <source>Failed</source>
         <translation>失败</translation>
     </message>
     <message>
-        <location line="-367"/>
+        <location line="-343"/>
         <source>%1: %2 (%3)</source>
         <translation>%1：%2（%3）</translation>
     </message>
     <message>
-        <location line="+52"/>
+        <location line="+34"/>
         <source>Created</source>
         <translation>创建时间</translation>
     </message>
@@ -1096,7 +1096,7 @@ Frames %5, lines %6, incomplete %7, dropped %8</source>
         <translation>在仿真工作站上记录</translation>
     </message>
     <message>
-        <location line="+193"/>
+        <location line="+187"/>
         <source>From</source>
         <translation>从</translation>
     </message>
@@ -1925,12 +1925,12 @@ Frames %5, lines %6, incomplete %7, dropped %8</source>
         <translation>相机</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Tour</source>
         <translation>巡回路径</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>Coverage</source>
         <translation>覆盖率</translation>
     </message>
@@ -1940,9 +1940,14 @@ Frames %5, lines %6, incomplete %7, dropped %8</source>
         <translation>工作站</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Robot</source>
         <translation>机器人</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Unreachable</source>
+        <translation>不可达</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1978,6 +1983,11 @@ Frames %5, lines %6, incomplete %7, dropped %8</source>
         <location line="+1"/>
         <source>The arm at the path preview&apos;s pose</source>
         <translation>处于路径预览位姿的机械臂</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Passes the arm cannot follow where the part lies, in red</source>
+        <translation>零件所在位置机械臂无法执行的扫描道，红色显示</translation>
     </message>
     <message>
         <location line="+5"/>
@@ -2055,7 +2065,7 @@ Frames %5, lines %6, incomplete %7, dropped %8</source>
         <translation>复核（Ctrl+5）：未打开记录数据库</translation>
     </message>
     <message>
-        <location filename="../ui/main/main_window_records.cpp" line="-205"/>
+        <location filename="../ui/main/main_window_records.cpp" line="-209"/>
         <source>Recipe saved as version %1 in %2</source>
         <translation>配方已保存为版本 %1，位于 %2</translation>
     </message>
@@ -2065,7 +2075,7 @@ Frames %5, lines %6, incomplete %7, dropped %8</source>
         <translation>%1 的复核已完成：%2</translation>
     </message>
     <message>
-        <location line="+77"/>
+        <location line="+81"/>
         <source>No records database is open: there are no accounts to log in to.</source>
         <translation>未打开记录数据库：没有可登录的账户。</translation>
     </message>
@@ -2171,12 +2181,12 @@ Frames %5, lines %6, incomplete %7, dropped %8</source>
     </message>
     <message>
         <location filename="../ui/main/main_window.cpp" line="+37"/>
-        <location line="+119"/>
+        <location line="+130"/>
         <source>Cancelling...</source>
         <translation>正在取消...</translation>
     </message>
     <message>
-        <location line="-90"/>
+        <location line="-101"/>
         <source>Planned %1: %2 regions, %3 patches</source>
         <translation>已规划 %1：%2 个区域，%3 个扫描片</translation>
     </message>
@@ -2191,12 +2201,22 @@ Frames %5, lines %6, incomplete %7, dropped %8</source>
         <translation>规划失败</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+18"/>
+        <source>&lt;br&gt;Reachable by the arm</source>
+        <translation>&lt;br&gt;机械臂可达</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&lt;br&gt;&lt;span style=&apos;color:#e62828&apos;&gt;Unreachable:&lt;/span&gt; %1</source>
+        <translation>&lt;br&gt;&lt;span style=&apos;color:#e62828&apos;&gt;不可达：&lt;/span&gt; %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>&lt;b&gt;Patch %1&lt;/b&gt; (region %2, pass %3 of the tour)&lt;br&gt;%4 × %5 mm, depth %6 mm, max. angle %7°&lt;br&gt;%8 points, %9 lines at %10 kHz, ROI %11 px from %12</source>
         <translation>&lt;b&gt;扫描片 %1&lt;/b&gt;（区域 %2，巡回路径第 %3 道）&lt;br&gt;%4 × %5 mm，深度 %6 mm，最大角度 %7°&lt;br&gt;%8 个点，%9 行，%10 kHz，ROI %11 像素，起始 %12</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+25"/>
         <source>&lt;b&gt;&lt;span style=&apos;color:%1&apos;&gt;■&lt;/span&gt; Region %2&lt;/b&gt;&lt;br&gt;%3 points, %4 patches, max. angle to the mean normal %5°&lt;br&gt;mean normal (%6, %7, %8)</source>
         <translation>&lt;b&gt;&lt;span style=&apos;color:%1&apos;&gt;■&lt;/span&gt; 区域 %2&lt;/b&gt;&lt;br&gt;%3 个点，%4 个扫描片，与平均法向的最大角度 %5°&lt;br&gt;平均法向 (%6, %7, %8)</translation>
     </message>
@@ -2446,22 +2466,27 @@ Frames %5, lines %6, incomplete %7, dropped %8</source>
 <context>
     <name>specscan::ui::PartView</name>
     <message>
-        <location filename="../ui/views/part_view.cpp" line="+649"/>
+        <location filename="../ui/views/part_view.cpp" line="+766"/>
         <source>%1 mm</source>
         <translation>%1 mm</translation>
     </message>
     <message>
         <location line="+108"/>
-        <location line="+609"/>
+        <location line="+623"/>
         <source>No part loaded.
 Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file here.</source>
         <translation>未加载零件。
 请通过“文件 ▸ 打开…”打开网格或 CAD 文件，选择演示零件，或将文件拖放到此处。</translation>
     </message>
     <message>
-        <location line="-311"/>
+        <location line="-345"/>
         <source>Regions N&lt;sub&gt;R&lt;/sub&gt; = %1 (γ = %2°)&lt;br&gt;Patches: %3&lt;br&gt;Coverage: %4 %&lt;br&gt;&lt;span style=&apos;color:#f28b82&apos;&gt;■&lt;/span&gt; not covered (coverage layer)</source>
         <translation>区域 N&lt;sub&gt;R&lt;/sub&gt; = %1（γ = %2°）&lt;br&gt;扫描片：%3&lt;br&gt;覆盖率：%4 %&lt;br&gt;&lt;span style=&apos;color:#f28b82&apos;&gt;■&lt;/span&gt; 未覆盖（覆盖率图层）</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&lt;span style=&apos;color:#e62828&apos;&gt;☒&lt;/span&gt; unreachable where the part lies: %1 of %2 passes</source>
+        <translation>&lt;span style=&apos;color:#e62828&apos;&gt;☒&lt;/span&gt; 零件所在位置不可达：%2 道中 %1 道</translation>
     </message>
 </context>
 <context>
@@ -2542,7 +2567,7 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
 <context>
     <name>specscan::ui::PlanDock</name>
     <message>
-        <location filename="../ui/plan/plan_dock.cpp" line="+179"/>
+        <location filename="../ui/plan/plan_dock.cpp" line="+180"/>
         <location line="+36"/>
         <source>Plan</source>
         <translation>规划</translation>
@@ -2729,6 +2754,11 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
     </message>
     <message>
         <location line="+1"/>
+        <source>Reachable passes</source>
+        <translation>可达扫描道</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Sampling</source>
         <translation>采样</translation>
     </message>
@@ -2774,12 +2804,12 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
     </message>
     <message>
         <location line="+2"/>
-        <location line="+139"/>
+        <location line="+146"/>
         <source>Click a patch or a region point in the 3D view to see its numbers.</source>
         <translation>在三维视图中点击扫描片或区域点以查看其数据。</translation>
     </message>
     <message>
-        <location line="-117"/>
+        <location line="-124"/>
         <source>Change %1</source>
         <translation>更改 %1</translation>
     </message>
@@ -2815,7 +2845,17 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
         <translation>%1 秒</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+1"/>
+        <source>not checked</source>
+        <translation>未检查</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 of %2 (%3 %)</source>
+        <translation>%2 中 %1（%3 %）</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>%1 %</source>
         <translation>%1 %</translation>
     </message>
@@ -3183,18 +3223,18 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
         <translation>未打开记录数据库。</translation>
     </message>
     <message>
-        <location line="+33"/>
-        <location line="+29"/>
+        <location line="+41"/>
+        <location line="+32"/>
         <source>No run is open for review.</source>
         <translation>没有打开待复核的运行。</translation>
     </message>
     <message>
-        <location line="-26"/>
+        <location line="-29"/>
         <source>Log in to record review decisions (the review records who decided).</source>
         <translation>请登录以记录复核决定（复核会记录由谁做出决定）。</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+9"/>
         <source>Defect %1 is not listed in this review.</source>
         <translation>缺陷 %1 不在本次复核列表中。</translation>
     </message>
@@ -3207,7 +3247,7 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
 <context>
     <name>specscan::ui::ReviewPage</name>
     <message>
-        <location filename="../ui/review/review_page.cpp" line="+29"/>
+        <location filename="../ui/review/review_page.cpp" line="+30"/>
         <source>Scratch</source>
         <translation>划痕</translation>
     </message>
@@ -3303,7 +3343,7 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
         <translation>待定</translation>
     </message>
     <message>
-        <location line="+62"/>
+        <location line="+55"/>
         <source>%1  %2 mm  %3</source>
         <translation>%1  %2 mm  %3</translation>
     </message>
@@ -3348,7 +3388,7 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
         <translation>复核未完成：%1</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>image not available
 %1</source>
         <translation>图像不可用
@@ -3356,12 +3396,12 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
     </message>
     <message>
         <location line="+17"/>
-        <location line="+45"/>
+        <location line="+41"/>
         <source>Open a finished run to review its defects.</source>
         <translation>打开一个已完成的运行以复核其缺陷。</translation>
     </message>
     <message>
-        <location line="-39"/>
+        <location line="-35"/>
         <source>&amp;Accept (A)</source>
         <translation>接受(&amp;A)</translation>
     </message>
@@ -3451,7 +3491,7 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
         <translation>按键：A 接受，R 拒绝，U 不确定，N / P 或方向键 下一个 / 上一个，Home / End，O 叠加显示，F 适应窗口，+/- 缩放，Enter 备注</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+37"/>
         <source>Opening run %1…</source>
         <translation>正在打开运行 %1…</translation>
     </message>
@@ -3463,12 +3503,12 @@ the defect has no stored image</source>
 该缺陷没有存储图像</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+6"/>
         <source>Loading image…</source>
         <translation>正在加载图像…</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+7"/>
         <source>No run open for review.</source>
         <translation>没有打开待复核的运行。</translation>
     </message>
@@ -4236,7 +4276,7 @@ the defect has no stored image</source>
 <context>
     <name>specscan::ui::UsersDialog</name>
     <message>
-        <location filename="../ui/users/users_dialog.cpp" line="+55"/>
+        <location filename="../ui/users/users_dialog.cpp" line="+49"/>
         <source>&amp;User name:</source>
         <translation>用户名(&amp;U)：</translation>
     </message>

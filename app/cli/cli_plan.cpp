@@ -77,6 +77,14 @@ core::Result<core::PlanParams> planParams(const QCommandLineParser& p) {
     params.segmentation.seed = s;
     params.exterior.seed = s;
   }
+  if (p.isSet("coverage-rounds")) {
+    bool ok = false;
+    const int n = p.value("coverage-rounds").toInt(&ok);
+    if (!ok || n < 1 || n > 16)
+      return core::Error(core::ErrorCode::kInvalidArgument,
+                         "--coverage-rounds must be a whole number in [1, 16]");
+    params.coverageRounds = n;
+  }
   if (p.isSet("strategy")) {
     const QString s = p.value("strategy");
     if (s == "paper")
@@ -352,6 +360,11 @@ void addPlanOptions(QCommandLineParser& parser) {
   parser.addOption({"samples", "Number of surface samples (>= 100); default 20000.", "N"});
   parser.addOption({"density", "Surface samples per mm^2 instead of --samples.", "D"});
   parser.addOption({"seed", "Random seed (the same seed gives the same plan); default 1.", "S"});
+  parser.addOption(
+      {"coverage-rounds",
+       "Plan / measure coverage / gap-fill rounds, the last one measured on a fresh sample; default " +
+           QString::number(core::PlanParams{}.coverageRounds) + ".",
+       "N"});
   parser.addOption(
       {"strategy", "Segmentation: paper (Algorithm 1 as written) or fast (default).", "paper|fast"});
   parser.addOption(

@@ -106,7 +106,8 @@ class TestCliPlan : public QObject {
           QStringList{"--beta", "90"}, QStringList{"--samples", "99"}, QStringList{"--working-distance", "0"},
           QStringList{"--f-number", "-1"}, QStringList{"--focal-length", "abc"},
           QStringList{"--strategy", "magic"}, QStringList{"--speed", "5"},
-          QStringList{"--samples", "1000", "--density", "1"}}) {
+          QStringList{"--samples", "1000", "--density", "1"}, QStringList{"--coverage-rounds", "0"},
+          QStringList{"--coverage-rounds", "x"}}) {
       const auto r = run(QStringList{"plan", "demo:mouse"} + args);
       QVERIFY2(r.exitCode == 2, qPrintable(args.join(' ')));
       QVERIFY(r.err.startsWith("specscan-cli: error: "));

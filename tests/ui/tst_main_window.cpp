@@ -143,7 +143,16 @@ void TestMainWindow::opensDemoMirrorAndRendersIt() {
   QVERIFY2(text.contains(QLatin1String("demo:mirror")), qPrintable(text));
   QVERIFY2(text.contains(QLatin1String(" mm")), qPrintable(text));
   QVERIFY2(text.contains(QLatin1String("triangles")), qPrintable(text));
-  QCOMPARE(window_->partStatusText(), text);
+  QCOMPARE(window_->partStatusText(), label->toolTip());  // the full text; the label may elide it
+  // The status bar's labels sit side by side, never over each other.
+  QCoreApplication::processEvents();
+  const QList<QLabel*> labels = window_->statusBar()->findChildren<QLabel*>();
+  for (QLabel* a : labels)
+    for (QLabel* b : labels)
+      if (a != b && a->isVisible() && b->isVisible() && a->parentWidget() == b->parentWidget() &&
+          !a->text().isEmpty() && !b->text().isEmpty())
+        QVERIFY2(!a->geometry().intersects(b->geometry()),
+                 qPrintable(a->objectName() + " overlaps " + b->objectName()));
   QVERIFY(window_->windowTitle().contains(QLatin1String("demo:mirror")));
 
   // The part dock shows the import and the topology.

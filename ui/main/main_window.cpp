@@ -67,6 +67,7 @@ namespace {
 
 constexpr double kMmPerMetre = 1000.0;
 constexpr int kProgressSteps = 1000;
+constexpr int kPartLabelMaxWidth = 380;  ///< status bar part text, px (elided beyond)
 
 /// Demo parts offered in File > Open Demo Part, with their translated menu labels.
 struct DemoPart {
@@ -311,9 +312,9 @@ void MainWindow::createStatusBar() {
   partLabel_->setObjectName(QStringLiteral("partStatusLabel"));
   partLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   partLabel_->setContentsMargins(6, 0, 6, 0);
-  // The part's text gives way on a narrow window (its full text is in the tooltip).
-  partLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
-  partLabel_->setMinimumWidth(120);
+  // The part's text is elided to a bounded width (its full text is in the tooltip), so the labels beside it
+  // keep their place on any window width.
+  partLabel_->setMaximumWidth(kPartLabelMaxWidth);
 
   statusBar()->addPermanentWidget(progress_);
   statusBar()->addPermanentWidget(cancelButton_);
@@ -806,22 +807,24 @@ QString MainWindow::currentSource() const {
 }
 
 QString MainWindow::partStatusText() const {
-  return partLabel_->text();
+  return partLabel_->toolTip();
 }
 
 void MainWindow::updatePartLabel() {
-  if (!part_) {
-    partLabel_->setText(tr("No part loaded"));
-    return;
+  QString text = tr("No part loaded");
+  if (part_) {
+    const QLocale locale;
+    Eigen::Vector3d size = Eigen::Vector3d::Zero();
+    if (!part_->stats.bounds.isEmpty()) size = part_->stats.bounds.sizes() * kMmPerMetre;
+    text = tr("%1 — %2 × %3 × %4 mm, %5 triangles")
+               .arg(part_->source, locale.toString(size.x(), 'f', 1), locale.toString(size.y(), 'f', 1),
+                    locale.toString(size.z(), 'f', 1),
+                    locale.toString(static_cast<qulonglong>(part_->stats.triangles)));
   }
-  const QLocale locale;
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();
-  if (!part_->stats.bounds.isEmpty()) size = part_->stats.bounds.sizes() * kMmPerMetre;
-  partLabel_->setText(tr("%1 — %2 × %3 × %4 mm, %5 triangles")
-                          .arg(part_->source, locale.toString(size.x(), 'f', 1),
-                               locale.toString(size.y(), 'f', 1), locale.toString(size.z(), 'f', 1),
-                               locale.toString(static_cast<qulonglong>(part_->stats.triangles))));
-  partLabel_->setToolTip(partLabel_->text());
+  const int room =
+      kPartLabelMaxWidth - partLabel_->contentsMargins().left() - partLabel_->contentsMargins().right();
+  partLabel_->setText(partLabel_->fontMetrics().elidedText(text, Qt::ElideMiddle, room));
+  partLabel_->setToolTip(text);
 }
 
 void MainWindow::updateTitle() {

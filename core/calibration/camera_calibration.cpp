@@ -7,6 +7,33 @@
 
 namespace specscan::core {
 
+namespace {
+
+// The OpenCV calibration flags of the options (beside CALIB_USE_INTRINSIC_GUESS).
+int calibrationFlags(const CameraCalibrationOptions& options) {
+  int flags = 0;
+  if (options.fixAspectRatio) flags |= cv::CALIB_FIX_ASPECT_RATIO;
+  if (options.zeroTangential) flags |= cv::CALIB_ZERO_TANGENT_DIST;
+  if (options.distortionTerms < 3) flags |= cv::CALIB_FIX_K3;
+  if (options.distortionTerms < 2) flags |= cv::CALIB_FIX_K1 | cv::CALIB_FIX_K2;
+  return flags;
+}
+
+// The solved camera matrix K and distortion D as intrinsics of the images' size.
+CameraIntrinsics intrinsicsFrom(const cv::Mat& K, const cv::Mat& D, const CameraIntrinsics& initial) {
+  CameraIntrinsics k;
+  k.width = initial.width;
+  k.height = initial.height;
+  k.fx = K.at<double>(0, 0);
+  k.fy = K.at<double>(1, 1);
+  k.cx = K.at<double>(0, 2);
+  k.cy = K.at<double>(1, 2);
+  k.distortion.assign(D.begin<double>(), D.end<double>());
+  return k;
+}
+
+}  // namespace
+
 Result<CameraCalibrationResult> calibrateCamera(const std::vector<ImageView>& images,
                                                 const std::vector<std::string>& labels,
                                                 const BoardSpec& board, const CameraIntrinsics& initial,
@@ -61,24 +88,13 @@ Result<CameraCalibrationResult> calibrateCamera(const std::vector<ImageView>& im
       if (result.imagesUsed < options.minImages)
         return fail(ErrorCode::kEmpty, "board found in only " + std::to_string(result.imagesUsed) +
                                            " images, need " + std::to_string(options.minImages));
-      int flags = cv::CALIB_USE_INTRINSIC_GUESS;
-      if (options.fixAspectRatio) flags |= cv::CALIB_FIX_ASPECT_RATIO;
-      if (options.zeroTangential) flags |= cv::CALIB_ZERO_TANGENT_DIST;
-      if (options.distortionTerms < 3) flags |= cv::CALIB_FIX_K3;
-      if (options.distortionTerms < 2) flags |= cv::CALIB_FIX_K1 | cv::CALIB_FIX_K2;
+      const int flags = cv::CALIB_USE_INTRINSIC_GUESS | calibrationFlags(options);
       cv::Mat K = calibration_internal::cameraMatrix(initial), D = cv::Mat::zeros(1, 5, CV_64F);
       result.rmsPx = cv::aruco::calibrateCameraCharuco(allCorners, allIds, cvBoard,
                                                        cv::Size(initial.width, initial.height), K, D,
                                                        cv::noArray(), cv::noArray(), flags);
-      CameraIntrinsics& k = result.intrinsics;
-      k.width = initial.width;
-      k.height = initial.height;
-      k.fx = K.at<double>(0, 0);
-      k.fy = K.at<double>(1, 1);
-      k.cx = K.at<double>(0, 2);
-      k.cy = K.at<double>(1, 2);
-      k.distortion.assign(D.begin<double>(), D.end<double>());
-      if (auto v = validateCameraIntrinsics(k); !v)
+      result.intrinsics = intrinsicsFrom(K, D, initial);
+      if (auto v = validateCameraIntrinsics(result.intrinsics); !v)
         return fail(ErrorCode::kCorruptData,
                     "the calibration diverged (" + v.error().message +
                         "): use more images with the board tilted and near the corners");
@@ -129,24 +145,13 @@ Result<CameraCalibrationResult> calibrateCamera(const std::vector<ImageView>& im
     if (result.imagesUsed < options.minImages)
       return fail(ErrorCode::kEmpty, "board found in only " + std::to_string(result.imagesUsed) +
                                          " images, need " + std::to_string(options.minImages));
-    int flags = cv::CALIB_USE_INTRINSIC_GUESS;
-    if (options.fixAspectRatio) flags |= cv::CALIB_FIX_ASPECT_RATIO;
-    if (options.zeroTangential) flags |= cv::CALIB_ZERO_TANGENT_DIST;
-    if (options.distortionTerms < 3) flags |= cv::CALIB_FIX_K3;
-    if (options.distortionTerms < 2) flags |= cv::CALIB_FIX_K1 | cv::CALIB_FIX_K2;
+    const int flags = cv::CALIB_USE_INTRINSIC_GUESS | calibrationFlags(options);
     cv::Mat K = calibration_internal::cameraMatrix(initial), D = cv::Mat::zeros(1, 5, CV_64F);
     result.rmsPx = cv::aruco::calibrateCameraAruco(allCorners, allIds, counter, cvBoard,
                                                    cv::Size(initial.width, initial.height), K, D,
                                                    cv::noArray(), cv::noArray(), flags);
-    CameraIntrinsics& k = result.intrinsics;
-    k.width = initial.width;
-    k.height = initial.height;
-    k.fx = K.at<double>(0, 0);
-    k.fy = K.at<double>(1, 1);
-    k.cx = K.at<double>(0, 2);
-    k.cy = K.at<double>(1, 2);
-    k.distortion.assign(D.begin<double>(), D.end<double>());
-    if (auto v = validateCameraIntrinsics(k); !v)
+    result.intrinsics = intrinsicsFrom(K, D, initial);
+    if (auto v = validateCameraIntrinsics(result.intrinsics); !v)
       return fail(ErrorCode::kCorruptData,
                   "the calibration diverged (" + v.error().message +
                       "): use more images with the board tilted and near the corners");

@@ -8,6 +8,7 @@
 #include <numeric>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 namespace specscan::core {
 
@@ -547,23 +548,40 @@ struct UnionFind {
 // - they cross inside at least one of them (an X or a T; a bent scratch is two lines meeting at their
 //   ends, a V, and stays one), at a point of the region (tangents of one curved stroke meet off it).
 // Pixels in both bands (the crossing) belong to both lines; the others to the nearer line.
-std::vector<std::vector<cv::Point>> splitCrossingLines(const cv::Mat& region, const Detection& d,
-                                                       const DetectorParams& p) {
-  const Detection::OrientedBox& o = d.orientedBox;
-  if (d.areaPx > 0.5 * (o.length + 1.0) * (o.width + 1.0)) return {};
+// What both crossing splits start from: the region's pixels, its copy with a 1-px empty border and the band
+// half-width of its strokes. Nothing when the region cannot be two strokes: it fills half its minimum-area
+// rectangle or more (a line or a blob fills it), or has fewer than 2 minAreaPx pixels.
+struct StrokeRegion {
   std::vector<cv::Point> pts;
-  cv::findNonZero(region, pts);
-  const int n = static_cast<int>(pts.size());
-  if (n < 2 * p.minAreaPx) return {};
+  cv::Mat padded;
+  double halfWidth = 0.0;
+};
+std::optional<StrokeRegion> strokeRegion(const cv::Mat& region, const Detection& d, const DetectorParams& p) {
+  const Detection::OrientedBox& o = d.orientedBox;
+  if (d.areaPx > 0.5 * (o.length + 1.0) * (o.width + 1.0)) return std::nullopt;
+  StrokeRegion out;
+  cv::findNonZero(region, out.pts);
+  const int n = static_cast<int>(out.pts.size());
+  if (n < 2 * p.minAreaPx) return std::nullopt;
   // Band half-width: a stroke's distances to the background spread evenly up to half its width, so their
   // median is about a quarter of it (the crossing, a small part, hardly moves the median); 1.5 px slack.
-  cv::Mat padded, dist;
-  cv::copyMakeBorder(region, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
-  cv::distanceTransform(padded, dist, cv::DIST_L2, 3);
+  cv::Mat dist;
+  cv::copyMakeBorder(region, out.padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::distanceTransform(out.padded, dist, cv::DIST_L2, 3);
   std::vector<float> dv(static_cast<size_t>(n));
-  for (int k = 0; k < n; ++k) dv[k] = dist.at<float>(pts[k].y + 1, pts[k].x + 1);
+  for (int k = 0; k < n; ++k) dv[k] = dist.at<float>(out.pts[k].y + 1, out.pts[k].x + 1);
   std::nth_element(dv.begin(), dv.begin() + n / 2, dv.end());
-  const double hw = 2.0 * dv[static_cast<size_t>(n / 2)] + 1.5;
+  out.halfWidth = 2.0 * dv[static_cast<size_t>(n / 2)] + 1.5;
+  return out;
+}
+
+std::vector<std::vector<cv::Point>> splitCrossingLines(const cv::Mat& region, const Detection& d,
+                                                       const DetectorParams& p) {
+  auto stroke = strokeRegion(region, d, p);
+  if (!stroke) return {};
+  const std::vector<cv::Point>& pts = stroke->pts;
+  const int n = static_cast<int>(pts.size());
+  const double hw = stroke->halfWidth;
   const int R = static_cast<int>(std::ceil(std::hypot(region.cols, region.rows))) + 2;
   const int win = std::max(1, static_cast<int>(std::lround(2.0 * hw)));
   struct Line {
@@ -728,19 +746,11 @@ constexpr double kMaxBendDeg = 35.0;
 
 std::vector<std::vector<cv::Point>> splitCrossingSkeleton(const cv::Mat& region, const Detection& d,
                                                           const DetectorParams& p) {
-  const Detection::OrientedBox& o = d.orientedBox;
-  if (d.areaPx > 0.5 * (o.length + 1.0) * (o.width + 1.0)) return {};
-  std::vector<cv::Point> pts;
-  cv::findNonZero(region, pts);
-  const int n = static_cast<int>(pts.size());
-  if (n < 2 * p.minAreaPx) return {};
-  cv::Mat padded, dist;
-  cv::copyMakeBorder(region, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
-  cv::distanceTransform(padded, dist, cv::DIST_L2, 3);
-  std::vector<float> dv(static_cast<size_t>(n));
-  for (int k = 0; k < n; ++k) dv[k] = dist.at<float>(pts[k].y + 1, pts[k].x + 1);
-  std::nth_element(dv.begin(), dv.begin() + n / 2, dv.end());
-  const double hw = 2.0 * dv[static_cast<size_t>(n / 2)] + 1.5;  // band half-width, as for the Hough split
+  auto stroke = strokeRegion(region, d, p);
+  if (!stroke) return {};
+  const std::vector<cv::Point>& pts = stroke->pts;
+  const cv::Mat& padded = stroke->padded;
+  const double hw = stroke->halfWidth;
 
   cv::Mat skel = padded.clone();
   thinMask(skel);

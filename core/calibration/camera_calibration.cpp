@@ -47,6 +47,14 @@ Result<CameraCalibrationResult> calibrateCamera(const std::vector<ImageView>& im
   if (options.minImages < 3) return fail(ErrorCode::kInvalidArgument, "at least 3 images must be required");
   if (!labels.empty() && labels.size() != images.size())
     return fail(ErrorCode::kInvalidArgument, "give one label per image or none");
+  auto labelOf = [&](size_t i) { return labels.empty() ? "image " + std::to_string(i) : labels[i]; };
+  // Every image has the size of the intrinsics it is calibrated for (empty images are skipped below).
+  for (size_t i = 0; i < images.size(); ++i)
+    if (!images[i].empty() && (images[i].width != initial.width || images[i].height != initial.height))
+      return fail(ErrorCode::kInvalidArgument, labelOf(i) + " is " + std::to_string(images[i].width) + " x " +
+                                                   std::to_string(images[i].height) + " px, expected " +
+                                                   std::to_string(initial.width) + " x " +
+                                                   std::to_string(initial.height));
   CameraCalibrationResult result;
   if (board.charuco()) {
     // ChArUco: the interpolated, sub-pixel chessboard corners of every image (the initial intrinsics
@@ -58,16 +66,11 @@ Result<CameraCalibrationResult> calibrateCamera(const std::vector<ImageView>& im
     std::vector<std::vector<int>> allIds;
     try {
       for (size_t i = 0; i < images.size(); ++i) {
-        const std::string label = labels.empty() ? "image " + std::to_string(i) : labels[i];
+        const std::string label = labelOf(i);
         if (images[i].empty()) {
           result.skipped.push_back(label + ": empty image");
           continue;
         }
-        if (images[i].width != initial.width || images[i].height != initial.height)
-          return fail(ErrorCode::kInvalidArgument, label + " is " + std::to_string(images[i].width) + " x " +
-                                                       std::to_string(images[i].height) + " px, expected " +
-                                                       std::to_string(initial.width) + " x " +
-                                                       std::to_string(initial.height));
         auto corners = detectCharucoCorners(images[i], guide, board);
         if (!corners) return fail(corners.error().code, label + ": " + corners.error().message);
         if (corners->size() < 6) {
@@ -109,16 +112,11 @@ Result<CameraCalibrationResult> calibrateCamera(const std::vector<ImageView>& im
   std::vector<int> allIds, counter;
   try {
     for (size_t i = 0; i < images.size(); ++i) {
-      const std::string label = labels.empty() ? "image " + std::to_string(i) : labels[i];
+      const std::string label = labelOf(i);
       if (images[i].empty()) {
         result.skipped.push_back(label + ": empty image");
         continue;
       }
-      if (images[i].width != initial.width || images[i].height != initial.height)
-        return fail(ErrorCode::kInvalidArgument, label + " is " + std::to_string(images[i].width) + " x " +
-                                                     std::to_string(images[i].height) + " px, expected " +
-                                                     std::to_string(initial.width) + " x " +
-                                                     std::to_string(initial.height));
       // The board's own detector (edge-line corner refinement, unbiased on rendered and real edges); no
       // distortion model yet: that is what this calibration estimates.
       auto markers = detectBoardMarkers(images[i], board);

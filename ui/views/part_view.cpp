@@ -900,6 +900,23 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
   r->AddActor(d_->actor);
 
   // Plan layers. Points and lines are unlit flat colours so they read the same from every side.
+  // The level-of-detail actor of layer k: unlit, direct colours per point (clouds) or per cell (outlines).
+  auto addLodActor = [&](int k, bool pointColours) {
+    vtkPolyDataMapper* lm = d_->lodMappers[k];
+    if (pointColours)
+      lm->SetScalarModeToUsePointData();
+    else
+      lm->SetScalarModeToUseCellData();
+    lm->SetColorModeToDirectScalars();
+    lm->ScalarVisibilityOn();
+    vtkActor* la = d_->lodActors[k];
+    la->SetMapper(lm);
+    la->PickableOff();
+    la->SetVisibility(false);
+    la->GetProperty()->LightingOff();
+    r->AddActor(la);
+    return la;
+  };
   for (int k = 0; k < kPlanLayerCount; ++k) {
     vtkPolyDataMapper* m = d_->layerMappers[k];
     m->SetScalarModeToUseCellData();
@@ -915,16 +932,7 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
       // Plain unlit vertices coloured per point; 1 M of them at 2 px stay affordable under a software OpenGL.
       m->SetScalarModeToUsePointData();
       p->LightingOff();
-      vtkPolyDataMapper* lm = d_->lodMappers[k];
-      lm->SetScalarModeToUsePointData();
-      lm->SetColorModeToDirectScalars();
-      lm->ScalarVisibilityOn();
-      vtkActor* la = d_->lodActors[k];
-      la->SetMapper(lm);
-      la->PickableOff();
-      la->SetVisibility(false);
-      la->GetProperty()->LightingOff();
-      r->AddActor(la);
+      addLodActor(k, true);
     } else if (layer == PlanLayer::kCell) {
       p->LightingOff();  // shading baked into the face colours (preparePlan)
     } else if (layer == PlanLayer::kRobot) {
@@ -937,17 +945,7 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
     }
     if (layer == PlanLayer::kPatches) {
       // The level of detail of a large plan: the outlines alone, 1 px (no geometry-shader wide lines).
-      vtkPolyDataMapper* lm = d_->lodMappers[k];
-      lm->SetScalarModeToUseCellData();
-      lm->SetColorModeToDirectScalars();
-      lm->ScalarVisibilityOn();
-      vtkActor* la = d_->lodActors[k];
-      la->SetMapper(lm);
-      la->PickableOff();
-      la->SetVisibility(false);
-      la->GetProperty()->SetLineWidth(1.0F);
-      la->GetProperty()->LightingOff();
-      r->AddActor(la);
+      addLodActor(k, false)->GetProperty()->SetLineWidth(1.0F);
     }
     r->AddActor(a);
   }

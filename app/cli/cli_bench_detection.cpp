@@ -594,6 +594,7 @@ int simulatedScans(const SimOptions& opt) {
                   {"solidity", det.solidity},
                   {"edge_sharpness", det.edgeSharpness},
                   {"peak_ratio", det.peakRatio},
+                  {"peak_ratio_across", det.peakRatioAcross},
                   {"mean", det.meanIntensity},
                   {"max", det.maxIntensity},
                   {"png", dumpName("fp", det.box)}});

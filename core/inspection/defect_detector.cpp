@@ -67,6 +67,11 @@ DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy) 
     p.backgroundOpeningCells = 10;
     p.mergeRelative = 0.5;
     p.mergeCurveTurnDeg = 20.0;
+    // A curved scratch's dash of 18 x 22 px measured elongation 2.5 (bottle pass 421); a dent's arcs that
+    // close on a scratch's end are rare, pits are round (below 2).
+    p.mergeDashMinElongation = 2.0;
+    p.mergeOutlineGap = true;
+    p.mergeMaxScratchAngleDeg = 20.0;
     p.dustMaxExtentPx = 7;
     p.minEdgeStep = 6.0;
     // Highlights measured 0.04-0.16 (mouse and bottle, elongated ones up to 0.16), dents 0.146 and more,
@@ -82,6 +87,8 @@ DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy) 
     // missed the bottle's curved, wide crossings; see docs/detection.md).
     p.splitMinAngleDeg = 20.0;
     p.splitBySkeleton = true;
+    p.splitOwnStrokeWidth = true;
+    p.maxPeakRatioAcross = 1.6;
   }
   if (preset == DetectorPreset::kBrightFieldPitting) {
     // Chosen by a sweep on BSData's 70 labelled images (no held-out split; see `bench detection`): pits are
@@ -136,6 +143,11 @@ Result<void> validateParams(const DetectorParams& p) {
   if (!(p.mergeRelative >= 0.0 && p.mergeRelative <= 10.0)) return bad("mergeRelative must be in [0, 10]");
   if (!(p.mergeCurveTurnDeg >= 0.0 && p.mergeCurveTurnDeg <= 45.0))
     return bad("mergeCurveTurnDeg must be in [0, 45] degrees (0 = off)");
+  if (!(p.mergeDashMinElongation == 0.0 ||
+        (p.mergeDashMinElongation >= 1.0 && p.mergeDashMinElongation <= 100.0)))
+    return bad("mergeDashMinElongation must be 0 (off) or in [1, 100]");
+  if (!(p.mergeMaxScratchAngleDeg >= 0.0 && p.mergeMaxScratchAngleDeg <= 90.0))
+    return bad("mergeMaxScratchAngleDeg must be in [0, 90] degrees (0 = off)");
   if (p.dustMaxExtentPx < 0) return bad("dustMaxExtentPx must be >= 0");
   if (!(p.minEdgeStep >= 0.0 && p.minEdgeStep <= 255.0)) return bad("minEdgeStep must be in [0, 255]");
   if (!(p.minEdgeSharpness >= 0.0 && p.minEdgeSharpness <= 10.0))
@@ -149,6 +161,8 @@ Result<void> validateParams(const DetectorParams& p) {
     return bad("splitMinAngleDeg must be 0 (off) or in [5, 90] degrees");
   if (!(p.maxPeakRatio == 0.0 || (p.maxPeakRatio >= 1.0 && p.maxPeakRatio <= 100.0)))
     return bad("maxPeakRatio must be 0 (off) or in [1, 100]");
+  if (!(p.maxPeakRatioAcross == 0.0 || (p.maxPeakRatioAcross >= 1.0 && p.maxPeakRatioAcross <= 100.0)))
+    return bad("maxPeakRatioAcross must be 0 (off) or in [1, 100]");
   if (!(p.minPeakEdgeSharpness >= 0.0 && p.minPeakEdgeSharpness <= 10.0))
     return bad("minPeakEdgeSharpness must be in [0, 10]");
   if (!(p.scratchElongation >= 1.0)) return bad("scratchElongation must be >= 1");
@@ -336,6 +350,50 @@ double outlineGradient(const cv::Mat& filled, const cv::Rect& roi, const cv::Mat
   const size_t k = (g.size() * 9) / 10;
   std::nth_element(g.begin(), g.begin() + static_cast<std::ptrdiff_t>(k), g.end());
   return g[k];
+}
+
+// The peak ratio of an elongated region across its length: the region is cut into slices along its long
+// axis (each as long as the region is wide, so a slice holds whole cross-sections), and in each slice the
+// 95th percentile of the smoothed grey level above the local background is divided by its mean; the median
+// over the slices is returned (0 when no slice holds enough pixels). A scratch whose brightness fades along
+// its length is peaked along it but flat across every slice; a glint's lobe peaks across it as well.
+// `region` covers `rect` (window coordinates); the background is the cell value under each pixel.
+double acrossPeakRatio(const cv::Mat& region, const cv::Rect& rect, const cv::Mat& smooth8,
+                       const cv::Mat& bg8, int f, int windowY0, const Detection& d, bool bright) {
+  const Detection::OrientedBox& o = d.orientedBox;
+  const double slice = std::max(4.0, o.width + 1.0);
+  const int bins = std::max(1, static_cast<int>(std::ceil((o.length + 1.0) / slice)));
+  const double ca = std::cos(o.angle), sa = std::sin(o.angle);
+  std::vector<std::vector<float>> vals(static_cast<size_t>(bins));
+  for (int y = 0; y < rect.height; ++y) {
+    const std::uint8_t* m = region.ptr<std::uint8_t>(y);
+    const std::uint8_t* v = smooth8.ptr<std::uint8_t>(rect.y + y) + rect.x;
+    const int cy = std::min((rect.y + y) / f, bg8.rows - 1);
+    const std::uint8_t* b = bg8.ptr<std::uint8_t>(cy);
+    for (int x = 0; x < rect.width; ++x) {
+      if (!m[x]) continue;
+      const int cx = std::min((rect.x + x) / f, bg8.cols - 1);
+      const double t =
+          (rect.x + x - o.cx) * ca + (rect.y + y + windowY0 - o.cy) * sa + 0.5 * (o.length + 1.0);
+      const int k = std::clamp(static_cast<int>(t / slice), 0, bins - 1);
+      const float above = static_cast<float>(v[x]) - static_cast<float>(b[cx]);
+      vals[k].push_back(bright ? above : -above);
+    }
+  }
+  std::vector<double> ratios;
+  for (std::vector<float>& s : vals) {
+    if (s.size() < 8) continue;
+    double sum = 0.0;
+    for (float a : s) sum += a;
+    const double mean = sum / static_cast<double>(s.size());
+    const size_t q = std::min(s.size() - 1, static_cast<size_t>(std::ceil(0.95 * s.size())) - 1);
+    std::nth_element(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(q), s.end());
+    ratios.push_back(s[q] / std::max(1.0, mean));
+  }
+  if (ratios.empty()) return 0.0;
+  std::nth_element(ratios.begin(), ratios.begin() + static_cast<std::ptrdiff_t>(ratios.size() / 2),
+                   ratios.end());
+  return ratios[ratios.size() / 2];
 }
 
 // The minimum-area rectangle of `pts` (whole-image pixel centres) into d.orientedBox and d.elongation.
@@ -554,6 +612,7 @@ struct UnionFind {
 struct StrokeRegion {
   std::vector<cv::Point> pts;
   cv::Mat padded;
+  cv::Mat dist;  ///< distance to the background over `padded`
   double halfWidth = 0.0;
 };
 std::optional<StrokeRegion> strokeRegion(const cv::Mat& region, const Detection& d, const DetectorParams& p) {
@@ -565,9 +624,9 @@ std::optional<StrokeRegion> strokeRegion(const cv::Mat& region, const Detection&
   if (n < 2 * p.minAreaPx) return std::nullopt;
   // Band half-width: a stroke's distances to the background spread evenly up to half its width, so their
   // median is about a quarter of it (the crossing, a small part, hardly moves the median); 1.5 px slack.
-  cv::Mat dist;
   cv::copyMakeBorder(region, out.padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
-  cv::distanceTransform(out.padded, dist, cv::DIST_L2, 3);
+  cv::distanceTransform(out.padded, out.dist, cv::DIST_L2, 3);
+  const cv::Mat& dist = out.dist;
   std::vector<float> dv(static_cast<size_t>(n));
   for (int k = 0; k < n; ++k) dv[k] = dist.at<float>(out.pts[k].y + 1, out.pts[k].x + 1);
   std::nth_element(dv.begin(), dv.begin() + n / 2, dv.end());
@@ -743,6 +802,22 @@ void thinMask(cv::Mat& m) {
 // curved stroke is followed by its local tangent. Each pixel goes to the line whose centre line is nearer;
 // pixels within a band half-width of both (the crossing) belong to both.
 constexpr double kMaxBendDeg = 35.0;
+// A stroke whose own half-width is below this fraction of the other's is a thinner scratch.
+constexpr double kThinnerStroke = 0.6;
+
+// The band half-width of one stroke of a region, read along its centre line (skeleton pixels `path`, in the
+// coordinates of `dist`): twice the median distance to the background plus 1.5 px, as strokeRegion() does
+// over all pixels, but never more than the region's `hw`. A thin scratch that meets a wide one is judged by
+// its own width: its stub is a line of its own, not a spur of the wide stroke (whose end forks and bulges
+// lie inside the wide stroke and read its width).
+double ownHalfWidth(const std::vector<cv::Point>& path, const cv::Mat& dist, double hw) {
+  if (path.empty()) return hw;
+  std::vector<float> dv;
+  dv.reserve(path.size());
+  for (const cv::Point& q : path) dv.push_back(dist.at<float>(q));
+  std::nth_element(dv.begin(), dv.begin() + static_cast<std::ptrdiff_t>(dv.size() / 2), dv.end());
+  return std::min(hw, 2.0 * dv[dv.size() / 2] + 1.5);
+}
 
 std::vector<std::vector<cv::Point>> splitCrossingSkeleton(const cv::Mat& region, const Detection& d,
                                                           const DetectorParams& p) {
@@ -838,12 +913,12 @@ std::vector<std::vector<cv::Point>> splitCrossingSkeleton(const cv::Mat& region,
   }
   const int N = nodes;
   auto isEnd = [&](int id) { return id >= nJ; };
-  // Spurs: free-ending branches shorter than three half-widths.
-  const double spur = 3.0 * hw;
+  // Spurs: free-ending branches shorter than three half-widths (their own with splitOwnStrokeWidth).
   std::vector<char> keep(branches.size(), 1);
   for (size_t i = 0; i < branches.size(); ++i) {
     const Branch& br = branches[i];
-    if ((isEnd(br.a) || isEnd(br.b)) && static_cast<double>(br.path.size()) < spur) keep[i] = 0;
+    const double own = p.splitOwnStrokeWidth ? ownHalfWidth(br.path, stroke->dist, hw) : hw;
+    if ((isEnd(br.a) || isEnd(br.b)) && static_cast<double>(br.path.size()) < 3.0 * own) keep[i] = 0;
   }
   // Junctions joined by a short branch are one crossing.
   UnionFind uf(N);
@@ -987,24 +1062,35 @@ std::vector<std::vector<cv::Point>> splitCrossingSkeleton(const cv::Mat& region,
   }
   // Centre lines of the two lines; each must be long enough for a scratch.
   std::vector<cv::Mat> far(2);
+  double own[2] = {hw, hw}, len[2] = {0.0, 0.0};
   for (int k = 0; k < 2; ++k) {
     cv::Mat line(H, W, CV_8U, cv::Scalar(255));
-    double len = 0.0;
+    std::vector<cv::Point> centreLine;
     for (int ai : lineArms[k]) {
       const Arm& arm = armInfo[ai];
-      len += static_cast<double>(arm.path.size());
+      len[k] += static_cast<double>(arm.path.size());
+      centreLine.insert(centreLine.end(), arm.path.begin(), arm.path.end());
       for (const cv::Point& q : arm.path) line.at<std::uint8_t>(q) = 0;
       cv::line(line, cv::Point(cvRound(centre.x), cvRound(centre.y)), arm.path.front(), cv::Scalar(0));
     }
     for (const cv::Point& q : crossPix) line.at<std::uint8_t>(q) = 0;
-    if (len < p.scratchElongation * 2.0 * hw) return {};
+    if (p.splitOwnStrokeWidth) own[k] = ownHalfWidth(centreLine, stroke->dist, hw);
     cv::distanceTransform(line, far[k], cv::DIST_L2, 3);
   }
+  // Each line at least a scratch's length; a line markedly thinner than the other (with own widths) is
+  // another scratch whatever its length (a wide stroke grows no thin branches of its own): a stub of a
+  // thin scratch that meets a wide one (the rest of it beyond a gap) only needs to outlast a spur.
+  for (int k = 0; k < 2; ++k) {
+    const bool thinner = p.splitOwnStrokeWidth && own[k] < kThinnerStroke * own[1 - k];
+    if (len[k] < (thinner ? 3.0 : p.scratchElongation * 2.0) * own[k]) return {};
+  }
+  // A pixel within a line's own half-width of its centre line belongs to it (to both at the crossing); one
+  // outside both bands to the nearer line. With equal widths: within hw of either, or the nearer.
   std::vector<std::vector<cv::Point>> out(2);
   for (const cv::Point& pt : pts) {
     const double d1 = far[0].at<float>(pt.y + 1, pt.x + 1), d2 = far[1].at<float>(pt.y + 1, pt.x + 1);
-    if (d1 <= hw || d1 <= d2) out[0].push_back(pt);
-    if (d2 <= hw || d2 < d1) out[1].push_back(pt);
+    if (d1 <= own[0] || (d2 > own[1] && d1 <= d2)) out[0].push_back(pt);
+    if (d2 <= own[1] || (d1 > own[0] && d2 < d1)) out[1].push_back(pt);
   }
   for (const auto& line : out)
     if (static_cast<double>(line.size()) < p.minAreaPx) return {};
@@ -1147,9 +1233,15 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
     }
     if (wantPeak && judged) {
       d.peakRatio = (bright ? smoothMax - bg : bg - smoothMin) / std::max(1.0, d.contrast);
+      const bool elongated = d.elongation >= p.scratchElongation;
+      if (p.maxPeakRatioAcross > 0.0 && elongated && d.peakRatio > p.maxPeakRatio)
+        d.peakRatioAcross = acrossPeakRatio(region, rect, smooth, bg8, f, windowY0, d, bright);
+      // A scratch fading along its length is peaked along it only: flat across its slices.
+      const bool fading = d.peakRatioAcross > 0.0 && d.peakRatioAcross <= p.maxPeakRatioAcross;
       // A glint: the lobe peaks in its middle and its flanks are a small part of the peak's height. A peaked
       // region with walls steep for its peak (a dent cut by the frame, showing its bright ring) is kept.
-      if (d.peakRatio > p.maxPeakRatio && d.edgeSharpness < p.minPeakEdgeSharpness * d.peakRatio) continue;
+      if (d.peakRatio > p.maxPeakRatio && !fading && d.edgeSharpness < p.minPeakEdgeSharpness * d.peakRatio)
+        continue;
     }
     d.clipped = windowEndsEarly && rect.y + rect.height > h - ctx;
     if (p.splitMinAngleDeg > 0.0 && judged && d.areaPx >= 2.0 * p.minAreaPx) {
@@ -1179,6 +1271,19 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
           part.contour.clear();
           for (const cv::Point& q : hull) part.contour.push_back(PixelPoint{q.x, q.y});
           setOrientation(part, hull);
+          if (p.splitOwnStrokeWidth) {
+            // Its direction and elongation are its own stroke's, outside the crossing it shares: a thin
+            // scratch's stub keeps a chunk of the wide one it ends on, which would turn its axis.
+            cv::Mat otherMask = cv::Mat::zeros(rect.size(), CV_8U);
+            for (const cv::Point& q : lines[1 - k]) otherMask.at<std::uint8_t>(q) = 255;
+            std::vector<cv::Point> own, ownHull;
+            for (const cv::Point& q : lines[k])
+              if (!otherMask.at<std::uint8_t>(q)) own.push_back(q + cv::Point(rect.x, rect.y + windowY0));
+            if (static_cast<double>(own.size()) >= p.minAreaPx) {
+              cv::convexHull(own, ownHull);
+              setOrientation(part, ownHull);
+            }
+          }
           part.splitGroup = key;
           part.splitLine = k;
           part.clipped = windowEndsEarly && lr.y + lr.height > h - ctx;
@@ -1214,6 +1319,24 @@ bool boxOrder(const Detection& a, const Detection& b) {
   return a.areaPx < b.areaPx;
 }
 
+// The distance between two convex outlines (0 when they overlap): between disjoint convex polygons it is
+// reached from a vertex of one to the other.
+double outlineGap(const std::vector<cv::Point>& a, const std::vector<cv::Point>& b) {
+  if (a.size() < 3 || b.size() < 3) return 0.0;  // degenerate: no better than the boxes
+  double best = 1e30;
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::vector<cv::Point>& from = pass == 0 ? a : b;
+    const std::vector<cv::Point>& to = pass == 0 ? b : a;
+    for (const cv::Point& q : from) {
+      const double d =
+          cv::pointPolygonTest(to, cv::Point2f(static_cast<float>(q.x), static_cast<float>(q.y)), true);
+      if (d >= 0.0) return 0.0;
+      best = std::min(best, -d);
+    }
+  }
+  return best;
+}
+
 std::vector<Detection> mergeFragments(std::vector<Detection> dets, const DetectorParams& p) {
   const int n = static_cast<int>(dets.size());
   if (n < 2) return dets;
@@ -1227,6 +1350,9 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
     cv::Point2f axis;  // unit direction of the long side
     double halfWidth = 0.0;
     double halfLength = 0.0;
+    double elongation = 1.0;
+    // Tip and outward direction at each end (0: the -axis end, 1: the +axis end).
+    cv::Point2f endPos[2], endDir[2];
   };
   std::vector<Shape> shapes(static_cast<size_t>(n));
   int largest = 0;
@@ -1236,6 +1362,10 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
     largest = std::max({largest, d.box.width, d.box.height});
     Shape& sh = shapes[i];
     sh.size = std::max(d.box.width, d.box.height);
+    sh.elongation = d.elongation;
+    if (!d.contour.empty())
+      sh.axis = cv::Point2f(static_cast<float>(std::cos(d.orientedBox.angle)),
+                            static_cast<float>(std::sin(d.orientedBox.angle)));
     if (p.mergeRelative <= 0.0 || d.contour.empty()) continue;
     const Detection::OrientedBox& o = d.orientedBox;
     sh.compact = d.elongation < p.scratchElongation;
@@ -1243,21 +1373,60 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
     sh.centre = cv::Point2f(static_cast<float>(o.cx), static_cast<float>(o.cy));
     sh.halfWidth = 0.5 * (o.width + 1.0);
     sh.halfLength = 0.5 * o.length;
+    for (int e = 0; e < 2; ++e) {
+      const float sgn = e == 0 ? -1.0f : 1.0f;
+      sh.endPos[e] = sh.centre + sh.axis * static_cast<float>(sgn * sh.halfLength);
+      sh.endDir[e] = sh.axis * sgn;
+    }
+    if (p.mergeEndTangent && !sh.compact) {
+      // A curved fragment's ends turn away from its chord: read each end's tangent from the outline
+      // points near it (two windows of a tenth of its length, at least three widths) and its tip from the
+      // outermost one.
+      // The stroke's width from its area (the rectangle's width of a curved fragment is its bulge).
+      const double strokeWidth = d.areaPx / std::max(1.0, static_cast<double>(o.length));
+      const double endLen = std::min(0.5 * sh.halfLength, std::max(3.0 * strokeWidth, 0.1 * o.length));
+      for (int e = 0; e < 2; ++e) {
+        const float sgn = e == 0 ? -1.0f : 1.0f;
+        // The secant between the centroids of the outline's points in the last two end windows (the
+        // centroids average the stroke's two edges).
+        cv::Point2f c0(0.0f, 0.0f), c1(0.0f, 0.0f);
+        int n0 = 0, n1 = 0;
+        double tipT = -1e30;
+        for (const PixelPoint& q : d.contour) {
+          const cv::Point2f pt(static_cast<float>(q.x), static_cast<float>(q.y));
+          const double t = sgn * (pt - sh.centre).dot(sh.axis);
+          if (t > tipT) {
+            tipT = t;
+            sh.endPos[e] = pt;
+          }
+          if (t >= sh.halfLength - endLen) {
+            c1 += pt;
+            ++n1;
+          } else if (t >= sh.halfLength - 2.0 * endLen) {
+            c0 += pt;
+            ++n0;
+          }
+        }
+        if (n0 == 0 || n1 == 0) continue;
+        const cv::Point2f dir = c1 * (1.0f / n1) - c0 * (1.0f / n0);
+        const double len = cv::norm(dir);
+        if (len > 1e-3 && dir.dot(sh.axis * sgn) > 0.0f) sh.endDir[e] = dir * static_cast<float>(1.0 / len);
+      }
+    }
   }
-  auto relativeReach = [&](int i, int j) {
-    const Shape &a = shapes[i], &b = shapes[j];
-    if (p.mergeRelative <= 0.0) return 0.0;
-    if (!a.compact && !b.compact) {
-      const double reach = p.mergeRelative * std::max(a.size, b.size);
+  // Whether a and b are dashes of one scratch within `reach`: collinear, or (mergeCurveTurnDeg) on one
+  // smooth curve.
+  auto dashes = [&](const Shape& a, const Shape& b, double reach) {
+    {
       // Collinear dashes: parallel within ~15 degrees, each centre on the other's axis line.
       if (std::abs(a.axis.dot(b.axis)) >= 0.966f) {
         const cv::Point2f d = b.centre - a.centre;
         const double offA = std::abs(d.x * a.axis.y - d.y * a.axis.x);
         const double offB = std::abs(d.x * b.axis.y - d.y * b.axis.x);
         const double tol = std::max(a.halfWidth, b.halfWidth) + 3.0;
-        if (offA <= tol && offB <= tol) return reach;
+        if (offA <= tol && offB <= tol) return true;
       }
-      if (p.mergeCurveTurnDeg <= 0.0) return 0.0;
+      if (p.mergeCurveTurnDeg <= 0.0) return false;
       // Dashes of one curved scratch: the gap between their nearest ends continues both smoothly (a
       // circular arc turns by the same angle at either end of a chord), each turning by at most
       // mergeCurveTurnDeg; and the gap is no longer than the reach.
@@ -1266,23 +1435,37 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
       cv::Point2f ea, eb, ua, ub;
       for (int sa = -1; sa <= 1; sa += 2)
         for (int sb = -1; sb <= 1; sb += 2) {
-          const cv::Point2f pa = a.centre + a.axis * static_cast<float>(sa * a.halfLength);
-          const cv::Point2f pb = b.centre + b.axis * static_cast<float>(sb * b.halfLength);
+          const int ia = sa > 0 ? 1 : 0, ib = sb > 0 ? 1 : 0;
+          const cv::Point2f pa = a.endPos[ia];
+          const cv::Point2f pb = b.endPos[ib];
           const double dist = cv::norm(pb - pa);
           if (dist < best) {
             best = dist;
             ea = pa;
             eb = pb;
-            ua = a.axis * static_cast<float>(sa);   // out of a at its end
-            ub = b.axis * static_cast<float>(-sb);  // into b at its end
+            ua = a.endDir[ia];   // out of a at its end
+            ub = -b.endDir[ib];  // into b at its end
           }
         }
-      if (best > reach) return 0.0;
-      if (best < 1.0) return ua.dot(ub) >= 2.0 * cosTurn * cosTurn - 1.0 ? reach : 0.0;
+      if (best > reach) return false;
+      if (best < 1.0) return ua.dot(ub) >= 2.0 * cosTurn * cosTurn - 1.0;
       const cv::Point2f g = (eb - ea) * static_cast<float>(1.0 / best);
-      return ua.dot(g) >= cosTurn && g.dot(ub) >= cosTurn ? reach : 0.0;
+      return ua.dot(g) >= cosTurn && g.dot(ub) >= cosTurn;
     }
-    return p.mergeRelative * std::max(a.compact ? a.size : 0.0, b.compact ? b.size : 0.0);
+  };
+  auto relativeReach = [&](int i, int j) {
+    const Shape &a = shapes[i], &b = shapes[j];
+    if (p.mergeRelative <= 0.0) return 0.0;
+    const double reach = p.mergeRelative * std::max(a.size, b.size);
+    if (!a.compact && !b.compact) return dashes(a, b, reach) ? reach : 0.0;
+    const double compactReach =
+        p.mergeRelative * std::max(a.compact ? a.size : 0.0, b.compact ? b.size : 0.0);
+    // A dash too short to be elongated like a scratch, yet clearly directed, that continues a scratch is
+    // part of it (a faint curved scratch breaks into dashes of any length).
+    if (p.mergeDashMinElongation > 0.0 && a.compact != b.compact &&
+        (a.compact ? a.elongation : b.elongation) >= p.mergeDashMinElongation && dashes(a, b, reach))
+      return std::max(reach, compactReach);
+    return compactReach;
   };
   // Lines split from one region (crossing scratches) stay apart, also through a fragment near both.
   std::vector<std::vector<std::pair<long long, int>>> splitTags(static_cast<size_t>(n));
@@ -1294,6 +1477,12 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
       for (const auto& y : b)
         if (x.first == y.first && x.second != y.second) return false;
     return true;
+  };
+  std::vector<std::vector<cv::Point>> hulls(static_cast<size_t>(n));
+  const double cosScratchAngle = std::cos(p.mergeMaxScratchAngleDeg * CV_PI / 180.0);
+  auto hullOf = [&](int i) -> const std::vector<cv::Point>& {
+    if (hulls[i].empty() && !dets[i].contour.empty()) cv::convexHull(cvPoints(dets[i].contour), hulls[i]);
+    return hulls[i];
   };
   // The reach of the largest region bounds every gap (sorted by top row, so a sweep suffices).
   const double maxGap = std::max(p.mergeDistancePx, p.mergeRelative * largest);
@@ -1307,7 +1496,20 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
       const double dx = std::max({0, b.x - a.right(), a.x - b.right()});
       const double dy = std::max({0, b.y - a.bottom(), a.y - b.bottom()});
       const double gap = std::max(dx, dy);
-      if ((gap <= p.mergeDistancePx || gap <= relativeReach(i, j)) && compatible(i, j)) {
+      // The fixed distance between a scratch and another region is measured between their outlines: a
+      // long diagonal scratch's box covers much surface it does not (a dash of another scratch crossing it
+      // lies inside its box).
+      // Two scratches at an angle are two defects that come close (one crossing near the other's dash),
+      // not fragments of one: they join only as dashes (relativeReach).
+      const bool scratchA = shapes[i].elongation >= p.scratchElongation,
+                 scratchB = shapes[j].elongation >= p.scratchElongation;
+      const bool atAngle = p.mergeMaxScratchAngleDeg > 0.0 && scratchA && scratchB &&
+                           std::abs(shapes[i].axis.dot(shapes[j].axis)) < cosScratchAngle;
+      const bool nearEnough = gap <= p.mergeDistancePx && !atAngle &&
+                              (!p.mergeOutlineGap || !(scratchA || scratchB) ||
+                               outlineGap(hullOf(i), hullOf(j)) <= p.mergeDistancePx);
+      const double reach = relativeReach(i, j);  // 0: no relative rule joins them
+      if ((nearEnough || (reach > 0.0 && gap <= reach)) && compatible(i, j)) {
         const int ri = uf.find(i), rj = uf.find(j);
         uf.unite(ri, rj);
         const int root = uf.find(ri), other = root == ri ? rj : ri;
@@ -1344,6 +1546,7 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
       maxI = std::max(maxI, d.maxIntensity);
       m.edgeSharpness = std::max(m.edgeSharpness, d.edgeSharpness);
       m.peakRatio = std::max(m.peakRatio, d.peakRatio);
+      m.peakRatioAcross = std::max(m.peakRatioAcross, d.peakRatioAcross);
       m.clipped = m.clipped || d.clipped;
       for (const auto& q : d.contour) pts.emplace_back(q.x, q.y);
     }

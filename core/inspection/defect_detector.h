@@ -85,6 +85,11 @@ struct Detection {
   /// a specular glint is the lobe seen through a curving normal, rising to a peak in its middle (~3). 0 when
   /// not measured.
   double peakRatio = 0.0;
+  /// Default strategy with DetectorParams::maxPeakRatioAcross set, elongated regions: the peak ratio across
+  /// the region, the median over slices along its long axis (each as long as the region is wide) of each
+  /// slice's (95th percentile - background) / (mean - background), background under each pixel (merged: the
+  /// largest of its fragments). 0 when not measured.
+  double peakRatioAcross = 0.0;
   /// Minimum-area rectangle of the outline (pixel centres, whole-image coordinates): centre, long and short
   /// side in pixels, direction of the long side in radians (x right, y down). Set with the outline.
   struct OrientedBox {
@@ -136,6 +141,24 @@ struct DetectorParams {
   /// from its direction by at most this many degrees (a circular arc turns equally at both ends of a
   /// chord). 0 = off (straight dashes only); else in (0, 45].
   double mergeCurveTurnDeg = 0.0;
+  /// With mergeRelative: a compact region (elongation below scratchElongation) whose elongation reaches this
+  /// joins an elongated region as a dash of it when it continues it (collinear, or along the curve as
+  /// above), within the relative reach of the longer of the two: a faint scratch breaks into dashes of any
+  /// length, and the short ones are too short to be elongated. 0 = off; else in [1, 100].
+  double mergeDashMinElongation = 0.0;
+  /// mergeDistancePx between two regions of which one is elongated (a scratch) is measured between their
+  /// outlines (convex hulls), not their boxes: a long diagonal scratch's box covers much surface it does not,
+  /// and a dash of another scratch crossing near it lies inside that box. false = boxes only.
+  bool mergeOutlineGap = false;
+  /// Two elongated regions (scratches) whose directions differ by more than this many degrees are two
+  /// defects that come close (a scratch crossing near a dash of another), not fragments of one: they join
+  /// only as dashes (mergeRelative, mergeCurveTurnDeg), never by mergeDistancePx. 0 = off; else in (0, 90].
+  double mergeMaxScratchAngleDeg = 0.0;
+  /// With mergeCurveTurnDeg: an elongated region's ends are read from its outline near each end (its
+  /// outermost point, and the direction between the centroids of the outline's points in two end windows a
+  /// tenth of its length long, at least three stroke widths) instead of its minimum-area rectangle (the
+  /// chord's ends and direction): a long curved fragment's ends turn away from its chord.
+  bool mergeEndTangent = false;
   /// Regions whose box fits in this many pixels in both directions are point-like (a particle smaller than
   /// a pixel, spread only by the optics and the smoothing kernel): dust, whatever their pixel count; 0 = off.
   int dustMaxExtentPx = 0;
@@ -168,6 +191,11 @@ struct DetectorParams {
   /// (straight strokes only); true = the region's skeleton, one crossing whose arms pair up by direction
   /// continuity into two lines (follows curved strokes; see docs/detection.md, Crossing scratches).
   bool splitBySkeleton = false;
+  /// With splitBySkeleton: each branch and line of the skeleton is judged by its own stroke width (read
+  /// along its centre line) instead of the whole region's: a thin scratch that meets a wide one leaves a
+  /// stub that is a line of its own, where the wide stroke's width would make it a spur. Never wider than
+  /// the region's width (the spurs of a wide stroke's ends read its width).
+  bool splitOwnStrokeWidth = false;
   /// Regions with Detection::peakRatio above this are specular glints, not defects, unless their outline is
   /// steep for their peak (below); 0 = off, else in [1, 100].
   double maxPeakRatio = 0.0;
@@ -176,6 +204,11 @@ struct DetectorParams {
   /// bright ring, peaked but behind a steep rim (measured 0.36), a glint's flanks are a small part of its
   /// peak (0.06-0.16). edgeSharpness is only measured with minEdgeSharpness set (0 otherwise). In [0, 10].
   double minPeakEdgeSharpness = 0.0;
+  /// With maxPeakRatio: an elongated region (elongation >= scratchElongation) over maxPeakRatio is only a
+  /// glint when it is also peaked across: Detection::peakRatioAcross above this. A scratch whose brightness
+  /// fades along its length is peaked along it only (flat across every slice); a glint's lobe peaks across
+  /// it too. 0 = off (the whole region's ratio decides); else in [1, 100].
+  double maxPeakRatioAcross = 0.0;
   double scratchElongation = 4.0;  ///< elongation at or above which a region is a scratch
   double pitSolidity = 0.7;        ///< solidity at or above which a compact region is a pit / dent
   bool reportDust = false;         ///< also report regions in [dustMinAreaPx, minAreaPx) as kDust

@@ -246,6 +246,12 @@ Result<void> readDetection(const json& obj, DetectorParams& d, std::vector<std::
   SPECSCAN_TRY(r.number("split_min_angle_deg", d.splitMinAngleDeg));
   SPECSCAN_TRY(r.boolean("split_by_skeleton", d.splitBySkeleton));
   SPECSCAN_TRY(r.number("merge_curve_turn_deg", d.mergeCurveTurnDeg));
+  SPECSCAN_TRY(r.number("merge_dash_min_elongation", d.mergeDashMinElongation));
+  SPECSCAN_TRY(r.boolean("merge_outline_gap", d.mergeOutlineGap));
+  SPECSCAN_TRY(r.number("merge_max_scratch_angle_deg", d.mergeMaxScratchAngleDeg));
+  SPECSCAN_TRY(r.boolean("merge_end_tangent", d.mergeEndTangent));
+  SPECSCAN_TRY(r.boolean("split_own_stroke_width", d.splitOwnStrokeWidth));
+  SPECSCAN_TRY(r.number("max_peak_ratio_across", d.maxPeakRatioAcross));
   SPECSCAN_TRY(r.number("min_edge_sharpness_cut", d.minEdgeSharpnessCut));
   SPECSCAN_TRY(r.number("scratch_elongation", d.scratchElongation));
   SPECSCAN_TRY(r.number("pit_solidity", d.pitSolidity));
@@ -319,6 +325,12 @@ json detectionJson(const DetectorParams& d) {
               {"split_min_angle_deg", d.splitMinAngleDeg},
               {"split_by_skeleton", d.splitBySkeleton},
               {"merge_curve_turn_deg", d.mergeCurveTurnDeg},
+              {"merge_dash_min_elongation", d.mergeDashMinElongation},
+              {"merge_outline_gap", d.mergeOutlineGap},
+              {"merge_max_scratch_angle_deg", d.mergeMaxScratchAngleDeg},
+              {"merge_end_tangent", d.mergeEndTangent},
+              {"split_own_stroke_width", d.splitOwnStrokeWidth},
+              {"max_peak_ratio_across", d.maxPeakRatioAcross},
               {"min_edge_sharpness_cut", d.minEdgeSharpnessCut},
               {"scratch_elongation", d.scratchElongation},
               {"pit_solidity", d.pitSolidity},
@@ -494,6 +506,14 @@ Result<void> validateRecipe(const Recipe& r) {
   SPECSCAN_TRY(inClosed("detection.min_edge_sharpness_elongated", d.minEdgeSharpnessElongated, 0.0, 10.0));
   SPECSCAN_TRY(inClosed("detection.min_peak_edge_sharpness", d.minPeakEdgeSharpness, 0.0, 10.0));
   SPECSCAN_TRY(inClosed("detection.merge_curve_turn_deg", d.mergeCurveTurnDeg, 0.0, 45.0));
+  SPECSCAN_TRY(inClosed("detection.merge_max_scratch_angle_deg", d.mergeMaxScratchAngleDeg, 0.0, 90.0));
+  if (!(d.mergeDashMinElongation == 0.0 ||
+        (d.mergeDashMinElongation >= 1.0 && d.mergeDashMinElongation <= 100.0)))
+    return fieldError("detection.merge_dash_min_elongation",
+                      "must be 0 (off) or in [1, 100], got " + std::to_string(d.mergeDashMinElongation));
+  if (!(d.maxPeakRatioAcross == 0.0 || (d.maxPeakRatioAcross >= 1.0 && d.maxPeakRatioAcross <= 100.0)))
+    return fieldError("detection.max_peak_ratio_across",
+                      "must be 0 (off) or in [1, 100], got " + std::to_string(d.maxPeakRatioAcross));
   SPECSCAN_TRY(inClosed("detection.min_edge_sharpness_cut", d.minEdgeSharpnessCut, 0.0, 10.0));
   if (!(d.maxPeakRatio == 0.0 || (d.maxPeakRatio >= 1.0 && d.maxPeakRatio <= 100.0)))
     return fieldError("detection.max_peak_ratio",

@@ -475,6 +475,138 @@ class TestDefectDetector : public QObject {
     QCOMPARE(static_cast<int>(both.size()), 2);  // only the profile test rejects the glint
   }
 
+  void fadingScratchIsNotAGlint() {
+    // A straight scratch 6 px wide with flat walls whose brightness fades along its length (from 20 to 200
+    // grey levels above the surface, squared: the light it scatters grows with the angle) is peaked along
+    // it like a glint, flat across. Over the whole region it exceeds maxPeakRatio; across (slices along its
+    // axis) it is a plateau, so it is kept. The narrow glint of glintProfileIsRejectedPlateauKept stays
+    // rejected across its slices.
+    DetectorParams p = params(DetectorStrategy::kDefault);
+    QVERIFY(p.maxPeakRatioAcross > 0.0);
+    Image img = darkSurface(1024, 1024, 51);
+    for (int y = 100; y < 900; ++y)
+      for (int x = 497; x < 503; ++x) {
+        const double t = (y - 100.0) / 800.0;
+        addAt(img, x, y, 20.0 + 180.0 * t * t * t);
+      }
+    const auto dets = detect(img, p);
+    QCOMPARE(static_cast<int>(dets.size()), 1);
+    QVERIFY(dets[0].box.height > 600);
+    QVERIFY(dets[0].peakRatio > p.maxPeakRatio);
+    QVERIFY(dets[0].peakRatioAcross > 0.0 && dets[0].peakRatioAcross <= p.maxPeakRatioAcross);
+    DetectorParams whole = p;
+    whole.maxPeakRatioAcross = 0.0;
+    QCOMPARE(static_cast<int>(detect(img, whole).size()), 0);  // the whole region's ratio calls it a glint
+
+    Image glint = darkSurface(1024, 512, 36);
+    for (int y = 0; y < 512; ++y)
+      for (int x = 300; x < 700; ++x) {
+        const double d = std::abs(y - 150.0) / 6.0;
+        const double along = (x - 500.0) / 90.0;
+        if (d < 1.0) addAt(glint, x, y, 240.0 * std::exp(-0.5 * along * along) * (1.0 - d) * (1.0 - d));
+      }
+    QCOMPARE(static_cast<int>(detect(glint, p).size()), 0);
+  }
+
+  void shortDashJoinsItsScratch() {
+    // A scratch 6 px wide broken into a long dash (300 px) and, after a gap of 60 px (beyond
+    // mergeDistancePx), a short one of 24 px, too short to be elongated (~3.5) but directed: one detection.
+    // A round pit at the same distance off the scratch's end stays a detection of its own.
+    DetectorParams p = params(DetectorStrategy::kDefault);
+    QVERIFY(p.mergeDashMinElongation > 0.0);
+    Image img = darkSurface(1024, 1024, 52);
+    stroke(img, 200, 200, 412, 412, 6, 70);
+    stroke(img, 455, 455, 472, 472, 6, 70);
+    const auto dets = detect(img, p);
+    QCOMPARE(static_cast<int>(dets.size()), 1);
+    QVERIFY(dets[0].box.right() >= 472);
+    DetectorParams off = p;
+    off.mergeDashMinElongation = 0.0;
+    QCOMPARE(static_cast<int>(detect(img, off).size()), 2);
+    Image pit = darkSurface(1024, 1024, 53);
+    stroke(pit, 200, 200, 412, 412, 6, 70);
+    for (int y = 440; y < 480; ++y)
+      for (int x = 440; x < 480; ++x)
+        if (std::hypot(x - 460.0, y - 460.0) <= 9.0) addAt(pit, x, y, 70.0);
+    QCOMPARE(static_cast<int>(detect(pit, p).size()), 2);
+  }
+
+  void thinStubOnAWideScratchIsItsOwnLine() {
+    // A thin scratch (4 px) ends on a wide one (16 px) with a stub of 45 px, the rest of it beyond a gap of
+    // 50 px. Judged by the wide stroke's width the stub is shorter than a scratch and stays part of the wide
+    // one; judged by its own width it is a line: split off, and joined to the rest of the thin scratch.
+    DetectorParams p = params(DetectorStrategy::kDefault);
+    QVERIFY(p.splitOwnStrokeWidth);
+    Image img = darkSurface(1024, 1024, 54);
+    stroke(img, 100, 600, 900, 600, 16, 70);
+    const double c = std::cos(0.9), s = std::sin(0.9);  // the thin scratch runs down-right at 52 degrees
+    stroke(img, 500 - 53 * c, 600 - 53 * s, 500, 600, 4, 70);
+    stroke(img, 500 - 300 * c, 600 - 300 * s, 500 - 103 * c, 600 - 103 * s, 4, 70);
+    const auto dets = detect(img, p);
+    QCOMPARE(static_cast<int>(dets.size()), 2);
+    const auto wide =
+        std::find_if(dets.begin(), dets.end(), [](const Detection& d) { return d.box.width > 700; });
+    QVERIFY(wide != dets.end());
+    QVERIFY(wide->box.height < 30);  // the stub is not part of the wide scratch
+    const auto thin =
+        std::find_if(dets.begin(), dets.end(), [](const Detection& d) { return d.box.width < 400; });
+    QVERIFY(thin != dets.end());
+    QVERIFY(thin->box.bottom() >= 585 && thin->box.y <= 600 - 290 * s);
+    DetectorParams regionWidth = p;
+    regionWidth.splitOwnStrokeWidth = false;
+    const auto old = detect(img, regionWidth);
+    QVERIFY(std::any_of(old.begin(), old.end(),
+                        [](const Detection& d) { return d.box.width > 700 && d.box.height > 30; }));
+  }
+
+  void scratchInsideADiagonalScratchsBoxStaysApart() {
+    // A long diagonal scratch's box covers much surface it does not: a second scratch 200 px off its line
+    // but inside its box is a defect of its own (measured between outlines); by boxes alone they merge.
+    DetectorParams p = params(DetectorStrategy::kDefault);
+    QVERIFY(p.mergeOutlineGap);
+    p.mergeMaxScratchAngleDeg = 0.0;  // the outline test alone
+    Image img = darkSurface(1024, 1024, 55);
+    stroke(img, 100, 100, 700, 700, 6, 70);
+    stroke(img, 480, 200, 620, 200, 6, 70);
+    QCOMPARE(static_cast<int>(detect(img, p).size()), 2);
+    DetectorParams boxes = p;
+    boxes.mergeOutlineGap = false;
+    QCOMPARE(static_cast<int>(detect(img, boxes).size()), 1);
+    // Two scratches at 60 degrees, 20 px apart (within mergeDistancePx), are two defects.
+    Image angle = darkSurface(1024, 1024, 57);
+    stroke(angle, 200, 500, 400, 500, 6, 70);
+    stroke(angle, 420, 480, 520, 307, 6, 70);
+    DetectorParams byAngle = params(DetectorStrategy::kDefault);
+    QVERIFY(byAngle.mergeMaxScratchAngleDeg > 0.0);
+    QCOMPARE(static_cast<int>(detect(angle, byAngle).size()), 2);
+    QCOMPARE(static_cast<int>(detect(angle, p).size()), 1);  // any angle: merged by the fixed distance
+    // Dashes of one scratch closer than mergeDistancePx still merge.
+    Image dashes = darkSurface(1024, 1024, 56);
+    stroke(dashes, 100, 100, 400, 400, 6, 70);
+    stroke(dashes, 415, 415, 700, 700, 6, 70);
+    QCOMPARE(static_cast<int>(detect(dashes, p).size()), 1);
+  }
+
+  void longCurvedFragmentsJoinByTheirEndTangents() {
+    // A scratch 6 px wide along an arc of radius 300 px, broken once by a gap of 45 px: the long piece's
+    // chord runs 34 degrees off its tangent at the gap, beyond mergeCurveTurnDeg, but the gap continues the
+    // tangents at both ends.
+    DetectorParams p = params(DetectorStrategy::kDefault);
+    p.mergeEndTangent = true;  // off in the preset: not a gain on the simulated scans (docs/detection.md)
+    Image img = darkSurface(1024, 1024, 59);
+    const double cx = 200.0, cy = 500.0, r = 300.0;
+    for (int y = 0; y < 1024; ++y)
+      for (int x = 0; x < 1024; ++x) {
+        const double a = std::atan2(y - cy, x - cx);
+        if (a < -1.2 || a > 0.6 || (a > 0.0 && a < 0.15)) continue;
+        if (std::abs(std::hypot(x - cx, y - cy) - r) <= 3.0) addAt(img, x, y, 70.0);
+      }
+    QCOMPARE(static_cast<int>(detect(img, p).size()), 1);
+    DetectorParams chords = p;
+    chords.mergeEndTangent = false;
+    QCOMPARE(static_cast<int>(detect(img, chords).size()), 2);
+  }
+
   void newParametersAreValidated() {
     DetectorParams s;
     s.minEdgeSharpness = -0.1;
@@ -522,6 +654,19 @@ class TestDefectDetector : public QObject {
       QCOMPARE(validateParams(p).error().code, ErrorCode::kInvalidArgument);
       QVERIFY(validateParams(p).error().message.find("mergeCurveTurnDeg") != std::string::npos);
     }
+    for (double bad : {-1.0, 0.5, 101.0, std::nan("")}) {
+      p = DetectorParams{};
+      p.mergeDashMinElongation = bad;
+      QCOMPARE(validateParams(p).error().code, ErrorCode::kInvalidArgument);
+      QVERIFY(validateParams(p).error().message.find("mergeDashMinElongation") != std::string::npos);
+      p = DetectorParams{};
+      p.mergeMaxScratchAngleDeg = bad < 0.0 || std::isnan(bad) ? bad : 91.0;
+      QVERIFY(validateParams(p).error().message.find("mergeMaxScratchAngleDeg") != std::string::npos);
+      p = DetectorParams{};
+      p.maxPeakRatioAcross = bad;
+      QCOMPARE(validateParams(p).error().code, ErrorCode::kInvalidArgument);
+      QVERIFY(validateParams(p).error().message.find("maxPeakRatioAcross") != std::string::npos);
+    }
     // The paper's strategy stays the published pipeline.
     const DetectorParams paper = params(DetectorStrategy::kPaper);
     QCOMPARE(paper.backgroundOpeningCells, 0);
@@ -533,6 +678,13 @@ class TestDefectDetector : public QObject {
     QCOMPARE(paper.minEdgeSharpnessCut, 0.0);
     QCOMPARE(paper.splitBySkeleton, false);
     QCOMPARE(paper.mergeCurveTurnDeg, 0.0);
+    QCOMPARE(paper.mergeDashMinElongation, 0.0);
+    QCOMPARE(paper.splitOwnStrokeWidth, false);
+    QCOMPARE(paper.mergeOutlineGap, false);
+    QCOMPARE(paper.mergeEndTangent, false);
+    QCOMPARE(params(DetectorStrategy::kDefault).mergeEndTangent, false);
+    QCOMPARE(paper.mergeMaxScratchAngleDeg, 0.0);
+    QCOMPARE(paper.maxPeakRatioAcross, 0.0);
   }
 
   void invalidInputsAreErrors() {

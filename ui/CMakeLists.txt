@@ -17,6 +17,7 @@ add_library(specscan_ui STATIC
   plan/plan_dock.h plan/plan_dock.cpp
   plan/path_preview.h plan/path_preview.cpp
   common/post_channel.h common/access_check.h common/local_time.h common/local_time.cpp
+  common/figure_text.h common/figure_text.cpp
   localise/localise_job.h localise/localise_job.cpp
   localise/localise_dock.h localise/localise_dock.cpp
   scan/tapped_line_camera.h scan/tapped_line_camera.cpp

@@ -80,9 +80,9 @@ core::Result<core::PlanParams> planParams(const QCommandLineParser& p) {
   if (p.isSet("coverage-rounds")) {
     bool ok = false;
     const int n = p.value("coverage-rounds").toInt(&ok);
-    if (!ok || n < 1 || n > 16)
+    if (!ok || n < 1 || n > 20)
       return core::Error(core::ErrorCode::kInvalidArgument,
-                         "--coverage-rounds must be a whole number in [1, 16]");
+                         "--coverage-rounds must be a whole number in [1, 20]");
     params.coverageRounds = n;
   }
   if (p.isSet("strategy")) {
@@ -164,7 +164,19 @@ QJsonObject summaryJson(const core::ScanPlan& plan) {
   j["N_R_before_split"] = static_cast<double>(s.regionsBeforeSplit);
   j["strategy"] = plan.params.segmentation.strategy == core::SegmentationStrategy::kPaper ? "paper" : "fast";
   j["patches"] = static_cast<double>(s.patches);
+  const core::AreaCoverage& area = plan.coverage.area;
   j["coverage"] = s.coverage;
+  j["exterior_area_mm2"] = area.exteriorAreaM2 * 1e6;
+  j["uncovered_area_mm2"] = area.uncoveredAreaM2 * 1e6;
+  j["uncovered_area_outside_mm2"] = area.outsideAreaM2 * 1e6;
+  j["uncovered_area_out_of_focus_mm2"] = area.outOfFocusAreaM2 * 1e6;
+  j["uncovered_area_too_oblique_mm2"] = area.tooObliqueAreaM2 * 1e6;
+  j["uncovered_area_straddling_mm2"] = area.straddlingAreaM2 * 1e6;
+  j["uncovered_area_not_visible_mm2"] = area.notVisibleAreaM2 * 1e6;
+  j["uncovered_pieces"] = static_cast<double>(area.uncovered.size());
+  j["coverage_pieces"] = static_cast<double>(area.pieces);
+  j["coverage_resolution_mm"] = area.resolutionM * 1e3;
+  j["sample_coverage"] = s.sampleCoverage;
   j["coverage_samples"] = static_cast<double>(plan.coverage.samples);
   j["uncovered_outside"] = static_cast<double>(plan.coverage.outsideEveryPass);
   j["uncovered_out_of_focus"] = static_cast<double>(plan.coverage.outOfFocus);
@@ -322,21 +334,34 @@ void printSummary(const core::ScanPlan& plan) {
              .arg(c.toString(o.fieldOfViewM() * 1e3, 'f', 3), c.toString(o.depthOfViewM() * 1e3, 'f', 4),
                   c.toString(o.lineRateHz(plan.params.patches.speedMps), 'f', 0),
                   c.toString(o.maxLineRateHz, 'f', 0));
-  out += QString("  coverage         %1 % of the exterior surface (%2 check points)\n")
-             .arg(c.toString(s.coverage * 100.0, 'f', 2))
-             .arg(plan.coverage.samples);
+  const core::AreaCoverage& area = plan.coverage.area;
   out += QString(
-             "  coverable        %1 % covered (%2 check points no camera can see at w; %3 on the table "
+             "  coverage         %1 % of the exterior surface's %2 mm^2, judged on the mesh to %3 mm "
+             "(%4 mm^2 not proven covered)\n")
+             .arg(c.toString(s.coverage * 100.0, 'f', 4), c.toString(area.exteriorAreaM2 * 1e6, 'f', 0),
+                  c.toString(area.resolutionM * 1e3, 'f', 3), c.toString(area.uncoveredAreaM2 * 1e6, 'f', 3));
+  out += QString(
+             "  coverable        %1 % covered (%2 mm^2 no camera can see at w; %3 samples on the table "
              "excluded)\n")
-             .arg(c.toString(s.coverageOfCoverable * 100.0, 'f', 2))
-             .arg(plan.coverage.notVisible)
+             .arg(c.toString(s.coverageOfCoverable * 100.0, 'f', 4),
+                  c.toString(area.notVisibleAreaM2 * 1e6, 'f', 3))
              .arg(s.onTable);
-  if (s.coverage < 1.0)
-    out +=
-        QString("    not covered    %1 outside every pass, %2 out of focus, %3 too oblique (check points)\n")
-            .arg(plan.coverage.outsideEveryPass)
-            .arg(plan.coverage.outOfFocus)
-            .arg(plan.coverage.tooOblique);
+  if (area.uncoveredAreaM2 > 0.0)
+    out += QString(
+               "    not covered    %1 mm^2 outside every pass, %2 out of focus, %3 too oblique, %4 across "
+               "pass borders\n")
+               .arg(c.toString(area.outsideAreaM2 * 1e6, 'f', 3),
+                    c.toString(area.outOfFocusAreaM2 * 1e6, 'f', 3),
+                    c.toString(area.tooObliqueAreaM2 * 1e6, 'f', 3),
+                    c.toString(area.straddlingAreaM2 * 1e6, 'f', 3));
+  out += QString(
+             "  sample check     %1 % of %2 random surface points covered (%3 outside every pass, %4 out "
+             "of focus, %5 too oblique)\n")
+             .arg(c.toString(s.sampleCoverage * 100.0, 'f', 4))
+             .arg(plan.coverage.samples)
+             .arg(plan.coverage.outsideEveryPass)
+             .arg(plan.coverage.outOfFocus)
+             .arg(plan.coverage.tooOblique);
   out += QString("  path length      %1 m (nearest neighbour: %2 m)\n")
              .arg(c.toString(s.pathLengthM, 'f', 3), c.toString(s.nearestNeighbourPathLengthM, 'f', 3));
   out += QString("  scan time        %1 s at %2 m/s\n")

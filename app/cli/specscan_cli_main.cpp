@@ -2,6 +2,7 @@
 #include <QCoreApplication>
 #include <QStringList>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include "app/cli/cli_bench.h"
@@ -51,9 +52,11 @@ int main(int argc, char** argv) {
   QCoreApplication::setOrganizationName("SpecScan");
   QCoreApplication::setApplicationVersion(specscan::core::versionString());
 
-  // Warnings from the core go to stderr; stdout stays machine-readable.
-  specscan::core::addLogSink([](const specscan::core::LogRecord& r) {
-    if (r.level >= specscan::core::LogLevel::kWarning)
+  // Warnings from the core go to stderr (every record from SPECSCAN_LOG_LEVEL on, when it is set); stdout
+  // stays machine-readable.
+  const bool echoAll = std::getenv("SPECSCAN_LOG_LEVEL") != nullptr;
+  specscan::core::addLogSink([echoAll](const specscan::core::LogRecord& r) {
+    if (r.level >= specscan::core::LogLevel::kWarning || echoAll)
       std::fprintf(stderr, "specscan-cli: %s: %s\n", specscan::core::logLevelName(r.level),
                    r.message.c_str());
   });

@@ -354,6 +354,7 @@ std::string planToJson(const ScanPlan& plan) {
   j.key("N_R_before_split").integer(static_cast<long long>(st.regionsBeforeSplit));
   j.key("patches").integer(static_cast<long long>(st.patches));
   j.key("coverage").number(st.coverage);
+  j.key("sample_coverage").number(st.sampleCoverage);
   j.key("coverage_of_coverable").number(st.coverageOfCoverable);
   j.key("coverage_rounds").integer(st.coverageRounds);
   j.key("patches_before_gap_fill").integer(static_cast<long long>(st.patchesBeforeGapFill));
@@ -384,6 +385,22 @@ std::string planToJson(const ScanPlan& plan) {
   j.key("too_oblique").integer(static_cast<long long>(plan.coverage.tooOblique));
   j.key("not_visible").integer(static_cast<long long>(plan.coverage.notVisible));
   j.key("coverable_fraction").number(plan.coverage.coverableFraction);
+  const AreaCoverage& area = plan.coverage.area;
+  j.key("area").beginObject();
+  j.key("fraction").number(area.fraction);
+  j.key("coverable_fraction").number(area.coverableFraction);
+  j.key("exterior_mm2").number(area.exteriorAreaM2 * 1e6);
+  j.key("covered_mm2").number(area.coveredAreaM2 * 1e6);
+  j.key("uncovered_mm2").number(area.uncoveredAreaM2 * 1e6);
+  j.key("outside_every_pass_mm2").number(area.outsideAreaM2 * 1e6);
+  j.key("out_of_focus_mm2").number(area.outOfFocusAreaM2 * 1e6);
+  j.key("too_oblique_mm2").number(area.tooObliqueAreaM2 * 1e6);
+  j.key("straddling_mm2").number(area.straddlingAreaM2 * 1e6);
+  j.key("not_visible_mm2").number(area.notVisibleAreaM2 * 1e6);
+  j.key("resolution_mm").number(area.resolutionM * 1e3);
+  j.key("pieces").integer(static_cast<long long>(area.pieces));
+  j.key("uncovered_pieces").integer(static_cast<long long>(area.uncovered.size()));
+  j.endObject();
   j.endObject();
 
   const Segmentation& seg = plan.regions;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <unordered_set>
 
@@ -14,6 +15,7 @@
 #include "core/planning/normal_estimator.h"
 #include "core/planning/optics.h"
 #include "core/planning/point_grid.h"
+#include "core/planning/surface_coverage.h"
 
 namespace specscan::core {
 namespace {
@@ -44,18 +46,19 @@ class StageJob {
 constexpr double kDeg = M_PI / 180.0;
 // The dense sample around coverage gaps has this fraction of the planning sample spacing (16 x the density).
 constexpr double kGapSampleSpacingFraction = 0.25;
-// The coverage samples of the rounds before the last (those that find gaps for the gap fill) are this much
-// denser than the last one (the figure reported). A gap is a sliver of surface a few micrometres to a sample
-// spacing wide; each round's sample finds those it happens to hit, so the last, independent sample finds
-// fewer when the earlier ones were denser. 3: on the demo parts 0 / 0 / 2 check points are left (mirror,
-// mouse, bottle), against 6 / 1 / 8 with 1 and 1 / 0 / 4 with 2, for 11-15 % more passes.
-constexpr size_t kGapSearchDensityFactor = 3;
-// ...but never more than this many points (unless the last round's own sample is larger): the denser search
-// matters when the planning sample is coarse (its holes are wide); a planning sample of 1M points (4M check
-// points) is already finer than any search sample of the demo parts (at most 0.48M: the bottle), and
-// multiplying it would cost 12M points a round for slivers a few micrometres wide. The demo parts stay below
-// the cap, so their plans do not change.
-constexpr size_t kGapSearchMaxSamples = 1'000'000;
+// The coverage resolution (the longest edge of a piece of surface judged whole) when the plan does not set
+// one: this fraction of the planning sample spacing.
+constexpr double kAutoResolutionFraction = 1.0 / 16.0;
+// ...but not below 50 um (a sixth of the default depth of view): a dense planning sample (1M points on the YCB
+// bottle: 13 um) would otherwise multiply the pieces judged for no practical gain.
+constexpr double kAutoResolutionFloorM = 50e-6;
+// The first rounds judge the surface at this multiple of the resolution (then 1).
+constexpr int kCoarseRounds = 2;
+constexpr double kCoarseResolutionFactor[kCoarseRounds] = {4.0, 2.0};
+// Gap seeds: one uncovered piece per cell of this many planning sample spacings. On the demo parts, 2 gives
+// 3,760 / 1,130 / 2,280 passes (mirror, mouse, bottle) at 100 % in 7-8 rounds, against 3,882 / 1,122 / 2,295
+// for 1 (the passes around one gap overlap more) and 4,669 mirror passes for 0.25.
+constexpr double kGapThinningSpacings = 2.0;
 
 // Drops the exterior points that lie on the face the part rests on: the camera cannot get under the table.
 size_t dropTableContact(const Mesh& mesh, const SurfaceSamples& samples, double tolerance,
@@ -118,27 +121,23 @@ size_t addUncovered(const std::vector<Eigen::Vector3d>& points, const std::vecto
   return added;
 }
 
-// A dense sample (16 x the planning density) of the surface within `reach` of the gaps (indices into the
-// check points), with the mesh's normals and without the table contact. Gap passes are planned on it, so
-// they hold the surface around each gap at a finer resolution than any check sample, and a fresh sample finds
-// no sliver of it left over. `checkExterior` maps the check points to samples of `check`: the exterior ones,
-// or, with `classify`, candidates whose exterior test is still to be done (those near a gap get it here, with
-// those parameters, so the triangles marked are the same).
-Result<void> sampleAroundGaps(const Mesh& mesh, const SurfaceSamples& check,
-                              const std::vector<int>& checkExterior, const ExteriorParams* classify,
-                              const std::vector<int>& gaps, double reach, double spacing,
-                              double tableTolerance, uint64_t seed, std::vector<Eigen::Vector3d>& points,
+// A dense sample (16 x the planning density) of the exterior surface (`surface`) within `reach` of the gaps
+// (points of `gaps`, on their triangles), with the mesh's normals and without the table contact. Gap passes
+// are planned on it, so they hold the surface around each gap at a finer resolution than the planning sample.
+Result<void> sampleAroundGaps(const Mesh& mesh, const std::vector<SurfacePiece>& surface,
+                              const SurfaceSamples& gaps, double reach, double spacing, double tableTolerance,
+                              uint64_t seed, std::vector<Eigen::Vector3d>& points,
                               std::vector<Eigen::Vector3d>& normals) {
   points.clear();
   normals.clear();
-  if (gaps.empty() || !(reach > 0.0) || !(spacing > 0.0)) return {};
-  PointGrid gapGrid(check.points, reach);
-  for (int g : gaps) gapGrid.insert(checkExterior[g]);
+  if (gaps.size() == 0 || !(reach > 0.0) || !(spacing > 0.0)) return {};
+  PointGrid gapGrid(gaps.points, reach);
+  gapGrid.insertAll();
   // The cells of edge `reach` next to a gap: most points are far from every gap and are rejected with one
   // look-up instead of the 27 of the neighbour search.
   std::unordered_set<VoxelKey, VoxelKeyHash> nearCells;
-  for (int g : gaps) {
-    const VoxelKey k = voxelOf(check.points[checkExterior[g]], reach);
+  for (const Eigen::Vector3d& g : gaps.points) {
+    const VoxelKey k = voxelOf(g, reach);
     for (int64_t dx = -1; dx <= 1; ++dx)
       for (int64_t dy = -1; dy <= 1; ++dy)
         for (int64_t dz = -1; dz <= 1; ++dz) nearCells.insert({k.x + dx, k.y + dy, k.z + dz});
@@ -146,19 +145,15 @@ Result<void> sampleAroundGaps(const Mesh& mesh, const SurfaceSamples& check,
   auto nearGap = [&](const Eigen::Vector3d& q) {
     return nearCells.count(voxelOf(q, reach)) > 0 && gapGrid.anyWithin(q, reach);
   };
-  // The triangles under the exterior check points near a gap.
+  // The triangles the gaps lie on, and the exterior ones that come within `reach` of a gap.
   std::vector<char> marked(mesh.triangles.size(), 0);
-  if (classify) {
-    std::vector<int> near;
-    for (int i : checkExterior)
-      if (nearGap(check.points[i])) near.push_back(i);
-    std::sort(near.begin(), near.end());
-    auto exterior = filterExteriorSubset(mesh, check, near, *classify);
-    if (!exterior) return Error(exterior.error());
-    for (int i : *exterior) marked[check.triangles[i]] = 1;
-  } else {
-    for (int i : checkExterior)
-      if (!marked[check.triangles[i]] && nearGap(check.points[i])) marked[check.triangles[i]] = 1;
+  for (int t : gaps.triangles) marked[static_cast<size_t>(t)] = 1;
+  for (const SurfacePiece& p : surface) {
+    if (marked[static_cast<size_t>(p.triangle)]) continue;
+    const Eigen::Vector3d c = p.centroid();
+    double radius = 0.0;
+    for (const auto& q : p.corners) radius = std::max(radius, (q - c).norm());
+    if (gapGrid.anyWithin(c, reach + radius)) marked[static_cast<size_t>(p.triangle)] = 1;
   }
   Mesh local;
   local.vertices = mesh.vertices;
@@ -272,6 +267,11 @@ Result<void> PlanParams::validate() const {
     return Error(ErrorCode::kInvalidArgument, "coverage needs at least 1 sample per point");
   if (coverageRounds < 1 || coverageRounds > 20)
     return Error(ErrorCode::kInvalidArgument, "coverage rounds must be between 1 and 20");
+  if (!std::isfinite(coverageResolutionM) || (coverageResolutionM > 0.0 && coverageResolutionM < 1e-6) ||
+      coverageResolutionM > 0.1)
+    return Error(ErrorCode::kInvalidArgument,
+                 "the coverage resolution must be between 1 um and 100 mm (or 0 for automatic), not " +
+                     std::to_string(coverageResolutionM * 1e3) + " mm");
   if (!(gapFillMaxPatchFraction >= 0.0) || !std::isfinite(gapFillMaxPatchFraction))
     return Error(ErrorCode::kInvalidArgument, "the gap-fill pass budget must be a fraction >= 0, not " +
                                                   std::to_string(gapFillMaxPatchFraction));
@@ -381,26 +381,43 @@ Result<ScanPlan> planScan(const Mesh& meshIn, const PlanParams& params, JobConte
   auto t4 = Clock::now();
   st.segmentationS = seconds(t3, t4);
 
-  // 5-8. Patches, coverage (+ gap passes) and tour. Coverage is measured on an independent, denser sample of
-  // the exterior surface. Where that sample finds surface no pass sees (between two passes' depth of view, at
-  // region borders where no pass is within beta, or where the planning samples were too sparse to show how
-  // the surface bends between them), the visible ones among those points get passes of their own (gap fill);
-  // the next round measures on a fresh sample (another seed), so the figure reported never comes from points
-  // the planner has seen.
+  // 5-8. Patches, coverage (+ gap passes) and tour. Coverage is judged on the mesh itself: the exterior
+  // triangles are split into pieces until one pass provably holds each piece or the piece is at the coverage
+  // resolution (surface_coverage.h). The pieces left over that a camera can see (between two passes' depth of
+  // view, at region borders where no pass is within beta, or where the planning samples were too sparse to
+  // show how the surface bends between them) get passes of their own (gap fill), and the next round judges
+  // the whole surface again. The last figure is the area one; an independent random sample of the surface
+  // checks it (Coverage::fraction).
   PatchPlanParams patchParams = params.patches;
   if (!(patchParams.sampleSpacingM > 0.0))
     patchParams.sampleSpacingM = std::sqrt(topo.areaM2 / static_cast<double>(st.sampled));
   auto caster = RayCaster::build(mesh);
   if (!caster) return Error(caster.error()).withContext("building the visibility check");
+  // Start a visibility ray a little off the surface so it does not meet its own triangle (Embree is single
+  // precision); a hundredth of a sample spacing, at least 1 um.
+  const double tNear = std::max(1e-6, 0.01 * patchParams.sampleSpacingM);
+  const double resolution = params.coverageResolutionM > 0.0
+                                ? params.coverageResolutionM
+                                : std::max(kAutoResolutionFraction * patchParams.sampleSpacingM,
+                                           kAutoResolutionFloorM);
   const int rounds = std::max(1, params.coverageRounds);
   double patchesS = 0.0, tourS = 0.0, coverageS = 0.0;
+  std::vector<SurfacePiece> surface;
+  {
+    auto tc = Clock::now();
+    StageJob surfJob(job, 0.55, 0.57);
+    auto pieces =
+        exteriorSurface(mesh, params.exterior, std::max(0.0, params.tableContactToleranceM), surfJob.get());
+    if (!pieces) return Error(pieces.error()).withContext("finding the exterior surface");
+    surface = std::move(*pieces);
+    coverageS += seconds(tc, Clock::now());
+  }
   bool replan = true;
-  // The check samples' buffers, reused from round to round (fresh pages cost more than the sampling).
-  SurfaceSamples coverSampleBuffer;
-  std::vector<Eigen::Vector3d> coverPoints, coverNormalBuffer;
+  double lastUncovered = std::numeric_limits<double>::infinity();
+  int stalled = 0;
   for (int round = 0; round < rounds; ++round) {
-    const double share = 0.40 / rounds;
-    const double base = 0.55 + round * share;
+    const double share = 0.36 / rounds;
+    const double base = 0.57 + round * share;
     if (replan) {
       auto tp = Clock::now();
       StageJob patchJob(job, base, base + 0.5 * share);
@@ -415,91 +432,65 @@ Result<ScanPlan> planScan(const Mesh& meshIn, const PlanParams& params, JobConte
 
     auto tc = Clock::now();
     StageJob covJob(job, base + 0.5 * share, base + 0.8 * share);
-    const bool last = round + 1 == rounds;
-    SamplingParams cs;
-    // The rounds before the last search for gaps on a denser sample than the figure is measured on, so the
-    // last round's fresh sample finds (almost) no sliver that no earlier sample hit.
-    const size_t checkCount = st.sampled * static_cast<size_t>(params.coverageSamplesPerPoint);
-    cs.count =
-        last ? checkCount
-             : std::max(checkCount, std::min(checkCount * kGapSearchDensityFactor, kGapSearchMaxSamples));
-    cs.seed = sampling.seed ^ (0xC0FFEEULL + static_cast<uint64_t>(round));
-    SurfaceSamples* coverSamples = &coverSampleBuffer;
-    if (auto ok = sampleSurfaceInto(mesh, cs, coverSampleBuffer, covJob.get()); !ok)
-      return Error(ok.error()).withContext("sampling for coverage");
-    ExteriorParams ce = params.exterior;
-    ce.seed ^= 0xC0FFEEULL + static_cast<uint64_t>(round);
-    // A search round only needs the gaps, the uncovered exterior points: it measures every sample off the
-    // table first and ray-casts the exterior test on the uncovered ones only (most of a search sample is
-    // covered; an interior point costs the test's 64 rays). The ray-cast test of a point does not depend on
-    // the others, so the gaps are those of the full filter. The last round, the figure, classifies all.
-    const bool search = !last && ce.mode == ExteriorMode::kRayCast;
-    std::vector<int> coverExterior;  // the samples measured (search: off the table; otherwise: exterior)
-    if (search) {
-      coverExterior.resize(coverSamples->size());
-      std::iota(coverExterior.begin(), coverExterior.end(), 0);
-    } else {
-      auto all = filterExterior(mesh, *coverSamples, ce, covJob.get());
-      if (!all) return Error(all.error()).withContext("coverage exterior");
-      coverExterior = std::move(*all);
-    }
-    dropTableContact(mesh, *coverSamples, params.tableContactToleranceM, coverExterior);
-    // At most one check point per sample: a later round of the same size then reuses the buffers as they are.
-    coverPoints.reserve(coverSamples->size());
-    coverNormalBuffer.reserve(coverSamples->size());
-    std::vector<Eigen::Vector3d>* coverNormals = &coverNormalBuffer;
-    if (auto ok = meshNormalsInto(mesh, *coverSamples, coverExterior, NormalSource::kMeshInterpolated,
-                                  coverNormalBuffer, covJob.get());
-        !ok)
-      return Error(ok.error()).withContext("coverage normals");
-    coverPoints.resize(coverExterior.size());
-    for (size_t k = 0; k < coverExterior.size(); ++k) coverPoints[k] = coverSamples->points[coverExterior[k]];
-    auto coverage = measureCoverage(coverPoints, *coverNormals, plan.patches, params.patches, covJob.get());
-    if (!coverage) return Error(coverage.error()).withContext("measuring coverage");
-    plan.coverage = std::move(*coverage);
-    if (search) {
-      // Keep the exterior ones among the uncovered points (their figures are not reported: the last round's
-      // are).
-      std::vector<int> uncoveredSamples;
-      uncoveredSamples.reserve(plan.coverage.uncoveredIndices.size());
-      for (int u : plan.coverage.uncoveredIndices) uncoveredSamples.push_back(coverExterior[u]);
-      auto outer = filterExteriorSubset(mesh, *coverSamples, uncoveredSamples, ce, covJob.get());
-      if (!outer) return Error(outer.error()).withContext("coverage exterior");
-      std::vector<int> kept;
-      kept.reserve(outer->size());
-      size_t e = 0;
-      for (size_t k = 0; k < uncoveredSamples.size() && e < outer->size(); ++k)
-        if (uncoveredSamples[k] == (*outer)[e]) {
-          kept.push_back(plan.coverage.uncoveredIndices[k]);
-          ++e;
+    // The first rounds judge coarser pieces (most of the surface the adaptive-ROI passes miss lies in wide
+    // strips, and a coarse leaf locates a gap as well as a fine one); the last ones at the resolution.
+    const double roundResolution =
+        resolution * (round < kCoarseRounds ? kCoarseResolutionFactor[round] : 1.0);
+    const AreaCoverage* before = (round > 0 && params.gapFill) ? &plan.coverage.area : nullptr;
+    auto area = measureAreaCoverage(mesh, surface, plan.patches, params.patches, roundResolution,
+                                    covJob.get(), before);
+    if (!area) return Error(area.error()).withContext("measuring coverage");
+    plan.coverage.area = std::move(*area);
+    AreaCoverage& ac = plan.coverage.area;
+    classifyAreaVisibility(*caster, mesh, params.patches.optics.workingDistanceM, tNear, ac);
+    // The gaps a pass can close: the visible uncovered pieces, thinned to one per cell of two planning sample
+    // spacings (the first in mesh order), as its centroid and corners (a pass holding those four
+    // points holds the piece: its volume is convex). The dense sample around them carries the rest.
+    std::vector<Eigen::Vector3d> gapPoints, gapNormals, centreNormals;
+    SurfaceSamples gapCentres;
+    {
+      const double thin = kGapThinningSpacings * patchParams.sampleSpacingM;
+      std::unordered_set<VoxelKey, VoxelKeyHash> taken;
+      for (const UncoveredPiece& u : ac.uncovered) {
+        if (!u.visible || !taken.insert(voxelOf(u.piece.centroid(), thin)).second) continue;
+        const Eigen::Vector3d& face = mesh.faceNormals[static_cast<size_t>(u.piece.triangle)];
+        gapCentres.points.push_back(u.piece.centroid());
+        gapCentres.triangles.push_back(u.piece.triangle);
+        centreNormals.push_back(u.piece.centroidNormal(mesh));
+        gapPoints.push_back(u.piece.centroid());
+        gapNormals.push_back(centreNormals.back());
+        // Each corner with its blend of the vertex normals and, where the piece crosses a sharp edge (some
+        // blend leans 60 degrees or more from the face), with the face normal too: covering such a piece
+        // takes a pass for each (surface_coverage.h).
+        bool sharp = false;
+        for (int k = 0; k < 3; ++k) {
+          const Eigen::Vector3d& n = u.piece.normals[k];
+          sharp = sharp || !(n.norm() > 1e-9 && n.normalized().dot(face) > 0.5);
         }
-      plan.coverage.uncoveredIndices = std::move(kept);
+        for (int k = 0; k < 3; ++k) {
+          const Eigen::Vector3d& n = u.piece.normals[k];
+          if (n.norm() > 1e-9) {
+            gapPoints.push_back(u.piece.corners[k]);
+            gapNormals.push_back(n.normalized());
+          }
+          if (sharp) {
+            gapPoints.push_back(u.piece.corners[k]);
+            gapNormals.push_back(face);
+          }
+        }
+      }
     }
-    const std::vector<int> gaps =
-        classifyVisibility(*caster, coverPoints, *coverNormals, params.patches.optics.workingDistanceM,
-                           patchParams.sampleSpacingM, plan.coverage);
     coverageS += seconds(tc, Clock::now());
     ++st.coverageRounds;
-    logDebug(std::string(search ? "gap search round " : "coverage round ") + std::to_string(round + 1) +
-             ": " + std::to_string(plan.patches.size()) + " passes, " +
-             std::to_string(plan.coverage.uncoveredIndices.size()) + " of " +
-             std::to_string(plan.coverage.samples) + " check points uncovered (" +
-             std::to_string(plan.coverage.outsideEveryPass) + " outside, " +
-             std::to_string(plan.coverage.outOfFocus) + " out of focus, " +
-             std::to_string(plan.coverage.tooOblique) + " too oblique, " +
-             std::to_string(plan.coverage.notVisible) + " not visible)");
-    if (last) break;
-    // A search round that finds nothing to fill goes straight to the last round, whose fresh sample gives
-    // the figure (a search round's is not one: its sample was not all classified).
-    const auto toLastRound = [&]() {
-      if (!search) return false;
-      round = rounds - 2;
-      return true;
-    };
-    if (gaps.empty()) {
-      if (toLastRound()) continue;
-      break;
-    }
+    logDebug("coverage round " + std::to_string(round + 1) + ": " + std::to_string(plan.patches.size()) +
+             " passes, " + std::to_string(ac.uncovered.size()) + " of " + std::to_string(ac.pieces) +
+             " pieces judged uncovered (" + std::to_string(ac.uncoveredAreaM2 * 1e6) + " mm^2), " +
+             std::to_string(gapCentres.size()) + " gap seeds");
+    if (round + 1 == rounds || gapCentres.size() == 0) break;
+    // Two rounds in a row that closed nothing (a sliver no pass can hold whole): more rounds would not either.
+    stalled = ac.uncoveredAreaM2 >= lastUncovered ? stalled + 1 : 0;
+    lastUncovered = ac.uncoveredAreaM2;
+    if (stalled >= 2) break;
 
     auto tg = Clock::now();
     if (params.gapFill) {
@@ -508,17 +499,12 @@ Result<ScanPlan> planScan(const Mesh& meshIn, const PlanParams& params, JobConte
           std::floor(params.gapFillMaxPatchFraction * static_cast<double>(st.patchesBeforeGapFill)));
       // The gaps first, then a dense sample of the surface around them.
       const double reach = params.gapNeighbourhoodSpacings * patchParams.sampleSpacingM;
-      std::vector<Eigen::Vector3d> gapPoints, gapNormals, densePoints, denseNormals;
-      std::vector<int> gapIndices;
-      for (int g : gaps) {
-        gapIndices.push_back(static_cast<int>(gapPoints.size()));
-        gapPoints.push_back(coverPoints[g]);
-        gapNormals.push_back((*coverNormals)[g]);
-      }
-      if (auto ok = sampleAroundGaps(mesh, *coverSamples, coverExterior, search ? &ce : nullptr, gaps, reach,
-                                     patchParams.sampleSpacingM, params.tableContactToleranceM,
-                                     sampling.seed ^ (0xF111ULL + static_cast<uint64_t>(round)), densePoints,
-                                     denseNormals);
+      std::vector<int> gapIndices(gapPoints.size());
+      std::iota(gapIndices.begin(), gapIndices.end(), 0);
+      std::vector<Eigen::Vector3d> densePoints, denseNormals;
+      if (auto ok = sampleAroundGaps(
+              mesh, surface, gapCentres, reach, patchParams.sampleSpacingM, params.tableContactToleranceM,
+              sampling.seed ^ (0xF111ULL + static_cast<uint64_t>(round)), densePoints, denseNormals);
           !ok)
         return Error(ok.error()).withContext("sampling around coverage gaps");
       gapPoints.insert(gapPoints.end(), densePoints.begin(), densePoints.end());
@@ -542,22 +528,50 @@ Result<ScanPlan> planScan(const Mesh& meshIn, const PlanParams& params, JobConte
       st.gapFillPoints += filled->points;
       st.gapFillSkipped += filled->skippedGaps;
       st.addedPoints += filled->points;
-      if (filled->patches == 0) {
-        if (toLastRound()) continue;
-        break;
-      }
+      if (filled->patches == 0) break;
       ++st.gapFillRounds;
     } else {
-      const size_t added = addUncovered(coverPoints, *coverNormals, plan.coverage,
+      // The earlier way: the gap centres join the planning cloud and every pass is planned again.
+      Coverage asPoints;
+      for (size_t k = 0; k < gapCentres.size(); ++k) asPoints.uncoveredIndices.push_back(static_cast<int>(k));
+      const size_t added = addUncovered(gapCentres.points, centreNormals, asPoints,
                                         params.segmentation.gammaRad, patchParams.sampleSpacingM, plan);
       st.addedPoints += added;
+      if (added == 0) break;
       replan = true;
-      if (added == 0) {
-        replan = false;
-        if (toLastRound()) continue;
-        break;
-      }
     }
+  }
+  // The independent check: a fresh random sample of the exterior surface, off the table, each point against
+  // the passes (coverage.h).
+  {
+    auto tc = Clock::now();
+    StageJob covJob(job, 0.93, 0.95);
+    SamplingParams cs;
+    cs.count = st.sampled * static_cast<size_t>(params.coverageSamplesPerPoint);
+    cs.seed = sampling.seed ^ 0xC0FFEEULL;
+    auto check = sampleSurface(mesh, cs, covJob.get());
+    if (!check) return Error(check.error()).withContext("sampling for coverage");
+    ExteriorParams ce = params.exterior;
+    ce.seed ^= 0xC0FFEEULL;
+    auto outer = filterExterior(mesh, *check, ce, covJob.get());
+    if (!outer) return Error(outer.error()).withContext("coverage exterior");
+    std::vector<int> measured = std::move(*outer);
+    dropTableContact(mesh, *check, params.tableContactToleranceM, measured);
+    std::vector<Eigen::Vector3d> checkNormals;
+    if (auto ok = meshNormalsInto(mesh, *check, measured, NormalSource::kMeshInterpolated, checkNormals,
+                                  covJob.get());
+        !ok)
+      return Error(ok.error()).withContext("coverage normals");
+    std::vector<Eigen::Vector3d> checkPoints(measured.size());
+    for (size_t k = 0; k < measured.size(); ++k) checkPoints[k] = check->points[measured[k]];
+    AreaCoverage area = std::move(plan.coverage.area);
+    auto sampled = measureCoverage(checkPoints, checkNormals, plan.patches, params.patches, covJob.get());
+    if (!sampled) return Error(sampled.error()).withContext("measuring coverage");
+    plan.coverage = std::move(*sampled);
+    plan.coverage.area = std::move(area);
+    classifyVisibility(*caster, checkPoints, checkNormals, params.patches.optics.workingDistanceM,
+                       patchParams.sampleSpacingM, plan.coverage);
+    coverageS += seconds(tc, Clock::now());
   }
 
   {
@@ -568,12 +582,13 @@ Result<ScanPlan> planScan(const Mesh& meshIn, const PlanParams& params, JobConte
     plan.tour = std::move(*tour);
     tourS += seconds(tt, Clock::now());
   }
-  st.coverageOfCoverable = plan.coverage.coverableFraction;
+  st.coverageOfCoverable = plan.coverage.area.coverableFraction;
+  st.sampleCoverage = plan.coverage.fraction;
   st.patches = plan.patches.size();
   st.patchesS = patchesS;
   st.tourS = tourS;
   st.coverageS = coverageS;
-  st.coverage = plan.coverage.fraction;
+  st.coverage = plan.coverage.area.fraction;
   st.pathLengthM = plan.tour.transferM + plan.tour.scanM;
   st.nearestNeighbourPathLengthM = plan.tour.nearestNeighbourTransferM + plan.tour.scanM;
   st.scanTimeS = tourScanTime(plan.patches, plan.tour, params);

@@ -13,6 +13,7 @@
 #include "core/planning/exterior_filter.h"
 #include "core/planning/patch_planner.h"
 #include "core/planning/region_segmenter.h"
+#include "core/planning/surface_coverage.h"
 #include "core/planning/surface_sampler.h"
 #include "core/planning/tour_planner.h"
 
@@ -37,13 +38,18 @@ struct PlanParams {
   TourParams tour;
   double transferSpeedMps = 0.25;  ///< moves between passes
   double transferAccelerationMps2 = 0.5;
-  int coverageSamplesPerPoint = 4;  ///< coverage is measured on an independent sample this much denser
-  /// Rounds of plan -> measure coverage -> add the uncovered check points to the planning cloud (1 = no
-  /// refinement). Each round measures on a fresh sample, so the reported coverage is never measured on
-  /// points the planner used.
-  int coverageRounds = 4;
-  /// After the adaptive-ROI passes, each round's uncovered check points that a camera can see (see
-  /// Coverage::notVisible) are clustered and get passes of their own (gap_fill.h), instead of joining the
+  /// The independent check of the coverage (Coverage::fraction) is a random sample of the surface this much
+  /// denser than the planning one.
+  int coverageSamplesPerPoint = 4;
+  /// At most this many rounds of: judge the area coverage on the mesh, then give the visible uncovered pieces
+  /// passes of their own (1 = no gap passes). The rounds stop once nothing visible is left uncovered; the demo
+  /// parts reach 100 % in 7-8.
+  int coverageRounds = 12;
+  /// The area coverage splits a piece of surface no further once its longest edge is at most this (metres);
+  /// <= 0: a sixteenth of the planning sample spacing, at least 50 um.
+  double coverageResolutionM = 0.0;
+  /// After the adaptive-ROI passes, each round's uncovered pieces that a camera can see (see
+  /// UncoveredPiece::visible) are clustered and get passes of their own (gap_fill.h), instead of joining the
   /// planning cloud for a full re-plan (false: the re-plan of earlier versions).
   bool gapFill = true;
   /// Gap passes also take the check points within this many planning sample spacings of a gap, so they reach
@@ -66,9 +72,13 @@ struct PlanParams {
 /// The sample count the default (automatic) sampling picks for a mesh and optics, with the reason.
 size_t automaticSampleCount(const Mesh& mesh, const CameraOptics& optics);
 
+/// The plan's coverage: the area figure judged on the mesh (`area`, the one reported), and beside it the same
+/// question asked of an independent random sample of the exterior surface (the other fields).
 struct Coverage {
-  double fraction = 0.0;  ///< exterior area inside a patch's scan volume and within beta of its camera axis
-  size_t samples = 0;     ///< points it was measured on
+  AreaCoverage area;
+  /// Fraction of the sample points inside a patch's scan volume and within beta of its camera axis.
+  double fraction = 0.0;
+  size_t samples = 0;                      ///< points it was measured on
   std::vector<Eigen::Vector3d> uncovered;  ///< where it is not covered (part frame), at most 10,000 points
   std::vector<int> uncoveredIndices;  ///< all uncovered check points, as indices into the measured points
   // Why the uncovered points are not covered (each counted once, by the first reason that applies):
@@ -93,17 +103,18 @@ struct PlanStats {
   double pathLengthM = 0.0;                  ///< transfers + passes of the final tour
   double nearestNeighbourPathLengthM = 0.0;  ///< the same with the paper's nearest-neighbour order
   double scanTimeS = 0.0;                    ///< passes at v with run-up + transfers, trapezoidal profiles
-  double coverage = 0.0;
-  int coverageRounds = 0;            ///< plan / measure rounds done
-  size_t addedPoints = 0;            ///< check points that joined the planning cloud between rounds
-  double coverageOfCoverable = 0.0;  ///< Coverage::coverableFraction of the final round
-  size_t patchesBeforeGapFill = 0;   ///< passes of the adaptive-ROI stage alone
-  size_t gapFillPatches = 0;         ///< passes added over coverage gaps (all rounds)
-  size_t gapFillClusters = 0;        ///< gap regions they were planned from
-  size_t gapFillPoints = 0;          ///< check points those regions hold (part of addedPoints)
-  int gapFillRounds = 0;             ///< rounds that added gap passes
-  size_t gapFillSkipped = 0;         ///< gap check points left uncovered by the pass budget (all rounds)
-  double gapFillS = 0.0;             ///< time in the gap-fill stage (part of patchesS)
+  double coverage = 0.0;                     ///< Coverage::area.fraction
+  double sampleCoverage = 0.0;               ///< Coverage::fraction, the independent sample's figure
+  int coverageRounds = 0;                    ///< plan / measure rounds done
+  size_t addedPoints = 0;                    ///< check points that joined the planning cloud between rounds
+  double coverageOfCoverable = 0.0;          ///< Coverage::area.coverableFraction
+  size_t patchesBeforeGapFill = 0;           ///< passes of the adaptive-ROI stage alone
+  size_t gapFillPatches = 0;                 ///< passes added over coverage gaps (all rounds)
+  size_t gapFillClusters = 0;                ///< gap regions they were planned from
+  size_t gapFillPoints = 0;                  ///< check points those regions hold (part of addedPoints)
+  int gapFillRounds = 0;                     ///< rounds that added gap passes
+  size_t gapFillSkipped = 0;  ///< gap check points left uncovered by the pass budget (all rounds)
+  double gapFillS = 0.0;      ///< time in the gap-fill stage (part of patchesS)
   double samplingS = 0.0, exteriorS = 0.0, normalsS = 0.0, segmentationS = 0.0, patchesS = 0.0, tourS = 0.0,
          coverageS = 0.0, totalS = 0.0;
 };

@@ -55,7 +55,24 @@ void checkInvariants(const ScanPlan& plan) {
   QVERIFY(c.notVisible <= c.uncoveredIndices.size());
   const size_t covered = c.samples - c.uncoveredIndices.size();
   QVERIFY(std::abs(c.coverableFraction - static_cast<double>(covered) / (c.samples - c.notVisible)) < 1e-12);
-  QCOMPARE(plan.stats.coverageOfCoverable, c.coverableFraction);
+  QCOMPARE(plan.stats.sampleCoverage, c.fraction);
+  // The area figure: covered and uncovered pieces make up the exterior surface, the reasons add up, the
+  // stats carry it.
+  const AreaCoverage& a = c.area;
+  QVERIFY(a.exteriorAreaM2 > 0.0);
+  QVERIFY(std::abs(a.coveredAreaM2 + a.uncoveredAreaM2 - a.exteriorAreaM2) <= 1e-9 * a.exteriorAreaM2);
+  QVERIFY(std::abs(a.outsideAreaM2 + a.outOfFocusAreaM2 + a.tooObliqueAreaM2 + a.straddlingAreaM2 -
+                   a.uncoveredAreaM2) <= 1e-12 + 1e-9 * a.uncoveredAreaM2);
+  QVERIFY(a.notVisibleAreaM2 <= a.uncoveredAreaM2 + 1e-15);
+  double leaves = 0.0;
+  for (const UncoveredPiece& u : a.uncovered) {
+    QVERIFY(u.areaM2 > 0.0);
+    leaves += u.areaM2;
+  }
+  QVERIFY(std::abs(leaves - a.uncoveredAreaM2) <= 1e-12 + 1e-9 * a.uncoveredAreaM2);
+  QCOMPARE(plan.stats.coverage, a.fraction);
+  QCOMPARE(plan.stats.coverageOfCoverable, a.coverableFraction);
+  QVERIFY(a.fraction <= a.coverableFraction + 1e-15);
   if (p.gapFill) {
     QCOMPARE(plan.stats.patches, plan.stats.patchesBeforeGapFill + plan.stats.gapFillPatches);
     QVERIFY(plan.stats.gapFillPoints <= plan.stats.addedPoints);
@@ -85,12 +102,11 @@ class TestScanPlan : public QObject {
   void demoParts_data() {
     QTest::addColumn<QString>("part");
     QTest::addColumn<double>("minCoverable");
-    // The figures reached at the defaults (4 coverage rounds: adaptive-ROI passes, then 3 gap fills whose
-    // gap search samples are 3 x denser than the last, independent check sample): 100 / 100 / 99.9987 %
-    // (the bottle: 2 of 150,937 check points).
+    // The area figures reached at the defaults (judged on the mesh; gap passes until nothing visible is left
+    // or 12 rounds): 100 % for the three demo parts of the paper, at seeds 1, 2 and 3 alike.
     QTest::newRow("mirror") << "demo:mirror" << 1.0;
     QTest::newRow("mouse") << "demo:mouse" << 1.0;
-    QTest::newRow("bottle") << "demo:bottle" << 0.99998;
+    QTest::newRow("bottle") << "demo:bottle" << 1.0;
     QTest::newRow("ycb-bottle") << "demo:ycb-bottle" << 0.9999;
   }
   void demoParts() {
@@ -105,12 +121,18 @@ class TestScanPlan : public QObject {
     checkInvariants(*plan);
     const auto& st = plan->stats;
     qInfo(
-        "%s: N_E %zu N_R %zu passes %zu (%zu + %zu gap) coverage %.5f of coverable %.5f (%zu not visible) "
-        "plan %.3f s scan %.0f s",
+        "%s: N_E %zu N_R %zu passes %zu (%zu + %zu gap) area coverage %.6f of coverable %.6f (%.4f mm^2 "
+        "left, %d rounds) sample check %.6f plan %.3f s scan %.0f s",
         qPrintable(part), st.exterior, st.regions, st.patches, st.patchesBeforeGapFill, st.gapFillPatches,
-        st.coverage, st.coverageOfCoverable, plan->coverage.notVisible, st.totalS, st.scanTimeS);
+        st.coverage, st.coverageOfCoverable, plan->coverage.area.uncoveredAreaM2 * 1e6, st.coverageRounds,
+        st.sampleCoverage, st.totalS, st.scanTimeS);
     QVERIFY2(st.coverageOfCoverable >= minCoverable,
              qPrintable(QString::number(st.coverageOfCoverable, 'f', 6)));
+    if (minCoverable == 1.0) {
+      // Every piece of the exterior surface provably seen: no random check point can be unseen either.
+      QCOMPARE(st.coverage, 1.0);
+      QCOMPARE(st.sampleCoverage, 1.0);
+    }
   }
   void papersOptics() {
     // The paper's cell at full aperture (V_D = 0.033 mm): the plan is valid, with many short passes.
@@ -132,16 +154,15 @@ class TestScanPlan : public QObject {
     struct M {
       const char* file;
       LengthUnit unit;
-      // The figure reached at the defaults (coverage of what a camera can see): the scanned meshes (fuze, the
-      // pepper) have rough facets where the gap-pass budget stops the fill (fuze: 99.39 %; the denser gap
-      // search spends the same budget on the gaps it finds first).
+      // The area figure reached at the defaults (coverage of what a camera can see): the scanned fuze has rough
+      // facets where the gap-pass budget (1.5 x the adaptive-ROI passes) stops the fill at 98.26 %.
       double minCoverable;
     };
     for (const M& m : {M{"trimesh/unit_sphere.STL", LengthUnit::kInch, 0.9999},
                        M{"trimesh/capsule.obj", LengthUnit::kInch, 0.9999},
                        M{"trimesh/round.stl", LengthUnit::kMillimetre, 0.9997},
-                       M{"trimesh/fuze.obj", LengthUnit::kMetre, 0.993},
-                       M{"tri_bell_pepper/yellow_bell_pepper_no_stem_low.gltf", LengthUnit::kMetre, 0.997}}) {
+                       M{"trimesh/fuze.obj", LengthUnit::kMetre, 0.98},
+                       M{"tri_bell_pepper/yellow_bell_pepper_no_stem_low.gltf", LengthUnit::kMetre, 0.99}}) {
       MeshLoadOptions o;
       o.units = m.unit;
       auto mesh = loadMesh((root + m.file).toStdString(), o);
@@ -155,10 +176,10 @@ class TestScanPlan : public QObject {
       checkInvariants(*plan);
       const auto& st = plan->stats;
       qInfo(
-          "%s: passes %zu (%zu + %zu gap) coverage %.5f of coverable %.5f (%zu not visible of %zu) plan %.3f "
-          "s",
+          "%s: passes %zu (%zu + %zu gap) area coverage %.6f of coverable %.6f (%.4f mm^2 not visible) sample "
+          "check %.6f plan %.3f s",
           m.file, st.patches, st.patchesBeforeGapFill, st.gapFillPatches, st.coverage, st.coverageOfCoverable,
-          plan->coverage.notVisible, plan->coverage.samples, st.totalS);
+          plan->coverage.area.notVisibleAreaM2 * 1e6, st.sampleCoverage, st.totalS);
       QVERIFY2(st.coverageOfCoverable >= m.minCoverable,
                qPrintable(QString("%1: %2").arg(m.file).arg(st.coverageOfCoverable, 0, 'f', 6)));
     }

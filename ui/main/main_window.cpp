@@ -39,6 +39,7 @@
 #include "ui/cell/cell_header.h"
 #include "ui/cell/cell_status.h"
 #include "ui/cell/devices_dock.h"
+#include "ui/common/figure_text.h"
 #include "ui/localise/localise_dock.h"
 #include "ui/main/about_dialog.h"
 #include "ui/main/error_text.h"
@@ -664,7 +665,7 @@ void MainWindow::onPlanFinished(std::shared_ptr<const PlannedPart> result) {
   core::logInfo(
       QStringLiteral("planned %1: N_M %2, N_E %3, N_R %4, %5 patches, coverage %6 %, ready after %7 s")
           .arg(plan_->source, QString::number(s.sampled), QString::number(s.exterior),
-               QString::number(s.regions), QString::number(s.patches), c.toString(s.coverage * 100.0, 'f', 1),
+               QString::number(s.regions), QString::number(s.patches), percentRoundedDown(s.coverage, 4, c),
                c.toString(plan_->wallS, 'f', 2))
           .toStdString());
   statusBar()->showMessage(

@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ui/common/figure_text.h"
 #include "ui/plan/plan_job.h"
 
 // Nested form on purpose: Qt 5 lupdate does not understand "namespace a::b {" and would lose tr() contexts.
@@ -367,7 +368,7 @@ void PlanDock::showResult(const PlannedPart& result) {
                                        l.toString(static_cast<qulonglong>(s.exterior)),
                                        l.toString(static_cast<qulonglong>(s.regions)),
                                        l.toString(static_cast<qulonglong>(s.patches)),
-                                       tr("%1 %").arg(l.toString(s.coverage * 100.0, 'f', 1)),
+                                       tr("%1 %").arg(percentRoundedDown(s.coverage, 2, l)),
                                        tr("%1 m").arg(l.toString(s.pathLengthM, 'f', 2)),
                                        tr("%1 min").arg(l.toString(s.scanTimeS / 60.0, 'f', 1)),
                                        reachable,

@@ -1,6 +1,7 @@
 #include "ui/views/part_view.h"
 
 #include "core/inspection/defect_detector.h"
+#include "ui/common/figure_text.h"
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkActor.h>
@@ -285,7 +286,7 @@ std::shared_ptr<const PartView::PreparedPlan> PartView::preparePlan(
   out->regionCount = static_cast<int>(plan.stats.regions);
   out->patchCount = static_cast<int>(plan.patches.size());
   out->gammaDeg = plan.params.segmentation.gammaRad * 180.0 / 3.14159265358979323846;
-  out->coverage = plan.coverage.fraction;
+  out->coverage = plan.coverage.area.fraction;
   const size_t n = std::min(plan.points.size(), plan.normals.size());
 
   {  // regions: one vertex cell per point (cell id = point id), nudged 0.3 mm out so the mesh does not hide
@@ -375,7 +376,7 @@ std::shared_ptr<const PartView::PreparedPlan> PartView::preparePlan(
     if (path.size() >= 2) b.polyline(path, QColor(255, 214, 120), -1);
     out->layers[static_cast<int>(PlanLayer::kTour)] = b.finish();
   }
-  {  // coverage: passes per planning point (heat map), uncovered check points red
+  {  // coverage: passes per planning point (heat map), uncovered surface pieces and check points red
     LayerBuilder b;
     std::vector<int> count(n, 0);
     for (const core::Patch& p : plan.patches) {
@@ -392,6 +393,14 @@ std::shared_ptr<const PartView::PreparedPlan> PartView::preparePlan(
     }
     for (const Eigen::Vector3d& u : plan.coverage.uncovered) {
       const vtkIdType id = b.point(mm(u));
+      b.verts->InsertNextCell(1, &id);
+      b.tag(heat[0], 0);
+    }
+    // The centres of the pieces of surface no pass provably sees (at most 20,000).
+    const auto& pieces = plan.coverage.area.uncovered;
+    const size_t step = std::max<size_t>(1, pieces.size() / 20000 + 1);
+    for (size_t k = 0; k < pieces.size(); k += step) {
+      const vtkIdType id = b.point(mm(pieces[k].piece.centroid()));
       b.verts->InsertNextCell(1, &id);
       b.tag(heat[0], 0);
     }
@@ -1152,7 +1161,7 @@ void PartView::showPlan(std::shared_ptr<const PreparedPlan> plan) {
                          .arg(p->regionCount)
                          .arg(locale.toString(p->gammaDeg, 'f', 0))
                          .arg(p->patchCount)
-                         .arg(locale.toString(p->coverage * 100.0, 'f', 1));
+                         .arg(percentRoundedDown(p->coverage, 2, locale));
     if (p->unreachableCount >= 0)
       legend += QStringLiteral("<br>") + tr("<span style='color:#e62828'>☒</span> unreachable where the part "
                                             "lies: %1 of %2 passes")

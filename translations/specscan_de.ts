@@ -1746,7 +1746,7 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
 <context>
     <name>specscan::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main/main_window.cpp" line="+77"/>
+        <location filename="../ui/main/main_window.cpp" line="+79"/>
         <source>Car &amp;Mirror Housing</source>
         <translation>Auto-&amp;Spiegelgehäuse</translation>
     </message>
@@ -2227,17 +2227,17 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
         <translation>Zelle: %1</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+15"/>
         <source>No part loaded</source>
         <translation>Kein Teil geladen</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+5"/>
         <source>%1 — %2 × %3 × %4 mm, %5 triangles</source>
         <translation>%1 — %2 × %3 × %4 mm, %5 Dreiecke</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+18"/>
         <source>SpecScan</source>
         <translation>SpecScan</translation>
     </message>
@@ -2467,13 +2467,13 @@ Bilder %5, Zeilen %6, unvollständig %7, verworfen %8</translation>
 <context>
     <name>specscan::ui::PartView</name>
     <message>
-        <location filename="../ui/views/part_view.cpp" line="+766"/>
+        <location filename="../ui/views/part_view.cpp" line="+775"/>
         <source>%1 mm</source>
         <translation>%1 mm</translation>
     </message>
     <message>
         <location line="+108"/>
-        <location line="+623"/>
+        <location line="+621"/>
         <source>No part loaded.
 Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file here.</source>
         <translation>Kein Teil geladen.
@@ -2568,7 +2568,7 @@ Open a mesh or CAD file with File ▸ Open…, pick a demo part, or drop a file 
 <context>
     <name>specscan::ui::PlanDock</name>
     <message>
-        <location filename="../ui/plan/plan_dock.cpp" line="+180"/>
+        <location filename="../ui/plan/plan_dock.cpp" line="+181"/>
         <location line="+36"/>
         <source>Plan</source>
         <translation>Planen</translation>

@@ -74,6 +74,13 @@ DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy) 
     p.mergeMaxScratchAngleDeg = 20.0;
     p.dustMaxExtentPx = 7;
     p.minEdgeStep = 6.0;
+    // A faint dent cut by the field's left border measured an edge step of 3.2 (bottle pass 89, contrast 17,
+    // sharpness 0.164): half the limit for regions cut by the border, which must then reach the cut
+    // sharpness limit (0.15; a cut highlight of pass 88, step 4.5, measured 0.132).
+    p.minEdgeStepCut = 3.0;
+    // A large dent's bowl, partly taken in by the background opening, fails the edge tests while pieces of
+    // its rim pass (mirror pass 1627): they join through it.
+    p.mergeThroughShading = true;
     // Highlights measured 0.04-0.16 (mouse and bottle, elongated ones up to 0.16), dents 0.146 and more,
     // scratches 0.337 and more (simulated scans, `bench detection --diagnose`).
     p.minEdgeSharpness = 0.12;
@@ -150,6 +157,8 @@ Result<void> validateParams(const DetectorParams& p) {
     return bad("mergeMaxScratchAngleDeg must be in [0, 90] degrees (0 = off)");
   if (p.dustMaxExtentPx < 0) return bad("dustMaxExtentPx must be >= 0");
   if (!(p.minEdgeStep >= 0.0 && p.minEdgeStep <= 255.0)) return bad("minEdgeStep must be in [0, 255]");
+  if (!(p.minEdgeStepCut >= 0.0 && p.minEdgeStepCut <= 255.0))
+    return bad("minEdgeStepCut must be in [0, 255] grey levels (0 = off)");
   if (!(p.minEdgeSharpness >= 0.0 && p.minEdgeSharpness <= 10.0))
     return bad("minEdgeSharpness must be in [0, 10]");
   if (!(p.minEdgeSharpnessElongated >= 0.0 && p.minEdgeSharpnessElongated <= 10.0))
@@ -1214,9 +1223,26 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
     const bool bright = smoothMean >= bg;
     d.contrast = std::abs(smoothMean - bg);
     const bool judged = d.areaPx >= p.minAreaPx;  // dust candidates are judged by their extent only
+    // mergeThroughShading: a region the edge tests reject still joins the fragments it touches.
+    auto keepAsBridge = [&](Detection& det) {
+      det.bridge = true;
+      det.clipped = windowEndsEarly && rect.y + rect.height > h - ctx;
+      out.push_back(std::move(det));
+    };
+    bool weakStep = false;  // kept by minEdgeStepCut only: its rim must then be as steep as a cut dent's
     if (p.minEdgeStep > 0.0 && judged) {
       const double step = edgeStep(filled, roi, smooth);
-      if ((bright ? step : -step) < p.minEdgeStep) continue;  // shading, not a defect
+      // A region cut by the frame's left or right border keeps only part of its outline (a dent's rim may
+      // lie beyond the border, the threshold then cuts its fading flank): a lower limit where set; the
+      // sharpness test then asks for at least its cut limit.
+      const bool cut = rect.x == 0 || rect.x + rect.width >= w;
+      const double stepLimit =
+          cut && p.minEdgeStepCut > 0.0 ? std::min(p.minEdgeStep, p.minEdgeStepCut) : p.minEdgeStep;
+      if ((bright ? step : -step) < stepLimit) {  // shading, not a defect
+        if (p.mergeThroughShading) keepAsBridge(d);
+        continue;
+      }
+      weakStep = (bright ? step : -step) < p.minEdgeStep;
     }
     if (p.minEdgeSharpness > 0.0 && judged) {
       d.edgeSharpness = outlineGradient(filled, roi, smooth, windowY0 == 0, windowY0 + h >= imageHeight) /
@@ -1227,9 +1253,15 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
       const bool cut = rect.x == 0 || rect.x + rect.width >= w;
       const double byShape =
           elongated && p.minEdgeSharpnessElongated > 0.0 ? p.minEdgeSharpnessElongated : p.minEdgeSharpness;
-      const double limit =
-          cut && p.minEdgeSharpnessCut > 0.0 ? std::min(byShape, p.minEdgeSharpnessCut) : byShape;
-      if (d.edgeSharpness < limit) continue;  // a specular highlight, not a defect
+      double limit = cut && p.minEdgeSharpnessCut > 0.0 ? std::min(byShape, p.minEdgeSharpnessCut) : byShape;
+      // Kept by the border's lower step limit: the weaker step is only a defect's behind a rim as steep as
+      // the cut limit asks, whatever the region's shape (a compact highlight cut by the border passes the
+      // compact limit).
+      if (weakStep) limit = std::max(limit, p.minEdgeSharpnessCut);
+      if (d.edgeSharpness < limit) {  // a specular highlight, not a defect
+        if (p.mergeThroughShading) keepAsBridge(d);
+        continue;
+      }
     }
     if (wantPeak && judged) {
       d.peakRatio = (bright ? smoothMax - bg : bg - smoothMin) / std::max(1.0, d.contrast);
@@ -1358,7 +1390,7 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
   int largest = 0;
   for (int i = 0; i < n; ++i) {
     const Detection& d = dets[i];
-    if (d.defectClass == DefectClass::kDust) continue;
+    if (d.defectClass == DefectClass::kDust || d.bridge) continue;  // a shading region joins by distance only
     largest = std::max({largest, d.box.width, d.box.height});
     Shape& sh = shapes[i];
     sh.size = std::max(d.box.width, d.box.height);
@@ -1501,14 +1533,16 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
       // lies inside its box).
       // Two scratches at an angle are two defects that come close (one crossing near the other's dash),
       // not fragments of one: they join only as dashes (relativeReach).
-      const bool scratchA = shapes[i].elongation >= p.scratchElongation,
-                 scratchB = shapes[j].elongation >= p.scratchElongation;
+      const bool scratchA = !dets[i].bridge && shapes[i].elongation >= p.scratchElongation,
+                 scratchB = !dets[j].bridge && shapes[j].elongation >= p.scratchElongation;
       const bool atAngle = p.mergeMaxScratchAngleDeg > 0.0 && scratchA && scratchB &&
                            std::abs(shapes[i].axis.dot(shapes[j].axis)) < cosScratchAngle;
       const bool nearEnough = gap <= p.mergeDistancePx && !atAngle &&
                               (!p.mergeOutlineGap || !(scratchA || scratchB) ||
                                outlineGap(hullOf(i), hullOf(j)) <= p.mergeDistancePx);
-      const double reach = relativeReach(i, j);  // 0: no relative rule joins them
+      // A shading region only joins what its outline comes within the fixed distance of.
+      const double reach =
+          dets[i].bridge || dets[j].bridge ? 0.0 : relativeReach(i, j);  // 0: no relative rule joins them
       if ((nearEnough || (reach > 0.0 && gap <= reach)) && compatible(i, j)) {
         const int ri = uf.find(i), rj = uf.find(j);
         uf.unite(ri, rj);
@@ -1524,7 +1558,9 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
   for (int i = 0; i < n; ++i) groups[uf.find(i)].push_back(i);
   std::vector<Detection> out;
   for (int r = 0; r < n; ++r) {
-    const auto& g = groups[r];
+    std::vector<int> g;  // shading regions only join fragments; they are no part of the defect
+    for (int i : groups[r])
+      if (!dets[i].bridge) g.push_back(i);
     if (g.empty()) continue;
     if (g.size() == 1) {
       out.push_back(std::move(dets[g[0]]));
@@ -1635,6 +1671,7 @@ std::vector<Detection> finalizeDetections(std::vector<Detection> raw, const Dete
                         : areaScore;
   }
   for (auto& d : dets) {
+    if (d.bridge) continue;  // rejected as shading (mergeThroughShading with merging off)
     if (p.maxAreaPx > 0.0 && d.areaPx > p.maxAreaPx) continue;
     if (d.score < p.minScore) continue;
     if (d.defectClass == DefectClass::kDust && !p.reportDust) continue;

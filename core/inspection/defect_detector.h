@@ -99,6 +99,9 @@ struct Detection {
   /// merged back into one detection; -1 for a region that was not split.
   long long splitGroup = -1;
   int splitLine = 0;  ///< which line of its split region (0 or 1)
+  /// Stage 1 only (DetectorParams::mergeThroughShading): a region the edge tests rejected as shading or a
+  /// highlight, kept to join the fragments near it into one defect; never reported.
+  bool bridge = false;
 };
 
 /// Every knob of detection; a recipe stores one of these. Units: pixels and 8-bit grey levels (a Mono16 input
@@ -165,6 +168,17 @@ struct DetectorParams {
   /// Smoothed grey level just inside a region's outline minus just outside (3 px bands) below which the
   /// region is shading (a specular lobe crossing the threshold), not a defect with an edge; 0 = off.
   double minEdgeStep = 0.0;
+  /// The edge-step limit for regions that touch the image's left or right border, where it is lower than
+  /// minEdgeStep; 0 = off (minEdgeStep for every region). The border cuts such a region: the outline the
+  /// frame keeps may be only the fading flank of a defect whose steep rim lies beyond the border, so the
+  /// step averaged along it is small. A region kept by this lower limit only must reach
+  /// minEdgeSharpnessCut in the sharpness test whatever its shape (a rim as steep as a cut dent's).
+  double minEdgeStepCut = 0.0;
+  /// Fragments that come within mergeDistancePx of one region the edge tests rejected (minEdgeStep,
+  /// minEdgeSharpness: shading without an edge) are one defect: a large dent whose bowl the background
+  /// model partly takes in shades smoothly inside its rim, so its bowl is rejected while pieces of its rim
+  /// are kept apart from each other. The rejected region joins them but adds nothing to the detection.
+  bool mergeThroughShading = false;
   /// Relative edge sharpness (Detection::edgeSharpness) below which a region is a specular highlight, not a
   /// defect; 0 = off. A clean polished surface's highlight is the specular lobe imaged through a smoothly
   /// curving normal: its grey level rises and falls gradually (a Gaussian of tens of pixels), so near its

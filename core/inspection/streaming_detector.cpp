@@ -101,7 +101,7 @@ void StreamingDetector::workerLoop() {
       pool_.push_back(std::move(tile.window));
       if (found) {
         for (auto& d : *found) {
-          if (d.clipped) ++stats_.clipped;
+          if (d.clipped && !d.bridge) ++stats_.clipped;  // a rejected shading region is no detection
           raw_.push_back(std::move(d));
         }
       } else {

@@ -253,6 +253,8 @@ Result<void> readDetection(const json& obj, DetectorParams& d, std::vector<std::
   SPECSCAN_TRY(r.boolean("split_own_stroke_width", d.splitOwnStrokeWidth));
   SPECSCAN_TRY(r.number("max_peak_ratio_across", d.maxPeakRatioAcross));
   SPECSCAN_TRY(r.number("min_edge_sharpness_cut", d.minEdgeSharpnessCut));
+  SPECSCAN_TRY(r.number("min_edge_step_cut", d.minEdgeStepCut));
+  SPECSCAN_TRY(r.boolean("merge_through_shading", d.mergeThroughShading));
   SPECSCAN_TRY(r.number("scratch_elongation", d.scratchElongation));
   SPECSCAN_TRY(r.number("pit_solidity", d.pitSolidity));
   SPECSCAN_TRY(r.boolean("report_dust", d.reportDust));
@@ -332,6 +334,8 @@ json detectionJson(const DetectorParams& d) {
               {"split_own_stroke_width", d.splitOwnStrokeWidth},
               {"max_peak_ratio_across", d.maxPeakRatioAcross},
               {"min_edge_sharpness_cut", d.minEdgeSharpnessCut},
+              {"min_edge_step_cut", d.minEdgeStepCut},
+              {"merge_through_shading", d.mergeThroughShading},
               {"scratch_elongation", d.scratchElongation},
               {"pit_solidity", d.pitSolidity},
               {"report_dust", d.reportDust},
@@ -515,6 +519,7 @@ Result<void> validateRecipe(const Recipe& r) {
     return fieldError("detection.max_peak_ratio_across",
                       "must be 0 (off) or in [1, 100], got " + std::to_string(d.maxPeakRatioAcross));
   SPECSCAN_TRY(inClosed("detection.min_edge_sharpness_cut", d.minEdgeSharpnessCut, 0.0, 10.0));
+  SPECSCAN_TRY(inClosed("detection.min_edge_step_cut", d.minEdgeStepCut, 0.0, 255.0));
   if (!(d.maxPeakRatio == 0.0 || (d.maxPeakRatio >= 1.0 && d.maxPeakRatio <= 100.0)))
     return fieldError("detection.max_peak_ratio",
                       "must be 0 (off) or in [1, 100], got " + std::to_string(d.maxPeakRatio));

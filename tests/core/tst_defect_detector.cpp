@@ -607,6 +607,67 @@ class TestDefectDetector : public QObject {
     QCOMPARE(static_cast<int>(detect(img, chords).size()), 2);
   }
 
+  void faintDentCutByTheBorderIsJudgedByItsSharpness() {
+    // A faint dent cut by the frame's left border: steep rims at its top and bottom, its brightness fading
+    // towards the frame's inside, where the threshold cuts its flank. The step averaged along the outline is
+    // below minEdgeStep (mostly the fading flank); the border's lower limit keeps it. A smooth highlight cut
+    // by the same border has no steep rim and stays rejected by the sharpness test.
+    DetectorParams p = params(DetectorStrategy::kDefault);
+    QVERIFY(p.minEdgeStepCut > 0.0 && p.minEdgeStepCut < p.minEdgeStep);
+    Image img = darkSurface(400, 1024, 61);
+    for (int y = 350; y < 650; ++y)
+      for (int x = 0; x < 120; ++x) addAt(img, x, y, 30.0 * (1.0 - x / 120.0));
+    const auto dets = detect(img, p);
+    QCOMPARE(static_cast<int>(dets.size()), 1);
+    QCOMPARE(dets[0].box.x, 0);
+    QVERIFY(qAbs(dets[0].box.y + dets[0].box.height / 2.0 - 500) < 8);
+    DetectorParams uncut = p;
+    uncut.minEdgeStepCut = 0.0;  // the general limit for every region
+    QVERIFY(detect(img, uncut).empty());
+    // Kept by the lower step limit only, it must reach minEdgeSharpnessCut whatever its shape (its own
+    // sharpness is ~0.21): a cut limit above that rejects it, while with a full step (no step test) the
+    // shape's lower limit applies.
+    DetectorParams strictRim = p;
+    strictRim.minEdgeSharpnessCut = 0.3;
+    QVERIFY(detect(img, strictRim).empty());
+    strictRim.minEdgeStep = 0.0;
+    QCOMPARE(static_cast<int>(detect(img, strictRim).size()), 1);
+    Image lobe = darkSurface(400, 1024, 62);
+    for (int y = 0; y < 1024; ++y)
+      for (int x = 0; x < 400; ++x)
+        addAt(lobe, x, y,
+              40.0 * std::exp(-(std::pow(x + 10.0, 2) + std::pow(y - 500.0, 2) / 9.0) / (2.0 * 1600.0)));
+    QVERIFY(detect(lobe, p).empty());
+  }
+
+  void rimPiecesJoinThroughTheirShadingBowl() {
+    // Two short, sharp pieces of a dent's rim 88 px apart (beyond mergeDistancePx and the relative reach of
+    // either) on both sides of the dent's smoothly shading bowl, which the edge tests reject: one detection
+    // through the bowl, which itself is never reported; two without mergeThroughShading. The bowl alone is
+    // no detection.
+    DetectorParams p = params(DetectorStrategy::kDefault);
+    QVERIFY(p.mergeThroughShading);
+    auto scene = [](bool rims, bool bowl) {
+      Image img = darkSurface(600, 1024, 63);
+      for (int y = 0; y < 1024; ++y)
+        for (int x = 0; x < 600; ++x) {
+          if (bowl)
+            addAt(img, x, y, 40.0 * std::exp(-(std::pow(x - 250.0, 2) + std::pow(y - 500.0, 2)) / 512.0));
+          if (rims && (std::hypot(x - 200.0, y - 500.0) <= 6.0 || std::hypot(x - 300.0, y - 500.0) <= 6.0))
+            addAt(img, x, y, 60.0);
+        }
+      return img;
+    };
+    const auto joined = detect(scene(true, true), p);
+    QCOMPARE(static_cast<int>(joined.size()), 1);
+    QVERIFY(joined[0].box.x <= 195 && joined[0].box.right() >= 305);
+    QVERIFY(!joined[0].bridge);
+    DetectorParams apart = p;
+    apart.mergeThroughShading = false;
+    QCOMPARE(static_cast<int>(detect(scene(true, true), apart).size()), 2);
+    QVERIFY(detect(scene(false, true), p).empty());
+  }
+
   void newParametersAreValidated() {
     DetectorParams s;
     s.minEdgeSharpness = -0.1;
@@ -648,6 +709,12 @@ class TestDefectDetector : public QObject {
       QCOMPARE(validateParams(p).error().code, ErrorCode::kInvalidArgument);
       QVERIFY(validateParams(p).error().message.find("minEdgeSharpnessCut") != std::string::npos);
     }
+    for (double bad : {-0.5, 256.0, std::nan("")}) {
+      p = DetectorParams{};
+      p.minEdgeStepCut = bad;
+      QCOMPARE(validateParams(p).error().code, ErrorCode::kInvalidArgument);
+      QVERIFY(validateParams(p).error().message.find("minEdgeStepCut") != std::string::npos);
+    }
     for (double bad : {-1.0, 46.0, std::nan("")}) {
       p = DetectorParams{};
       p.mergeCurveTurnDeg = bad;
@@ -673,6 +740,8 @@ class TestDefectDetector : public QObject {
     QCOMPARE(paper.mergeRelative, 0.0);
     QCOMPARE(paper.dustMaxExtentPx, 0);
     QCOMPARE(paper.minEdgeStep, 0.0);
+    QCOMPARE(paper.minEdgeStepCut, 0.0);
+    QCOMPARE(paper.mergeThroughShading, false);
     QCOMPARE(paper.splitMinAngleDeg, 0.0);
     QCOMPARE(paper.maxPeakRatio, 0.0);
     QCOMPARE(paper.minEdgeSharpnessCut, 0.0);

@@ -117,6 +117,10 @@ class TestRecipe : public QObject {
     QCOMPARE(presetBack->recipe.detection.splitBySkeleton, dark.splitBySkeleton);
     QCOMPARE(presetBack->recipe.detection.mergeCurveTurnDeg, dark.mergeCurveTurnDeg);
     QCOMPARE(presetBack->recipe.detection.minEdgeSharpnessCut, dark.minEdgeSharpnessCut);
+    QCOMPARE(presetBack->recipe.detection.minEdgeStepCut, dark.minEdgeStepCut);
+    QCOMPARE(presetBack->recipe.detection.mergeThroughShading, dark.mergeThroughShading);
+    QCOMPARE(presetBack->recipe.detection.maxPeakRatioAcross, dark.maxPeakRatioAcross);
+    QCOMPARE(presetBack->recipe.detection.splitOwnStrokeWidth, dark.splitOwnStrokeWidth);
     QCOMPARE(presetBack->recipe.plan.gapFill, false);
     QCOMPARE(b.verdict.maxDefectsPerClass.at("pit"), 2);
     QCOMPARE(b.cellFile, std::string("cell.json"));

@@ -387,7 +387,8 @@ void addPlanOptions(QCommandLineParser& parser) {
   parser.addOption({"seed", "Random seed (the same seed gives the same plan); default 1.", "S"});
   parser.addOption(
       {"coverage-rounds",
-       "Plan / measure coverage / gap-fill rounds, the last one measured on a fresh sample; default " +
+       "At most N rounds of judging the coverage on the mesh and adding passes over what is left (they stop "
+       "when nothing visible is left); 1 to 20, default " +
            QString::number(core::PlanParams{}.coverageRounds) + ".",
        "N"});
   parser.addOption(

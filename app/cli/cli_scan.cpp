@@ -427,7 +427,8 @@ int runScan(const QStringList& arguments) {
   if (parser.isSet("operator") && setup.operatorName.empty())
     return reportUsageError("--operator needs a name");
   const int rounds = parser.value("coverage-rounds").toInt(&ok);
-  if (!ok || rounds < 1) return reportUsageError("--coverage-rounds must be a positive integer");
+  if (!ok || rounds < 1 || rounds > 20)
+    return reportUsageError("--coverage-rounds must be a whole number in [1, 20]");
 
   core::Recipe recipe;
   if (parser.isSet("recipe")) {

@@ -49,8 +49,8 @@ constexpr double kGapSampleSpacingFraction = 0.25;
 // The coverage resolution (the longest edge of a piece of surface judged whole) when the plan does not set
 // one: this fraction of the planning sample spacing.
 constexpr double kAutoResolutionFraction = 1.0 / 16.0;
-// ...but not below 50 um (a sixth of the default depth of view): a dense planning sample (1M points on the YCB
-// bottle: 13 um) would otherwise multiply the pieces judged for no practical gain.
+// ...but not below 50 um (a sixth of the default depth of view): a dense planning sample (1M points on the
+// YCB bottle: 13 um) would otherwise multiply the pieces judged for no practical gain.
 constexpr double kAutoResolutionFloorM = 50e-6;
 // The first rounds judge the surface at this multiple of the resolution (then 1).
 constexpr int kCoarseRounds = 2;
@@ -396,10 +396,10 @@ Result<ScanPlan> planScan(const Mesh& meshIn, const PlanParams& params, JobConte
   // Start a visibility ray a little off the surface so it does not meet its own triangle (Embree is single
   // precision); a hundredth of a sample spacing, at least 1 um.
   const double tNear = std::max(1e-6, 0.01 * patchParams.sampleSpacingM);
-  const double resolution = params.coverageResolutionM > 0.0
-                                ? params.coverageResolutionM
-                                : std::max(kAutoResolutionFraction * patchParams.sampleSpacingM,
-                                           kAutoResolutionFloorM);
+  const double resolution =
+      params.coverageResolutionM > 0.0
+          ? params.coverageResolutionM
+          : std::max(kAutoResolutionFraction * patchParams.sampleSpacingM, kAutoResolutionFloorM);
   const int rounds = std::max(1, params.coverageRounds);
   double patchesS = 0.0, tourS = 0.0, coverageS = 0.0;
   std::vector<SurfacePiece> surface;
@@ -487,7 +487,8 @@ Result<ScanPlan> planScan(const Mesh& meshIn, const PlanParams& params, JobConte
              " pieces judged uncovered (" + std::to_string(ac.uncoveredAreaM2 * 1e6) + " mm^2), " +
              std::to_string(gapCentres.size()) + " gap seeds");
     if (round + 1 == rounds || gapCentres.size() == 0) break;
-    // Two rounds in a row that closed nothing (a sliver no pass can hold whole): more rounds would not either.
+    // Two rounds in a row that closed nothing (a sliver no pass can hold whole): more rounds would not
+    // either.
     stalled = ac.uncoveredAreaM2 >= lastUncovered ? stalled + 1 : 0;
     lastUncovered = ac.uncoveredAreaM2;
     if (stalled >= 2) break;

@@ -42,8 +42,8 @@ struct PlanParams {
   /// denser than the planning one.
   int coverageSamplesPerPoint = 4;
   /// At most this many rounds of: judge the area coverage on the mesh, then give the visible uncovered pieces
-  /// passes of their own (1 = no gap passes). The rounds stop once nothing visible is left uncovered; the demo
-  /// parts reach 100 % in 7-8.
+  /// passes of their own (1 = no gap passes). The rounds stop once nothing visible is left uncovered; the
+  /// demo parts reach 100 % in 7-8.
   int coverageRounds = 12;
   /// The area coverage splits a piece of surface no further once its longest edge is at most this (metres);
   /// <= 0: a sixteenth of the planning sample spacing, at least 50 um.

@@ -154,8 +154,8 @@ class TestScanPlan : public QObject {
     struct M {
       const char* file;
       LengthUnit unit;
-      // The area figure reached at the defaults (coverage of what a camera can see): the gap-pass budget (1.5 x
-      // the adaptive-ROI passes) stops the fill on round.stl at 99.970 % and on the rough facets of the
+      // The area figure reached at the defaults (coverage of what a camera can see): the gap-pass budget (1.5
+      // x the adaptive-ROI passes) stops the fill on round.stl at 99.970 % and on the rough facets of the
       // scanned fuze at 98.26 %.
       double minCoverable;
     };
@@ -177,7 +177,8 @@ class TestScanPlan : public QObject {
       checkInvariants(*plan);
       const auto& st = plan->stats;
       qInfo(
-          "%s: passes %zu (%zu + %zu gap) area coverage %.6f of coverable %.6f (%.4f mm^2 not visible) sample "
+          "%s: passes %zu (%zu + %zu gap) area coverage %.6f of coverable %.6f (%.4f mm^2 not visible) "
+          "sample "
           "check %.6f plan %.3f s",
           m.file, st.patches, st.patchesBeforeGapFill, st.gapFillPatches, st.coverage, st.coverageOfCoverable,
           plan->coverage.area.notVisibleAreaM2 * 1e6, st.sampleCoverage, st.totalS);

@@ -10,24 +10,21 @@
 namespace specscan::core {
 namespace {
 
-// SPECSCAN_LOG_LEVEL=debug|info|warning|error sets the starting level and, while no sink is installed, prints
-// every record from that level on to stderr (otherwise only warnings and errors are).
-int levelFromEnvironment(bool& set) {
+// SPECSCAN_LOG_LEVEL=debug|info|warning|error sets the starting level (the command-line tool then prints
+// every record from it on).
+int levelFromEnvironment() {
   const char* v = std::getenv("SPECSCAN_LOG_LEVEL");
-  set = v != nullptr;
-  if (!v) return static_cast<int>(LogLevel::kInfo);
-  for (LogLevel l : {LogLevel::kDebug, LogLevel::kInfo, LogLevel::kWarning, LogLevel::kError})
-    if (std::strcmp(v, logLevelName(l)) == 0) return static_cast<int>(l);
-  set = false;
+  if (v)
+    for (LogLevel l : {LogLevel::kDebug, LogLevel::kInfo, LogLevel::kWarning, LogLevel::kError})
+      if (std::strcmp(v, logLevelName(l)) == 0) return static_cast<int>(l);
   return static_cast<int>(LogLevel::kInfo);
 }
 
 struct SinkRegistry {
-  SinkRegistry() { minLevel.store(levelFromEnvironment(echoAll)); }
+  SinkRegistry() { minLevel.store(levelFromEnvironment()); }
   std::mutex mutex;
   std::map<int, LogSink> sinks;
   int nextId = 1;
-  bool echoAll = false;
   std::atomic<int> minLevel{static_cast<int>(LogLevel::kInfo)};
 };
 
@@ -76,8 +73,7 @@ void log(LogLevel level, const std::string& message) {
   LogRecord record{level, message, std::chrono::system_clock::now()};
   std::lock_guard<std::mutex> lock(r.mutex);
   if (r.sinks.empty()) {
-    if (level >= LogLevel::kWarning || r.echoAll)
-      std::fprintf(stderr, "%s: %s\n", logLevelName(level), message.c_str());
+    if (level >= LogLevel::kWarning) std::fprintf(stderr, "%s: %s\n", logLevelName(level), message.c_str());
     return;
   }
   for (const auto& [id, sink] : r.sinks) sink(record);

@@ -12,10 +12,13 @@
 namespace specscan::core {
 namespace {
 
-// What measureCoverage() decides for one point.
-enum PointClass : std::uint8_t { kCovered, kOutside, kOutOfFocus, kTooOblique };
-
-constexpr double kEdge = PassGrid::kEdge;
+// What measureCoverage() decides for one point (PointVerdict, stored as bytes).
+enum PointClass : std::uint8_t {
+  kCovered = static_cast<std::uint8_t>(PointVerdict::kCovered),
+  kOutside = static_cast<std::uint8_t>(PointVerdict::kOutside),
+  kOutOfFocus = static_cast<std::uint8_t>(PointVerdict::kOutOfFocus),
+  kTooOblique = static_cast<std::uint8_t>(PointVerdict::kTooOblique),
+};
 
 }  // namespace
 
@@ -31,9 +34,6 @@ Result<Coverage> measureCoverage(const std::vector<Eigen::Vector3d>& points,
   Eigen::AlignedBox3d extent;
   for (const auto& q : points) extent.extend(q);
   const PassGrid grid(patches, params, extent, points.size());
-  const double halfDepth = grid.halfDepth();
-  const double underReach = grid.underReach();
-  const double cosBeta = grid.cosBeta();
 
   // Each point against the passes of its cell, in pass order (the first that sees it decides), in chunks
   // over the cores; every point writes only its own class, so the result does not depend on the threads.
@@ -45,24 +45,7 @@ Result<Coverage> measureCoverage(const std::vector<Eigen::Vector3d>& points,
     if (job && std::this_thread::get_id() == caller)
       job->progress(static_cast<double>(begin) / static_cast<double>(points.size()), "coverage");
     for (size_t i = begin; i < end; ++i) {
-      std::uint8_t c = kOutside;
-      for (const int k : grid.near(points[i])) {
-        const PassVolume& v = grid.pass(k);
-        const Eigen::Vector3d q = v.toPatch * points[i];
-        if (q.x() < -kEdge || q.x() > v.length + kEdge || std::abs(q.y()) > v.halfWidth ||
-            std::abs(q.z()) > underReach)
-          continue;
-        if (std::abs(q.z()) > halfDepth) {
-          c = std::max<std::uint8_t>(c, kOutOfFocus);
-          continue;
-        }
-        if (normals[i].dot(v.normal) <= cosBeta) {
-          c = kTooOblique;
-          continue;
-        }
-        c = kCovered;
-        break;
-      }
+      const std::uint8_t c = static_cast<std::uint8_t>(grid.judge(points[i], normals[i]));
       cls[i] = c;
     }
     return true;

@@ -224,9 +224,8 @@ bool escapes(const RayCastSetup& s, size_t i) {
   return false;
 }
 
-// `subset` (ascending sample indices) restricts the test to those points; null tests every point.
 Result<std::vector<int>> rayCast(const Mesh& mesh, const SurfaceSamples& samples, const ExteriorParams& p,
-                                 const std::vector<int>* subset, JobContext* job) {
+                                 JobContext* job) {
   if (job) job->progress(0.0, kStage);
   auto built = RayCaster::build(mesh);
   if (!built.ok()) return std::move(built).withContext(kStage).error();
@@ -256,8 +255,7 @@ Result<std::vector<int>> rayCast(const Mesh& mesh, const SurfaceSamples& samples
   const double offset = 1e-6 * diag;
 
   const RayCastSetup setup{&caster, &samples, normals, offset, p.raysPerPoint, p.seed};
-  const size_t n = subset ? subset->size() : samples.size();
-  const auto sampleOf = [&](size_t j) { return subset ? static_cast<size_t>((*subset)[j]) : j; };
+  const size_t n = samples.size();
   std::vector<char> exterior(n, 0);
 
   // Workers pull chunks from a shared counter; the calling thread only reports progress every 20 ms, since
@@ -277,7 +275,7 @@ Result<std::vector<int>> rayCast(const Mesh& mesh, const SurfaceSamples& samples
       const size_t begin = next.fetch_add(kChunk, std::memory_order_relaxed);
       if (begin >= n) break;
       const size_t end = std::min(n, begin + kChunk);
-      for (size_t i = begin; i < end; ++i) exterior[i] = escapes(setup, sampleOf(i)) ? 1 : 0;
+      for (size_t i = begin; i < end; ++i) exterior[i] = escapes(setup, i) ? 1 : 0;
       done.fetch_add(end - begin, std::memory_order_relaxed);
     }
     std::lock_guard<std::mutex> lock(mutex);
@@ -324,7 +322,7 @@ Result<std::vector<int>> rayCast(const Mesh& mesh, const SurfaceSamples& samples
 
   std::vector<int> kept;
   for (size_t i = 0; i < n; ++i)
-    if (exterior[i]) kept.push_back(static_cast<int>(sampleOf(i)));
+    if (exterior[i]) kept.push_back(static_cast<int>(i));
   return kept;
 }
 
@@ -337,30 +335,11 @@ Result<std::vector<int>> filterExterior(const Mesh& mesh, const SurfaceSamples& 
     return Error(ErrorCode::kEmpty, "there are no sample points to filter").withContext(kStage);
   if (job && job->cancelled()) return JobContext::cancelledError(kStage);
   auto r = params.mode == ExteriorMode::kLineEjection ? lineEjection(samples, params, job)
-                                                      : rayCast(mesh, samples, params, nullptr, job);
+                                                      : rayCast(mesh, samples, params, job);
   if (!r.ok()) return r;
   if (r->empty())
     return Error(ErrorCode::kEmpty, "no sample point lies on the exterior surface").withContext(kStage);
   if (job) job->progress(1.0, kStage);
-  return r;
-}
-
-Result<std::vector<int>> filterExteriorSubset(const Mesh& mesh, const SurfaceSamples& samples,
-                                              const std::vector<int>& subset, const ExteriorParams& params,
-                                              JobContext* job) {
-  if (params.mode != ExteriorMode::kRayCast)
-    return invalid(
-        "only the ray-cast mode can test a subset of the points (line ejection compares them all)");
-  if (auto v = validate(mesh, samples, params); !v.ok()) return v.error();
-  for (size_t j = 0; j < subset.size(); ++j)
-    if (subset[j] < 0 || static_cast<size_t>(subset[j]) >= samples.size() ||
-        (j > 0 && subset[j] <= subset[j - 1]))
-      return invalid("subset entry " + std::to_string(j) + " (" + std::to_string(subset[j]) +
-                     ") is not an ascending index into the " + std::to_string(samples.size()) + " samples");
-  if (subset.empty()) return std::vector<int>{};
-  if (job && job->cancelled()) return JobContext::cancelledError(kStage);
-  auto r = rayCast(mesh, samples, params, &subset, job);
-  if (r.ok() && job) job->progress(1.0, kStage);
   return r;
 }
 

@@ -33,13 +33,4 @@ struct ExteriorParams {
 Result<std::vector<int>> filterExterior(const Mesh& mesh, const SurfaceSamples& samples,
                                         const ExteriorParams& params, JobContext* job = nullptr);
 
-/// The ray-cast test of filterExterior() on the points subset (ascending indices into samples.points) only:
-/// returns the exterior ones among them (ascending; may be empty), the same answer filterExterior() gives for
-/// each of them (every point's rays are seeded by its own index). For callers that need the class of a few
-/// points of a large sample. kInvalidArgument for line ejection (it compares all points with each other), bad
-/// parameters or a bad subset; kCancelled. Thread-safe; uses all cores.
-Result<std::vector<int>> filterExteriorSubset(const Mesh& mesh, const SurfaceSamples& samples,
-                                              const std::vector<int>& subset, const ExteriorParams& params,
-                                              JobContext* job = nullptr);
-
 }  // namespace specscan::core

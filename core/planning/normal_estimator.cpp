@@ -66,9 +66,7 @@ Result<void> meshNormalsInto(const Mesh& mesh, const SurfaceSamples& samples, co
           barycentric(samples.points[i], mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]);
       Eigen::Vector3d n = bc[0] * mesh.vertexNormals[tri[0]] + bc[1] * mesh.vertexNormals[tri[1]] +
                           bc[2] * mesh.vertexNormals[tri[2]];
-      // At sharp edges the interpolated normal can lean far from the face; the face is then the better
-      // answer.
-      out[k] = (n.norm() > 1e-9 && n.normalized().dot(face) > 0.5) ? Eigen::Vector3d(n.normalized()) : face;
+      out[k] = blendOrFaceNormal(n, face);
     }
     return true;
   });

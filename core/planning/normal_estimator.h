@@ -14,6 +14,19 @@ namespace specscan::core {
 
 enum class NormalSource;  // scan_plan.h
 
+/// Whether NormalSource::kMeshInterpolated takes `blend`, the barycentric blend of a triangle's vertex
+/// normals at a point (any length), rather than the face normal `face` there: unless the blend is (nearly)
+/// zero or leans 60 degrees or more from the face (at sharp edges the face is the better answer).
+inline bool blendHolds(const Eigen::Vector3d& blend, const Eigen::Vector3d& face) {
+  const double len = blend.norm();
+  return len > 1e-9 && blend.dot(face) > 0.5 * len;
+}
+
+/// The surface normal of NormalSource::kMeshInterpolated at such a point (unit).
+inline Eigen::Vector3d blendOrFaceNormal(const Eigen::Vector3d& blend, const Eigen::Vector3d& face) {
+  return blendHolds(blend, face) ? Eigen::Vector3d(blend.normalized()) : face;
+}
+
 /// Normals for samples.points[indices[i]]. Mesh-based sources are exact for the CAD surface; kPcl estimates
 /// them from the cloud alone (PCL NormalEstimationOMP, k neighbours, 2 threads) as the paper does, then flips
 /// each to agree with its source triangle so it points out of the part. kInvalidArgument (k < 3, bad

@@ -93,6 +93,27 @@ PassGrid::PassGrid(const std::vector<Patch>& patches, const PatchPlanParams& par
   for (const auto& e : entries) cellPasses_[fill[e.first]++] = e.second;
 }
 
+PointVerdict PassGrid::judge(const Eigen::Vector3d& point, const Eigen::Vector3d& n) const {
+  PointVerdict verdict = PointVerdict::kOutside;
+  for (const int k : near(point)) {
+    const PassVolume& v = pass(k);
+    const Eigen::Vector3d q = v.toPatch * point;
+    if (q.x() < -kEdge || q.x() > v.length + kEdge || std::abs(q.y()) > v.halfWidth ||
+        std::abs(q.z()) > underReach_)
+      continue;
+    if (std::abs(q.z()) > halfDepth_) {
+      if (verdict == PointVerdict::kOutside) verdict = PointVerdict::kOutOfFocus;
+      continue;
+    }
+    if (n.dot(v.normal) <= cosBeta_) {
+      verdict = PointVerdict::kTooOblique;
+      continue;
+    }
+    return PointVerdict::kCovered;
+  }
+  return verdict;
+}
+
 size_t PassGrid::cellOf(const Eigen::Vector3d& q) const {
   size_t at = 0;
   for (int a = 2; a >= 0; --a) {

@@ -20,6 +20,15 @@ struct PassVolume {
   double halfWidth = 0.0;
 };
 
+/// What the passes do for one point with its normal (the first reason that applies, in this order of
+/// precedence from the last: too oblique over out of focus over outside).
+enum class PointVerdict : std::uint8_t {
+  kCovered,     ///< inside a pass's scan volume with the normal within beta of its axis
+  kOutside,     ///< under no pass (within V_D / 2 + V_F / 2 of its focal plane, inside its footprint)
+  kOutOfFocus,  ///< under a pass, but farther than V_D / 2 from every such pass's focal plane
+  kTooOblique,  ///< in focus under a pass, but the normal is beta or more off that pass's axis
+};
+
 /// Every pass of a plan, in a dense grid over `extent`: each cell lists, in pass order, the passes whose
 /// volume widened to `underReach` in depth (V_D / 2 + V_F / 2) can meet the cell, so a point's cell lists
 /// every pass that can contain it or have it "under" it. The cell starts at V_F / 4 and doubles until both
@@ -51,6 +60,9 @@ class PassGrid {
   double halfDepth() const { return halfDepth_; }
   double underReach() const { return underReach_; }
   double cosBeta() const { return cosBeta_; }
+  /// The verdict on point q with unit normal n, testing the passes of q's cell in pass order (the first that
+  /// sees it decides).
+  PointVerdict judge(const Eigen::Vector3d& q, const Eigen::Vector3d& n) const;
   /// The cell q lies in (q outside the extent: the nearest); two points in one cell share its list.
   size_t cellOf(const Eigen::Vector3d& q) const;
 

@@ -463,10 +463,7 @@ Result<ScanPlan> planScan(const Mesh& meshIn, const PlanParams& params, JobConte
         // blend leans 60 degrees or more from the face), with the face normal too: covering such a piece
         // takes a pass for each (surface_coverage.h).
         bool sharp = false;
-        for (int k = 0; k < 3; ++k) {
-          const Eigen::Vector3d& n = u.piece.normals[k];
-          sharp = sharp || !(n.norm() > 1e-9 && n.normalized().dot(face) > 0.5);
-        }
+        for (const Eigen::Vector3d& n : u.piece.normals) sharp = sharp || !blendHolds(n, face);
         for (int k = 0; k < 3; ++k) {
           const Eigen::Vector3d& n = u.piece.normals[k];
           if (n.norm() > 1e-9) {

@@ -5,15 +5,13 @@
 #include <thread>
 
 #include "core/geometry/ray_caster.h"
+#include "core/planning/normal_estimator.h"
 #include "core/planning/parallel_chunks.h"
 #include "core/planning/pass_grid.h"
 
 namespace specscan::core {
 namespace {
 
-// The sample normal rule (meshNormalsInto): the blend of the vertex normals unless it leans this far from the
-// face (cos 60 degrees).
-constexpr double kCosFallback = 0.5;
 // Roots handed to a thread at a time.
 constexpr size_t kRootChunk = 64;
 
@@ -61,10 +59,8 @@ enum class NormalRule { kBlend, kFace, kMixed };
 
 NormalRule normalRule(const SurfacePiece& p, const Eigen::Vector3d& face) {
   int blend = 0;
-  for (const auto& n : p.normals) {
-    const double len = n.norm();
-    if (len > 1e-9 && n.dot(face) > kCosFallback * len) ++blend;
-  }
+  for (const auto& n : p.normals)
+    if (blendHolds(n, face)) ++blend;
   return blend == 3 ? NormalRule::kBlend : blend == 0 ? NormalRule::kFace : NormalRule::kMixed;
 }
 
@@ -90,10 +86,8 @@ Eigen::Vector3d SurfacePiece::centroid() const {
 }
 
 Eigen::Vector3d SurfacePiece::centroidNormal(const Mesh& mesh) const {
-  const Eigen::Vector3d& face = mesh.faceNormals[static_cast<size_t>(triangle)];
-  const Eigen::Vector3d n = normals[0] + normals[1] + normals[2];
-  return (n.norm() > 1e-9 && n.normalized().dot(face) > kCosFallback) ? Eigen::Vector3d(n.normalized())
-                                                                      : face;
+  return blendOrFaceNormal(normals[0] + normals[1] + normals[2],
+                           mesh.faceNormals[static_cast<size_t>(triangle)]);
 }
 
 Result<std::vector<SurfacePiece>> exteriorSurface(const Mesh& mesh, const ExteriorParams& exterior,
@@ -170,7 +164,6 @@ Result<AreaCoverage> measureAreaCoverage(const Mesh& mesh, const std::vector<Sur
                                                     std::to_string(mesh.triangles.size()));
   AreaCoverage out;
   out.resolutionM = resolutionM;
-  out.roots = pieces.size();
   if (pieces.empty()) {
     out.fraction = out.coverableFraction = 1.0;
     return out;
@@ -180,7 +173,6 @@ Result<AreaCoverage> measureAreaCoverage(const Mesh& mesh, const std::vector<Sur
     for (const auto& c : p.corners) extent.extend(c);
   const PassGrid grid(patches, params, extent, pieces.size());
   const double halfDepth = grid.halfDepth();
-  const double underReach = grid.underReach();
   const double cosBeta = grid.cosBeta();
 
   // Whether the passes provably see all of p. A pass holds p when its volume holds the three corners. With
@@ -236,26 +228,17 @@ Result<AreaCoverage> measureAreaCoverage(const Mesh& mesh, const std::vector<Sur
   };
   // The reason a leaf is not covered, at its centroid (the point test of measureCoverage()).
   const auto gapOf = [&](const SurfacePiece& p) {
-    const Eigen::Vector3d c = p.centroid();
-    const Eigen::Vector3d n = p.centroidNormal(mesh);
-    PieceGap gap = PieceGap::kOutside;
-    for (const int k : grid.near(c)) {
-      const PassVolume& v = grid.pass(k);
-      const Eigen::Vector3d q = v.toPatch * c;
-      if (q.x() < -PassGrid::kEdge || q.x() > v.length + PassGrid::kEdge || std::abs(q.y()) > v.halfWidth ||
-          std::abs(q.z()) > underReach)
-        continue;
-      if (std::abs(q.z()) > halfDepth) {
-        if (gap == PieceGap::kOutside) gap = PieceGap::kOutOfFocus;
-        continue;
-      }
-      if (n.dot(v.normal) <= cosBeta) {
-        gap = PieceGap::kTooOblique;
-        continue;
-      }
-      return PieceGap::kStraddling;
+    switch (grid.judge(p.centroid(), p.centroidNormal(mesh))) {
+      case PointVerdict::kCovered:
+        return PieceGap::kStraddling;
+      case PointVerdict::kOutOfFocus:
+        return PieceGap::kOutOfFocus;
+      case PointVerdict::kTooOblique:
+        return PieceGap::kTooOblique;
+      case PointVerdict::kOutside:
+        break;
     }
-    return gap;
+    return PieceGap::kOutside;
   };
 
   const size_t nRoots = pieces.size();
@@ -263,7 +246,7 @@ Result<AreaCoverage> measureAreaCoverage(const Mesh& mesh, const std::vector<Sur
   std::vector<RootResult> roots(nRoots);
   // The roots to judge: all, or those `previous` left partly uncovered.
   std::vector<char> open(nRoots, 1);
-  if (previous && previous->roots == nRoots && previous->rootState.size() == nRoots) {
+  if (previous && previous->rootState.size() == nRoots) {
     const bool sameResolution = previous->resolutionM == resolutionM;
     for (size_t r = 0; r < nRoots; ++r) {
       const std::uint8_t st = previous->rootState[r];
@@ -305,7 +288,6 @@ Result<AreaCoverage> measureAreaCoverage(const Mesh& mesh, const std::vector<Sur
           UncoveredPiece u;
           result.state = 2;
           u.piece = p;
-          u.root = static_cast<int>(r);
           u.areaM2 = area;
           u.gap = gapOf(p);
           mine.push_back(u);

@@ -43,7 +43,6 @@ enum class PieceGap : std::uint8_t {
 
 struct UncoveredPiece {
   SurfacePiece piece;
-  int root = -1;  ///< the piece of the measured surface it was split from (index)
   double areaM2 = 0.0;
   PieceGap gap = PieceGap::kOutside;
   /// False when no pass of the method can see it: the line of sight along its normal meets the part within
@@ -69,9 +68,8 @@ struct AreaCoverage {
   double notVisibleAreaM2 = 0.0;
   /// Covered area over the area the method can cover (exterior - not visible); 1 when all of it is seen.
   double coverableFraction = 0.0;
-  size_t roots = 0;  ///< pieces of the surface measured
-  /// Per root: 0 wholly covered, 1 wholly covered with leaves judged by their face normal (kFace: valid at
-  /// this resolution only), 2 not wholly covered.
+  /// Per piece of the surface measured: 0 wholly covered, 1 wholly covered with leaves judged by their face
+  /// normal (kFace: valid at this resolution only), 2 not wholly covered.
   std::vector<std::uint8_t> rootState;
   size_t pieces = 0;  ///< pieces judged (splits included; roots taken over from `previous` not counted)
   double resolutionM = 0.0;               ///< the longest edge below which a piece is not split
@@ -90,7 +88,7 @@ Result<std::vector<SurfacePiece>> exteriorSurface(const Mesh& mesh, const Exteri
 /// given, is the figure of the same pieces for passes that `patches` begins with (passes were only added
 /// since): the pieces it found wholly covered are taken as covered without being judged again (a pass added
 /// cannot uncover anything), except those judged by a face normal at another resolution. It is ignored when
-/// the piece count differs. The answer does not depend on the threads. Thread-safe; uses all cores;
+/// the number of pieces differs. The answer does not depend on the threads. Thread-safe; uses all cores;
 /// kInvalidArgument, kCancelled.
 Result<AreaCoverage> measureAreaCoverage(const Mesh& mesh, const std::vector<SurfacePiece>& pieces,
                                          const std::vector<Patch>& patches, const PatchPlanParams& params,

@@ -238,43 +238,6 @@ class TestCoverageGapFill : public QObject {
     QCOMPARE(c.error().code, ErrorCode::kCancelled);
   }
 
-  // The ray-cast exterior test of a subset answers what the full filter answers for those points.
-  void exteriorSubsetMatchesFullFilter() {
-    const Mesh m = makeBottle(48);
-    SamplingParams sp;
-    sp.count = 6000;
-    sp.seed = 3;
-    auto s = sampleSurface(m, sp);
-    QVERIFY(s.ok());
-    ExteriorParams ep;
-    ep.seed = 9;
-    auto full = filterExterior(m, *s, ep);
-    QVERIFY(full.ok());
-    std::vector<int> subset;
-    for (int i = 1; i < static_cast<int>(s->size()); i += 3) subset.push_back(i);
-    auto part = filterExteriorSubset(m, *s, subset, ep);
-    QVERIFY(part.ok());
-    std::vector<int> expected;
-    std::set_intersection(full->begin(), full->end(), subset.begin(), subset.end(),
-                          std::back_inserter(expected));
-    QCOMPARE(*part, expected);
-    auto empty = filterExteriorSubset(m, *s, {}, ep);
-    QVERIFY(empty.ok() && empty->empty());
-    auto expectBad = [&](const std::vector<int>& sub, const ExteriorParams& p, const char* what) {
-      auto r = filterExteriorSubset(m, *s, sub, p);
-      QVERIFY2(!r.ok(), what);
-      QCOMPARE(r.error().code, ErrorCode::kInvalidArgument);
-      QVERIFY(!r.error().message.empty());
-    };
-    expectBad({5, 3}, ep, "not ascending");
-    expectBad({2, 2}, ep, "duplicate");
-    expectBad({-1}, ep, "negative");
-    expectBad({static_cast<int>(s->size())}, ep, "past the end");
-    ExteriorParams line = ep;
-    line.mode = ExteriorMode::kLineEjection;
-    expectBad({0}, line, "line ejection");
-  }
-
   // The in-place sampler and normals give bit for bit what the allocating ones give, into a reused buffer
   // of another size too.
   void inPlaceSamplingMatches() {

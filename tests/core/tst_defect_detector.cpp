@@ -1,6 +1,7 @@
 // Both detection strategies on generated dark-field images (scratches, pits, dust, vignetting, noise) and on
 // a few BSData photographs.
 #include <QtTest>
+#include <functional>
 
 #include <algorithm>
 #include <cmath>
@@ -688,52 +689,35 @@ class TestDefectDetector : public QObject {
     p = DetectorParams{};
     p.dustMaxExtentPx = -2;
     QCOMPARE(validateParams(p).error().code, ErrorCode::kInvalidArgument);
-    for (double bad : {-1.0, 2.0, 91.0, std::nan("")}) {
-      p = DetectorParams{};
-      p.splitMinAngleDeg = bad;
-      QCOMPARE(validateParams(p).error().code, ErrorCode::kInvalidArgument);
-      QVERIFY(validateParams(p).error().message.find("splitMinAngleDeg") != std::string::npos);
-    }
-    for (double bad : {-1.0, 0.5, 101.0, std::nan("")}) {
-      p = DetectorParams{};
-      p.maxPeakRatio = bad;
-      QCOMPARE(validateParams(p).error().code, ErrorCode::kInvalidArgument);
-      QVERIFY(validateParams(p).error().message.find("maxPeakRatio") != std::string::npos);
-    }
-    p = DetectorParams{};
-    p.minPeakEdgeSharpness = -0.5;
-    QVERIFY(validateParams(p).error().message.find("minPeakEdgeSharpness") != std::string::npos);
-    for (double bad : {-0.1, 11.0, std::nan("")}) {
-      p = DetectorParams{};
-      p.minEdgeSharpnessCut = bad;
-      QCOMPARE(validateParams(p).error().code, ErrorCode::kInvalidArgument);
-      QVERIFY(validateParams(p).error().message.find("minEdgeSharpnessCut") != std::string::npos);
-    }
-    for (double bad : {-0.5, 256.0, std::nan("")}) {
-      p = DetectorParams{};
-      p.minEdgeStepCut = bad;
-      QCOMPARE(validateParams(p).error().code, ErrorCode::kInvalidArgument);
-      QVERIFY(validateParams(p).error().message.find("minEdgeStepCut") != std::string::npos);
-    }
-    for (double bad : {-1.0, 46.0, std::nan("")}) {
-      p = DetectorParams{};
-      p.mergeCurveTurnDeg = bad;
-      QCOMPARE(validateParams(p).error().code, ErrorCode::kInvalidArgument);
-      QVERIFY(validateParams(p).error().message.find("mergeCurveTurnDeg") != std::string::npos);
-    }
-    for (double bad : {-1.0, 0.5, 101.0, std::nan("")}) {
-      p = DetectorParams{};
-      p.mergeDashMinElongation = bad;
-      QCOMPARE(validateParams(p).error().code, ErrorCode::kInvalidArgument);
-      QVERIFY(validateParams(p).error().message.find("mergeDashMinElongation") != std::string::npos);
-      p = DetectorParams{};
-      p.mergeMaxScratchAngleDeg = bad < 0.0 || std::isnan(bad) ? bad : 91.0;
-      QVERIFY(validateParams(p).error().message.find("mergeMaxScratchAngleDeg") != std::string::npos);
-      p = DetectorParams{};
-      p.maxPeakRatioAcross = bad;
-      QCOMPARE(validateParams(p).error().code, ErrorCode::kInvalidArgument);
-      QVERIFY(validateParams(p).error().message.find("maxPeakRatioAcross") != std::string::npos);
-    }
+    // Each bad value of a field is refused with the field named.
+    const auto refused = [](const char* field, std::initializer_list<double> values,
+                            const std::function<void(DetectorParams&, double)>& set) {
+      for (double bad : values) {
+        DetectorParams q;
+        set(q, bad);
+        const auto r = validateParams(q);
+        QVERIFY2(!r.ok(), field);
+        QCOMPARE(r.error().code, ErrorCode::kInvalidArgument);
+        QVERIFY2(r.error().message.find(field) != std::string::npos, r.error().message.c_str());
+      }
+    };
+    refused("splitMinAngleDeg", {-1.0, 2.0, 91.0, std::nan("")},
+            [](DetectorParams& q, double v) { q.splitMinAngleDeg = v; });
+    refused("maxPeakRatio", {-1.0, 0.5, 101.0, std::nan("")},
+            [](DetectorParams& q, double v) { q.maxPeakRatio = v; });
+    refused("minPeakEdgeSharpness", {-0.5}, [](DetectorParams& q, double v) { q.minPeakEdgeSharpness = v; });
+    refused("minEdgeSharpnessCut", {-0.1, 11.0, std::nan("")},
+            [](DetectorParams& q, double v) { q.minEdgeSharpnessCut = v; });
+    refused("minEdgeStepCut", {-0.5, 256.0, std::nan("")},
+            [](DetectorParams& q, double v) { q.minEdgeStepCut = v; });
+    refused("mergeCurveTurnDeg", {-1.0, 46.0, std::nan("")},
+            [](DetectorParams& q, double v) { q.mergeCurveTurnDeg = v; });
+    refused("mergeDashMinElongation", {-1.0, 0.5, 101.0, std::nan("")},
+            [](DetectorParams& q, double v) { q.mergeDashMinElongation = v; });
+    refused("mergeMaxScratchAngleDeg", {-1.0, 91.0, std::nan("")},
+            [](DetectorParams& q, double v) { q.mergeMaxScratchAngleDeg = v; });
+    refused("maxPeakRatioAcross", {-1.0, 0.5, 101.0, std::nan("")},
+            [](DetectorParams& q, double v) { q.maxPeakRatioAcross = v; });
     // The paper's strategy stays the published pipeline.
     const DetectorParams paper = params(DetectorStrategy::kPaper);
     QCOMPARE(paper.backgroundOpeningCells, 0);

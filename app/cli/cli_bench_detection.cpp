@@ -337,6 +337,8 @@ struct SimOptions {
   QString dumpDir;             ///< with diagnose: a PNG crop per false positive / negative written here
   QString part;                ///< only this demo part ("mirror", "mouse", "bottle"); empty = all
   std::vector<size_t> passes;  ///< only these tour indices (of the selected ones); empty = all
+  /// Defect layout and camera noise. The default strategy was tuned on seed 7; other seeds are held out.
+  uint64_t seed = 7;
 };
 
 // One image of a pass (a long pass is cut into frames of at most kSimFrameLines lines).
@@ -365,7 +367,7 @@ int simulatedScans(const SimOptions& opt) {
     counts.scratches = 12;
     counts.dents = 8;
     counts.dust = 20;
-    auto defects = core::generateRandomDefects(mesh, counts, core::DefectSizeRanges{}, 7);
+    auto defects = core::generateRandomDefects(mesh, counts, core::DefectSizeRanges{}, opt.seed);
     if (!defects) return reportError(defects.error());
     auto caster = core::RayCaster::build(mesh);
     if (!caster) return reportError(caster.error());
@@ -375,7 +377,7 @@ int simulatedScans(const SimOptions& opt) {
     devices::SimLineCameraParams cp;
     cp.optics = pp.patches.optics;
     cp.limits.sensorWidthPx = cp.optics.pixels;
-    cp.seed = 7;
+    cp.seed = opt.seed;
     cp.threads = kThreads;
     cp.truthPoints = false;  // scoring needs the defect ids only
     auto camera = devices::SimLineCamera::create("line camera", mesh, *defects, cp, strobe);
@@ -700,6 +702,7 @@ int simulatedScans(const SimOptions& opt) {
                                   {"fn_faint", fnFaint[int(s)]},
                                   {"truth_unlit", truthInvisible},
                                   {"defects", static_cast<int>(defects->size())},
+                                  {"seed", static_cast<qint64>(opt.seed)},
                                   {"passes_rendered", static_cast<int>(selected.size())},
                                   {"passes", static_cast<int>(tour.order.size())},
                                   {"megapixels", mpx},
@@ -721,7 +724,8 @@ int simulatedScans(const SimOptions& opt) {
                       {"scratch_median_error_mm", median(exactByType[core::DefectType::kScratch]) * 1e3},
                       {"dents", static_cast<int>(exactByType[core::DefectType::kDent].size())},
                       {"dent_median_error_mm", median(exactByType[core::DefectType::kDent]) * 1e3},
-                      {"truth", "scratch centre line, dent centre"}});
+                      {"truth", "scratch centre line, dent centre"},
+                      {"seed", static_cast<qint64>(opt.seed)}});
     }
     allExact.insert(allExact.end(), exactErr.begin(), exactErr.end());
     allPaper.insert(allPaper.end(), paperErr.begin(), paperErr.end());
@@ -764,6 +768,10 @@ int runDetectionBench(const QStringList& arguments) {
                     "Simulated / mapping: only these tour indices (comma-separated), to reproduce one "
                     "diagnosed error quickly.",
                     "LIST"});
+  parser.addOption({"seed",
+                    "Simulated / mapping: seed of the random defects and the camera noise (default 7, the "
+                    "seed the default strategy was tuned on; others are held out).",
+                    "N"});
   if (!parser.parse(QStringList{"specscan-cli bench detection"} + arguments))
     return reportUsageError(parser.errorText());
   if (parser.isSet("help")) {
@@ -805,6 +813,12 @@ int runDetectionBench(const QStringList& arguments) {
         if (!ok || k < 0) return reportUsageError("--passes: '" + t + "' is not a tour index >= 0");
         so.passes.push_back(static_cast<size_t>(k));
       }
+    }
+    if (parser.isSet("seed")) {
+      bool ok = false;
+      const qlonglong seed = parser.value("seed").toLongLong(&ok);
+      if (!ok || seed < 0) return reportUsageError("--seed must be an integer >= 0");
+      so.seed = static_cast<uint64_t>(seed);
     }
     if (!so.dumpDir.isEmpty() && !QDir().mkpath(so.dumpDir))
       return reportUsageError("--dump: cannot create the folder " + so.dumpDir);

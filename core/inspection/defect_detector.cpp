@@ -67,6 +67,7 @@ DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy) 
     p.backgroundOpeningCells = 10;
     p.mergeRelative = 0.5;
     p.mergeCurveTurnDeg = 20.0;
+    p.mergeCurveArc = true;
     // A curved scratch's dash of 18 x 22 px measured elongation 2.5 (bottle pass 421); a dent's arcs that
     // close on a scratch's end are rare, pits are round (below 2).
     p.mergeDashMinElongation = 2.0;
@@ -1482,7 +1483,17 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
       if (best > reach) return false;
       if (best < 1.0) return ua.dot(ub) >= 2.0 * cosTurn * cosTurn - 1.0;
       const cv::Point2f g = (eb - ea) * static_cast<float>(1.0 / best);
-      return ua.dot(g) >= cosTurn && g.dot(ub) >= cosTurn;
+      if (ua.dot(g) >= cosTurn && g.dot(ub) >= cosTurn) return true;
+      if (!p.mergeCurveArc) return false;
+      // One arc bending one way: a fragment's direction is its chord, which at the end facing the gap lags
+      // the curve's tangent by half the fragment's own bend, so one end may turn by up to 1.5x the limit
+      // while the two together stay within twice it (turns under 2 degrees count as either way).
+      const double turnA = std::atan2(ua.x * g.y - ua.y * g.x, ua.dot(g)) * 180.0 / CV_PI;
+      const double turnB = std::atan2(g.x * ub.y - g.y * ub.x, g.dot(ub)) * 180.0 / CV_PI;
+      const bool oneWay = turnA * turnB >= 0.0 || std::min(std::abs(turnA), std::abs(turnB)) < 2.0;
+      const double limit = p.mergeCurveTurnDeg;
+      return oneWay && std::max(std::abs(turnA), std::abs(turnB)) <= 1.5 * limit &&
+             std::abs(turnA) + std::abs(turnB) <= 2.0 * limit;
     }
   };
   auto relativeReach = [&](int i, int j) {

@@ -144,6 +144,11 @@ struct DetectorParams {
   /// from its direction by at most this many degrees (a circular arc turns equally at both ends of a
   /// chord). 0 = off (straight dashes only); else in (0, 45].
   double mergeCurveTurnDeg = 0.0;
+  /// With mergeCurveTurnDeg: when the gap bends the same way at both ends (one arc), one end may turn by up
+  /// to 1.5x mergeCurveTurnDeg as long as both turns together stay within twice it. A curved fragment's
+  /// direction is its chord, which at the end facing the gap lags the curve's tangent by half the fragment's
+  /// own bend. false = each end within mergeCurveTurnDeg.
+  bool mergeCurveArc = false;
   /// With mergeRelative: a compact region (elongation below scratchElongation) whose elongation reaches this
   /// joins an elongated region as a dash of it when it continues it (collinear, or along the curve as
   /// above), within the relative reach of the longer of the two: a faint scratch breaks into dashes of any

@@ -246,6 +246,7 @@ Result<void> readDetection(const json& obj, DetectorParams& d, std::vector<std::
   SPECSCAN_TRY(r.number("split_min_angle_deg", d.splitMinAngleDeg));
   SPECSCAN_TRY(r.boolean("split_by_skeleton", d.splitBySkeleton));
   SPECSCAN_TRY(r.number("merge_curve_turn_deg", d.mergeCurveTurnDeg));
+  SPECSCAN_TRY(r.boolean("merge_curve_arc", d.mergeCurveArc));
   SPECSCAN_TRY(r.number("merge_dash_min_elongation", d.mergeDashMinElongation));
   SPECSCAN_TRY(r.boolean("merge_outline_gap", d.mergeOutlineGap));
   SPECSCAN_TRY(r.number("merge_max_scratch_angle_deg", d.mergeMaxScratchAngleDeg));
@@ -327,6 +328,7 @@ json detectionJson(const DetectorParams& d) {
               {"split_min_angle_deg", d.splitMinAngleDeg},
               {"split_by_skeleton", d.splitBySkeleton},
               {"merge_curve_turn_deg", d.mergeCurveTurnDeg},
+              {"merge_curve_arc", d.mergeCurveArc},
               {"merge_dash_min_elongation", d.mergeDashMinElongation},
               {"merge_outline_gap", d.mergeOutlineGap},
               {"merge_max_scratch_angle_deg", d.mergeMaxScratchAngleDeg},

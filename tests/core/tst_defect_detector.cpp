@@ -588,6 +588,32 @@ class TestDefectDetector : public QObject {
     QCOMPARE(static_cast<int>(detect(dashes, p).size()), 1);
   }
 
+  void gapBendingOneWayMayTurnMoreAtOneEnd() {
+    // Two straight scratches 45 px apart: the gap turns 10 degrees off the first and the second turns 24
+    // degrees further the same way (one arc; the chord of a curved piece lags its tangent at the gap): one
+    // detection with mergeCurveArc, two without. The same turns in opposite senses (an S) stay apart.
+    DetectorParams p = params(DetectorStrategy::kDefault);
+    QVERIFY(p.mergeCurveArc);
+    QCOMPARE(p.mergeCurveTurnDeg, 20.0);
+    const double deg = std::acos(-1.0) / 180.0;
+    const double bx = 400.0 + 45.0 * std::cos(10 * deg), by = 500.0 + 45.0 * std::sin(10 * deg);
+    auto scene = [&](double secondDeg, unsigned seed) {
+      Image img = darkSurface(1024, 1024, seed);
+      stroke(img, 200, 500, 400, 500, 6, 70);
+      stroke(img, bx, by, bx + 200.0 * std::cos(secondDeg * deg), by + 200.0 * std::sin(secondDeg * deg), 6,
+             70);
+      return img;
+    };
+    const Image arc = scene(34.0, 61);
+    QCOMPARE(static_cast<int>(detect(arc, p).size()), 1);
+    DetectorParams perEnd = p;
+    perEnd.mergeCurveArc = false;
+    QCOMPARE(static_cast<int>(detect(arc, perEnd).size()), 2);
+    QCOMPARE(static_cast<int>(detect(scene(-14.0, 62), p).size()), 2);
+    // Beyond 1.5x the limit at one end (31 degrees) they stay apart.
+    QCOMPARE(static_cast<int>(detect(scene(41.0, 63), p).size()), 2);
+  }
+
   void longCurvedFragmentsJoinByTheirEndTangents() {
     // A scratch 6 px wide along an arc of radius 300 px, broken once by a gap of 45 px: the long piece's
     // chord runs 34 degrees off its tangent at the gap, beyond mergeCurveTurnDeg, but the gap continues the
@@ -735,6 +761,7 @@ class TestDefectDetector : public QObject {
     QCOMPARE(paper.splitOwnStrokeWidth, false);
     QCOMPARE(paper.mergeOutlineGap, false);
     QCOMPARE(paper.mergeEndTangent, false);
+    QCOMPARE(paper.mergeCurveArc, false);
     QCOMPARE(params(DetectorStrategy::kDefault).mergeEndTangent, false);
     QCOMPARE(paper.mergeMaxScratchAngleDeg, 0.0);
     QCOMPARE(paper.maxPeakRatioAcross, 0.0);

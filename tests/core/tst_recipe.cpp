@@ -116,6 +116,7 @@ class TestRecipe : public QObject {
     QCOMPARE(presetBack->recipe.detection.splitMinAngleDeg, dark.splitMinAngleDeg);
     QCOMPARE(presetBack->recipe.detection.splitBySkeleton, dark.splitBySkeleton);
     QCOMPARE(presetBack->recipe.detection.mergeCurveTurnDeg, dark.mergeCurveTurnDeg);
+    QCOMPARE(presetBack->recipe.detection.mergeCurveArc, dark.mergeCurveArc);
     QCOMPARE(presetBack->recipe.detection.minEdgeSharpnessCut, dark.minEdgeSharpnessCut);
     QCOMPARE(presetBack->recipe.detection.minEdgeStepCut, dark.minEdgeStepCut);
     QCOMPARE(presetBack->recipe.detection.mergeThroughShading, dark.mergeThroughShading);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cfloat>
 #include <climits>
 #include <cmath>
 #include <cstring>
@@ -68,6 +69,10 @@ DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy) 
     p.mergeRelative = 0.5;
     p.mergeCurveTurnDeg = 20.0;
     p.mergeCurveArc = true;
+    // Two dents and a scratch 130-230 px apart, each whole (solidity 0.84-1), were one detection through a
+    // large dent's reach (mirror pass 554 at seed 2); a dent's rim pieces measured a tenth of its size and
+    // solidity 0.8 (mouse pass 1 at seed 1).
+    p.mergeSolidApartRatio = 0.25;
     // A curved scratch's dash of 18 x 22 px measured elongation 2.5 (bottle pass 421); a dent's arcs that
     // close on a scratch's end are rare, pits are round (below 2).
     p.mergeDashMinElongation = 2.0;
@@ -96,6 +101,9 @@ DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy) 
     p.splitMinAngleDeg = 20.0;
     p.splitBySkeleton = true;
     p.splitOwnStrokeWidth = true;
+    // A scratch running out of a dent (mouse passes 529-539 at seed 5: 8-12 px wide) is cut from it where a
+    // disk of 16 px radius no longer fits.
+    p.splitBlobRadiusPx = 16;
     p.maxPeakRatioAcross = 1.6;
   }
   if (preset == DetectorPreset::kBrightFieldPitting) {
@@ -154,6 +162,10 @@ Result<void> validateParams(const DetectorParams& p) {
   if (!(p.mergeDashMinElongation == 0.0 ||
         (p.mergeDashMinElongation >= 1.0 && p.mergeDashMinElongation <= 100.0)))
     return bad("mergeDashMinElongation must be 0 (off) or in [1, 100]");
+  if (p.splitBlobRadiusPx < 0 || p.splitBlobRadiusPx > 256)
+    return bad("splitBlobRadiusPx must be in [0, 256] px (0 = off)");
+  if (!(p.mergeSolidApartRatio >= 0.0 && p.mergeSolidApartRatio <= 1.0))
+    return bad("mergeSolidApartRatio must be in [0, 1] (0 = off)");
   if (!(p.mergeMaxScratchAngleDeg >= 0.0 && p.mergeMaxScratchAngleDeg <= 90.0))
     return bad("mergeMaxScratchAngleDeg must be in [0, 90] degrees (0 = off)");
   if (p.dustMaxExtentPx < 0) return bad("dustMaxExtentPx must be >= 0");
@@ -587,7 +599,26 @@ void openGrid(cv::Mat& grid8, int r, int op, bool padTop, bool padBottom) {
     }
   }
   const cv::Mat se = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * r + 1, 2 * r + 1));
-  cv::morphologyEx(padded, padded, op, se);
+  // The corners beyond two reflected edges are reflected twice: a defect cut by both edges becomes a bright
+  // (dark) quadrant there, which the opening's second step would spread into the image. That step ignores
+  // them.
+  const bool open = op == cv::MORPH_OPEN;
+  cv::Mat first;
+  if (open)
+    cv::erode(padded, first, se);
+  else
+    cv::dilate(padded, first, se);
+  const float ignore = open ? -FLT_MAX : FLT_MAX;
+  for (int y = 0; y < first.rows; ++y) {
+    if (!((y < r && padTop) || (y >= r + rows && padBottom))) continue;
+    float* q = first.ptr<float>(y);
+    std::fill(q, q + r, ignore);
+    std::fill(q + r + cols, q + first.cols, ignore);
+  }
+  if (open)
+    cv::dilate(first, padded, se);
+  else
+    cv::erode(first, padded, se);
   padded(cv::Rect(r, r, cols, rows)).convertTo(grid8, CV_8U);
 }
 
@@ -1107,6 +1138,54 @@ std::vector<std::vector<cv::Point>> splitCrossingSkeleton(const cv::Mat& region,
   return out;
 }
 
+// A dent with a scratch running out of it is one region: the dent is the part a disk of radius
+// splitBlobRadiusPx fits in (an opening), the scratch the rest, where it is long and thin. Returns the blob's
+// and the strokes' pixels (region coordinates), or nothing when the region is not such a pair.
+std::vector<std::vector<cv::Point>> splitBlobAndStroke(const cv::Mat& region, const DetectorParams& p) {
+  const int r = p.splitBlobRadiusPx;
+  if (std::max(region.cols, region.rows) < 6 * r || std::min(region.cols, region.rows) < 2 * r) return {};
+  cv::Mat blob;
+  cv::morphologyEx(region, blob, cv::MORPH_OPEN,
+                   cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)));
+  const int blobPixels = cv::countNonZero(blob);
+  if (blobPixels < 4 * r * r) return {};  // no dent: strokes, rings or slivers only
+  // The opening rounds the blob's corners: the strokes start a few pixels beyond it.
+  cv::Mat nearBlob;
+  cv::dilate(blob, nearBlob, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(7, 7)));
+  cv::Mat rest = region & ~nearBlob;
+  // How far each pixel lies from the blob: a scratch runs out of the dent, an arc of its rim hugs it.
+  cv::Mat fromBlob;
+  cv::distanceTransform(~nearBlob, fromBlob, cv::DIST_L2, 3);
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(rest, labels, stats, centroids, 8, CV_32S);
+  std::vector<cv::Point> strokes;
+  for (int k = 1; k < n; ++k) {
+    if (stats.at<int>(k, cv::CC_STAT_AREA) < p.minAreaPx) continue;
+    std::vector<cv::Point> pts;
+    const cv::Rect bb(stats.at<int>(k, cv::CC_STAT_LEFT), stats.at<int>(k, cv::CC_STAT_TOP),
+                      stats.at<int>(k, cv::CC_STAT_WIDTH), stats.at<int>(k, cv::CC_STAT_HEIGHT));
+    for (int y = bb.y; y < bb.y + bb.height; ++y)
+      for (int x = bb.x; x < bb.x + bb.width; ++x)
+        if (labels.at<int>(y, x) == k) pts.emplace_back(x, y);
+    // A scratch: thin (its width from area over length under the disk's radius), six radii long and
+    // elongated like a scratch. Arcs of a dent's rim measured 64-101 px (radius 16).
+    const cv::RotatedRect rr = cv::minAreaRect(pts);
+    const double len = std::max(rr.size.width, rr.size.height);
+    const double width = static_cast<double>(pts.size()) / std::max(1.0, len);
+    if (len < 6.0 * r || width > r || (len + 1.0) / (width + 1.0) < 2.0 * p.scratchElongation) continue;
+    float reach = 0.0f;
+    for (const cv::Point& q : pts) reach = std::max(reach, fromBlob.at<float>(q));
+    // Running out of the dent (arcs of its rim stay within 33 px of it, scratches reached 78-569 px).
+    if (reach < 4.0f * r) continue;
+    strokes.insert(strokes.end(), pts.begin(), pts.end());
+  }
+  if (strokes.empty()) return {};
+  std::vector<cv::Point> blobPts;
+  cv::Mat blobPart = region & nearBlob;
+  cv::findNonZero(blobPart, blobPts);
+  return {blobPts, strokes};
+}
+
 std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imageHeight, int ownY0, int ownY1,
                                       const DetectorParams& p) {
   const cv::Mat src8 = to8bit(src, p.mono16Shift);
@@ -1277,53 +1356,53 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
         continue;
     }
     d.clipped = windowEndsEarly && rect.y + rect.height > h - ctx;
-    if (p.splitMinAngleDeg > 0.0 && judged && d.areaPx >= 2.0 * p.minAreaPx) {
-      std::vector<std::vector<cv::Point>> lines =
-          p.splitBySkeleton ? splitCrossingSkeleton(region, d, p) : splitCrossingLines(region, d, p);
-      if (lines.size() == 2) {
-        const long long key = (static_cast<long long>(top) << 32) | (static_cast<long long>(rect.x) << 16) |
-                              (rect.width & 0xffff);
-        for (int k = 0; k < 2; ++k) {
-          Detection part = d;
-          cv::Mat lineMask = cv::Mat::zeros(rect.size(), CV_8U);
-          for (const cv::Point& q : lines[k]) lineMask.at<std::uint8_t>(q) = 255;
-          const cv::Rect lr = cv::boundingRect(lineMask) + rect.tl();
-          cv::Mat lm = lineMask(lr - rect.tl());
-          double minV = 0.0, maxV = 0.0;
-          cv::minMaxLoc(src(lr), &minV, &maxV, nullptr, nullptr, lm);
-          part.meanIntensity = cv::mean(src(lr), lm)[0];
-          part.maxIntensity = maxV;
-          part.areaPx = static_cast<double>(lines[k].size());
-          part.box = toBox(lr, windowY0);
-          const int lcx = std::min((lr.x + lr.width / 2) / f, ncx - 1);
-          const int lcy = std::min((lr.y + lr.height / 2) / f, ncy - 1);
-          part.contrast = std::abs(cv::mean(smooth(lr), lm)[0] - bg8.at<std::uint8_t>(lcy, lcx));
-          std::vector<cv::Point> pts = lines[k], hull;
-          for (cv::Point& q : pts) q += cv::Point(rect.x, rect.y + windowY0);
-          cv::convexHull(pts, hull);
-          part.contour.clear();
-          for (const cv::Point& q : hull) part.contour.push_back(PixelPoint{q.x, q.y});
-          setOrientation(part, hull);
-          if (p.splitOwnStrokeWidth) {
-            // Its direction and elongation are its own stroke's, outside the crossing it shares: a thin
-            // scratch's stub keeps a chunk of the wide one it ends on, which would turn its axis.
-            cv::Mat otherMask = cv::Mat::zeros(rect.size(), CV_8U);
-            for (const cv::Point& q : lines[1 - k]) otherMask.at<std::uint8_t>(q) = 255;
-            std::vector<cv::Point> own, ownHull;
-            for (const cv::Point& q : lines[k])
-              if (!otherMask.at<std::uint8_t>(q)) own.push_back(q + cv::Point(rect.x, rect.y + windowY0));
-            if (static_cast<double>(own.size()) >= p.minAreaPx) {
-              cv::convexHull(own, ownHull);
-              setOrientation(part, ownHull);
-            }
+    std::vector<std::vector<cv::Point>> lines;
+    if (p.splitBlobRadiusPx > 0 && judged) lines = splitBlobAndStroke(region, p);
+    if (lines.empty() && p.splitMinAngleDeg > 0.0 && judged && d.areaPx >= 2.0 * p.minAreaPx)
+      lines = p.splitBySkeleton ? splitCrossingSkeleton(region, d, p) : splitCrossingLines(region, d, p);
+    if (lines.size() == 2) {
+      const long long key = (static_cast<long long>(top) << 32) | (static_cast<long long>(rect.x) << 16) |
+                            (rect.width & 0xffff);
+      for (int k = 0; k < 2; ++k) {
+        Detection part = d;
+        cv::Mat lineMask = cv::Mat::zeros(rect.size(), CV_8U);
+        for (const cv::Point& q : lines[k]) lineMask.at<std::uint8_t>(q) = 255;
+        const cv::Rect lr = cv::boundingRect(lineMask) + rect.tl();
+        cv::Mat lm = lineMask(lr - rect.tl());
+        double minV = 0.0, maxV = 0.0;
+        cv::minMaxLoc(src(lr), &minV, &maxV, nullptr, nullptr, lm);
+        part.meanIntensity = cv::mean(src(lr), lm)[0];
+        part.maxIntensity = maxV;
+        part.areaPx = static_cast<double>(lines[k].size());
+        part.box = toBox(lr, windowY0);
+        const int lcx = std::min((lr.x + lr.width / 2) / f, ncx - 1);
+        const int lcy = std::min((lr.y + lr.height / 2) / f, ncy - 1);
+        part.contrast = std::abs(cv::mean(smooth(lr), lm)[0] - bg8.at<std::uint8_t>(lcy, lcx));
+        std::vector<cv::Point> pts = lines[k], hull;
+        for (cv::Point& q : pts) q += cv::Point(rect.x, rect.y + windowY0);
+        cv::convexHull(pts, hull);
+        part.contour.clear();
+        for (const cv::Point& q : hull) part.contour.push_back(PixelPoint{q.x, q.y});
+        setOrientation(part, hull);
+        if (p.splitOwnStrokeWidth) {
+          // Its direction and elongation are its own stroke's, outside the crossing it shares: a thin
+          // scratch's stub keeps a chunk of the wide one it ends on, which would turn its axis.
+          cv::Mat otherMask = cv::Mat::zeros(rect.size(), CV_8U);
+          for (const cv::Point& q : lines[1 - k]) otherMask.at<std::uint8_t>(q) = 255;
+          std::vector<cv::Point> own, ownHull;
+          for (const cv::Point& q : lines[k])
+            if (!otherMask.at<std::uint8_t>(q)) own.push_back(q + cv::Point(rect.x, rect.y + windowY0));
+          if (static_cast<double>(own.size()) >= p.minAreaPx) {
+            cv::convexHull(own, ownHull);
+            setOrientation(part, ownHull);
           }
-          part.splitGroup = key;
-          part.splitLine = k;
-          part.clipped = windowEndsEarly && lr.y + lr.height > h - ctx;
-          out.push_back(std::move(part));
         }
-        continue;
+        part.splitGroup = key;
+        part.splitLine = k;
+        part.clipped = windowEndsEarly && lr.y + lr.height > h - ctx;
+        out.push_back(std::move(part));
       }
+      continue;
     }
     out.push_back(std::move(d));
   }
@@ -1384,6 +1463,7 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
     double halfWidth = 0.0;
     double halfLength = 0.0;
     double elongation = 1.0;
+    bool solid = false;  // solidity at least pitSolidity
     // Tip and outward direction at each end (0: the -axis end, 1: the +axis end).
     cv::Point2f endPos[2], endDir[2];
   };
@@ -1402,6 +1482,10 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
     if (p.mergeRelative <= 0.0 || d.contour.empty()) continue;
     const Detection::OrientedBox& o = d.orientedBox;
     sh.compact = d.elongation < p.scratchElongation;
+    if (p.mergeSolidApartRatio > 0.0) {
+      shapeFeatures(dets[i], true);
+      sh.solid = dets[i].solidity >= p.pitSolidity;
+    }
     sh.axis = cv::Point2f(static_cast<float>(std::cos(o.angle)), static_cast<float>(std::sin(o.angle)));
     sh.centre = cv::Point2f(static_cast<float>(o.cx), static_cast<float>(o.cy));
     sh.halfWidth = 0.5 * (o.width + 1.0);
@@ -1501,8 +1585,12 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
     if (p.mergeRelative <= 0.0) return 0.0;
     const double reach = p.mergeRelative * std::max(a.size, b.size);
     if (!a.compact && !b.compact) return dashes(a, b, reach) ? reach : 0.0;
+    // Two solid regions of comparable size (a whole dent, a whole stroke) are two defects: the compact
+    // reach gathers the arcs of one ring, which are hollow, and the small pieces of its rim.
+    const bool twoDefects = p.mergeSolidApartRatio > 0.0 && a.solid && b.solid &&
+                            std::min(a.size, b.size) >= p.mergeSolidApartRatio * std::max(a.size, b.size);
     const double compactReach =
-        p.mergeRelative * std::max(a.compact ? a.size : 0.0, b.compact ? b.size : 0.0);
+        twoDefects ? 0.0 : p.mergeRelative * std::max(a.compact ? a.size : 0.0, b.compact ? b.size : 0.0);
     // A dash too short to be elongated like a scratch, yet clearly directed, that continues a scratch is
     // part of it (a faint curved scratch breaks into dashes of any length).
     if (p.mergeDashMinElongation > 0.0 && a.compact != b.compact &&

@@ -154,6 +154,11 @@ struct DetectorParams {
   /// above), within the relative reach of the longer of the two: a faint scratch breaks into dashes of any
   /// length, and the short ones are too short to be elongated. 0 = off; else in [1, 100].
   double mergeDashMinElongation = 0.0;
+  /// With mergeRelative: two solid regions (solidity at least pitSolidity: a whole dent, a whole stroke), the
+  /// smaller at least this fraction of the larger's size, are two defects, never joined by the compact
+  /// regions' reach, which gathers the arcs of one dent's ring (hollow) and the small pieces of its rim.
+  /// Dashes still join as dashes. 0 = off; else in (0, 1].
+  double mergeSolidApartRatio = 0.0;
   /// mergeDistancePx between two regions of which one is elongated (a scratch) is measured between their
   /// outlines (convex hulls), not their boxes: a long diagonal scratch's box covers much surface it does not,
   /// and a dash of another scratch crossing near it lies inside that box. false = boxes only.
@@ -215,6 +220,10 @@ struct DetectorParams {
   /// stub that is a line of its own, where the wide stroke's width would make it a spur. Never wider than
   /// the region's width (the spurs of a wide stroke's ends read its width).
   bool splitOwnStrokeWidth = false;
+  /// A region holding a dent and a scratch that runs out of it (they overlap) is split in two: the dent is
+  /// the part a disk of this radius fits in (a morphological opening), the scratch the rest where it is
+  /// thin (under this radius), long (4 radii) and elongated (twice scratchElongation). 0 = off.
+  int splitBlobRadiusPx = 0;
   /// Regions with Detection::peakRatio above this are specular glints, not defects, unless their outline is
   /// steep for their peak (below); 0 = off, else in [1, 100].
   double maxPeakRatio = 0.0;

@@ -248,10 +248,12 @@ Result<void> readDetection(const json& obj, DetectorParams& d, std::vector<std::
   SPECSCAN_TRY(r.number("merge_curve_turn_deg", d.mergeCurveTurnDeg));
   SPECSCAN_TRY(r.boolean("merge_curve_arc", d.mergeCurveArc));
   SPECSCAN_TRY(r.number("merge_dash_min_elongation", d.mergeDashMinElongation));
+  SPECSCAN_TRY(r.number("merge_solid_apart_ratio", d.mergeSolidApartRatio));
   SPECSCAN_TRY(r.boolean("merge_outline_gap", d.mergeOutlineGap));
   SPECSCAN_TRY(r.number("merge_max_scratch_angle_deg", d.mergeMaxScratchAngleDeg));
   SPECSCAN_TRY(r.boolean("merge_end_tangent", d.mergeEndTangent));
   SPECSCAN_TRY(r.boolean("split_own_stroke_width", d.splitOwnStrokeWidth));
+  SPECSCAN_TRY(r.integer("split_blob_radius_px", d.splitBlobRadiusPx));
   SPECSCAN_TRY(r.number("max_peak_ratio_across", d.maxPeakRatioAcross));
   SPECSCAN_TRY(r.number("min_edge_sharpness_cut", d.minEdgeSharpnessCut));
   SPECSCAN_TRY(r.number("min_edge_step_cut", d.minEdgeStepCut));
@@ -330,10 +332,12 @@ json detectionJson(const DetectorParams& d) {
               {"merge_curve_turn_deg", d.mergeCurveTurnDeg},
               {"merge_curve_arc", d.mergeCurveArc},
               {"merge_dash_min_elongation", d.mergeDashMinElongation},
+              {"merge_solid_apart_ratio", d.mergeSolidApartRatio},
               {"merge_outline_gap", d.mergeOutlineGap},
               {"merge_max_scratch_angle_deg", d.mergeMaxScratchAngleDeg},
               {"merge_end_tangent", d.mergeEndTangent},
               {"split_own_stroke_width", d.splitOwnStrokeWidth},
+              {"split_blob_radius_px", d.splitBlobRadiusPx},
               {"max_peak_ratio_across", d.maxPeakRatioAcross},
               {"min_edge_sharpness_cut", d.minEdgeSharpnessCut},
               {"min_edge_step_cut", d.minEdgeStepCut},
@@ -513,6 +517,10 @@ Result<void> validateRecipe(const Recipe& r) {
   SPECSCAN_TRY(inClosed("detection.min_peak_edge_sharpness", d.minPeakEdgeSharpness, 0.0, 10.0));
   SPECSCAN_TRY(inClosed("detection.merge_curve_turn_deg", d.mergeCurveTurnDeg, 0.0, 45.0));
   SPECSCAN_TRY(inClosed("detection.merge_max_scratch_angle_deg", d.mergeMaxScratchAngleDeg, 0.0, 90.0));
+  SPECSCAN_TRY(inClosed("detection.merge_solid_apart_ratio", d.mergeSolidApartRatio, 0.0, 1.0));
+  if (d.splitBlobRadiusPx < 0 || d.splitBlobRadiusPx > 256)
+    return fieldError("detection.split_blob_radius_px",
+                      "must be in [0, 256] (0 = off), got " + std::to_string(d.splitBlobRadiusPx));
   if (!(d.mergeDashMinElongation == 0.0 ||
         (d.mergeDashMinElongation >= 1.0 && d.mergeDashMinElongation <= 100.0)))
     return fieldError("detection.merge_dash_min_elongation",

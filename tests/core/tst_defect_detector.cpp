@@ -67,6 +67,16 @@ void stroke(Image& img, double x0, double y0, double x1, double y1, double width
     }
 }
 
+// Adds a dent of `radius` px as the simulator renders it in dark field: the slope profile
+// 0.35 + 0.65 r (1 - r^2) / max, a bright ring around a dimmer plateau.
+void addDent(Image& img, double cx, double cy, double radius, double gain = 90.0) {
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) {
+      const double r = std::hypot(x - cx, y - cy) / radius;
+      if (r < 1.0) addAt(img, x, y, gain * (0.35 + 0.65 * r * (1.0 - r * r) / 0.3849001794597505));
+    }
+}
+
 }  // namespace
 
 class TestDefectDetector : public QObject {
@@ -169,13 +179,8 @@ class TestDefectDetector : public QObject {
     // 0.35 + 0.65 r (1 - r^2) / max, a bright ring around a dimmer plateau. It is larger than the median's
     // 80 px window, so without the background opening it is taken for background.
     Image img = darkSurface(1024, 1024, 3);
-    const double cx = 500, cy = 520, radius = 160, gain = 90;
-    for (int y = 0; y < 1024; ++y)
-      for (int x = 0; x < 1024; ++x) {
-        const double r = std::hypot(x - cx, y - cy) / radius;
-        if (r >= 1.0) continue;
-        addAt(img, x, y, gain * (0.35 + 0.65 * r * (1.0 - r * r) / 0.3849001794597505));
-      }
+    const double cx = 500, cy = 520;
+    addDent(img, cx, cy, 160);
     const auto dets = detect(img, params(DetectorStrategy::kDefault));
     QCOMPARE(static_cast<int>(dets.size()), 1);
     QVERIFY(qAbs(dets[0].box.x + dets[0].box.width / 2.0 - cx) < 8);
@@ -206,6 +211,63 @@ class TestDefectDetector : public QObject {
     DetectorParams fixedOnly = params(DetectorStrategy::kDefault);
     fixedOnly.mergeRelative = 0.0;
     QVERIFY(detect(img, fixedOnly).size() > 1);
+  }
+
+  void twoWholeDentsStayApart() {
+    // Two dents (320 and 160 px across) 100 px apart, within half the larger's size: two defects, as both are
+    // solid and of comparable size. A small solid piece 60 px below the larger one (a rim fragment, under a
+    // quarter of its size) still joins it.
+    Image img = darkSurface(1024, 1024, 7);
+    addDent(img, 250, 400, 160);
+    addDent(img, 590, 400, 80);
+    for (int y = 620; y < 644; ++y)
+      for (int x = 238; x < 262; ++x) addAt(img, x, y, 70.0);
+    const DetectorParams p = params(DetectorStrategy::kDefault);
+    QCOMPARE(p.mergeSolidApartRatio, 0.25);
+    const auto dets = detect(img, p);
+    QCOMPARE(static_cast<int>(dets.size()), 2);
+    QVERIFY(dets[0].box.x < 100 && dets[0].box.bottom() > 640);  // the larger dent with its piece
+    QVERIFY(dets[1].box.x > 500);
+    DetectorParams anyReach = p;
+    anyReach.mergeSolidApartRatio = 0.0;
+    QCOMPARE(static_cast<int>(detect(img, anyReach).size()), 1);
+  }
+
+  void scratchRunningOutOfADentIsItsOwnDetection() {
+    // A dent 240 px across and a scratch 8 px wide that starts inside it and runs 380 px out are one region:
+    // the part a disk of splitBlobRadiusPx fits in is the dent, the long thin rest the scratch.
+    Image img = darkSurface(1024, 1024, 19);
+    addDent(img, 400, 400, 120);
+    stroke(img, 420, 420, 720, 650, 8, 60);
+    const DetectorParams p = params(DetectorStrategy::kDefault);
+    QCOMPARE(p.splitBlobRadiusPx, 16);
+    const auto dets = detect(img, p);
+    QCOMPARE(static_cast<int>(dets.size()), 2);
+    int scratches = 0;
+    for (const Detection& d : dets)
+      if (d.defectClass == DefectClass::kScratch) {
+        ++scratches;
+        QVERIFY(d.box.x > 480 && d.box.right() > 700);  // only the part outside the dent
+      } else {
+        QVERIFY(d.box.x < 290 && d.box.right() < 540);  // the dent
+      }
+    QCOMPARE(scratches, 1);
+    DetectorParams whole = p;
+    whole.splitBlobRadiusPx = 0;
+    QCOMPARE(static_cast<int>(detect(img, whole).size()), 1);
+  }
+
+  void dentInAFramesCornerIsFound() {
+    // A dent 120 px across cut by the frame's right side and its last line (97 x 97 px left in the frame,
+    // like bottle pass 996 at seed 1). Beyond two reflected edges the background grid is reflected twice:
+    // the cut dent became a bright quadrant there, the background opening took the dent for background and
+    // the region's mean fell below it.
+    Image img = darkSurface(450, 700, 23);
+    addDent(img, 449 - 36, 699 - 36, 60);
+    const auto dets = detect(img, params(DetectorStrategy::kDefault));
+    QCOMPARE(static_cast<int>(dets.size()), 1);
+    QVERIFY(dets[0].box.right() >= 449 && dets[0].box.bottom() >= 699);
+    QVERIFY(dets[0].box.width > 80 && dets[0].box.height > 80);
   }
 
   void faintDashedScratchIsOneDetection() {
@@ -740,6 +802,10 @@ class TestDefectDetector : public QObject {
             [](DetectorParams& q, double v) { q.mergeCurveTurnDeg = v; });
     refused("mergeDashMinElongation", {-1.0, 0.5, 101.0, std::nan("")},
             [](DetectorParams& q, double v) { q.mergeDashMinElongation = v; });
+    refused("splitBlobRadiusPx", {-1.0, 257.0},
+            [](DetectorParams& q, double v) { q.splitBlobRadiusPx = static_cast<int>(v); });
+    refused("mergeSolidApartRatio", {-0.1, 1.5, std::nan("")},
+            [](DetectorParams& q, double v) { q.mergeSolidApartRatio = v; });
     refused("mergeMaxScratchAngleDeg", {-1.0, 91.0, std::nan("")},
             [](DetectorParams& q, double v) { q.mergeMaxScratchAngleDeg = v; });
     refused("maxPeakRatioAcross", {-1.0, 0.5, 101.0, std::nan("")},
@@ -762,6 +828,8 @@ class TestDefectDetector : public QObject {
     QCOMPARE(paper.mergeOutlineGap, false);
     QCOMPARE(paper.mergeEndTangent, false);
     QCOMPARE(paper.mergeCurveArc, false);
+    QCOMPARE(paper.mergeSolidApartRatio, 0.0);
+    QCOMPARE(paper.splitBlobRadiusPx, 0);
     QCOMPARE(params(DetectorStrategy::kDefault).mergeEndTangent, false);
     QCOMPARE(paper.mergeMaxScratchAngleDeg, 0.0);
     QCOMPARE(paper.maxPeakRatioAcross, 0.0);

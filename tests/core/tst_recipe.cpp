@@ -117,6 +117,8 @@ class TestRecipe : public QObject {
     QCOMPARE(presetBack->recipe.detection.splitBySkeleton, dark.splitBySkeleton);
     QCOMPARE(presetBack->recipe.detection.mergeCurveTurnDeg, dark.mergeCurveTurnDeg);
     QCOMPARE(presetBack->recipe.detection.mergeCurveArc, dark.mergeCurveArc);
+    QCOMPARE(presetBack->recipe.detection.mergeSolidApartRatio, dark.mergeSolidApartRatio);
+    QCOMPARE(presetBack->recipe.detection.splitBlobRadiusPx, dark.splitBlobRadiusPx);
     QCOMPARE(presetBack->recipe.detection.minEdgeSharpnessCut, dark.minEdgeSharpnessCut);
     QCOMPARE(presetBack->recipe.detection.minEdgeStepCut, dark.minEdgeStepCut);
     QCOMPARE(presetBack->recipe.detection.mergeThroughShading, dark.mergeThroughShading);
@@ -200,6 +202,12 @@ class TestRecipe : public QObject {
     QTest::newRow("curveTurn") << "detection.merge_curve_turn_deg"
                                << "50"
                                << "detection.merge_curve_turn_deg must be in [0, 45]";
+    QTest::newRow("solidApart") << "detection.merge_solid_apart_ratio"
+                                << "1.5"
+                                << "detection.merge_solid_apart_ratio must be in [0, 1]";
+    QTest::newRow("blobRadius") << "detection.split_blob_radius_px"
+                                << "300"
+                                << "detection.split_blob_radius_px must be in [0, 256]";
     QTest::newRow("cutSharpness") << "detection.min_edge_sharpness_cut"
                                   << "-1"
                                   << "detection.min_edge_sharpness_cut must be in [0, 10]";

@@ -1,6 +1,7 @@
 #include "core/inspection/defect_detector.h"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cfloat>
 #include <climits>
@@ -1141,21 +1142,37 @@ std::vector<std::vector<cv::Point>> splitCrossingSkeleton(const cv::Mat& region,
 // A dent with a scratch running out of it is one region: the dent is the part a disk of radius
 // splitBlobRadiusPx fits in (an opening), the scratch the rest, where it is long and thin. Returns the blob's
 // and the strokes' pixels (region coordinates), or nothing when the region is not such a pair.
-std::vector<std::vector<cv::Point>> splitBlobAndStroke(const cv::Mat& region, const DetectorParams& p) {
+// `cut`: whether the region is cut by the frame's left, top, right and bottom side (it goes on beyond it).
+std::vector<std::vector<cv::Point>> splitBlobAndStroke(const cv::Mat& region, const std::array<bool, 4>& cut,
+                                                       const DetectorParams& p) {
   const int r = p.splitBlobRadiusPx;
   if (std::max(region.cols, region.rows) < 6 * r || std::min(region.cols, region.rows) < 2 * r) return {};
-  cv::Mat blob;
-  cv::morphologyEx(region, blob, cv::MORPH_OPEN,
-                   cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)));
-  const int blobPixels = cv::countNonZero(blob);
-  if (blobPixels < 4 * r * r) return {};  // no dent: strokes, rings or slivers only
+  // The opening by distances (linear in the region's size; a disk's erosion and dilation cost its area per
+  // pixel): the disk fits where the region reaches more than r from its border, and the blob is what lies
+  // within r of those centres. Zeros around it: the box's sides are the region's border, except where the
+  // frame cuts it, which it continues beyond (a dent cut by the side would otherwise leave a sliver along it
+  // that the disk does not fit in, mouse pass 621).
+  int pad[4];
+  for (int k = 0; k < 4; ++k) pad[k] = cut[k] ? r + 1 : 0;
+  cv::Mat continued, framed;
+  cv::copyMakeBorder(region, continued, pad[1], pad[3], pad[0], pad[2], cv::BORDER_REPLICATE);
+  cv::copyMakeBorder(continued, framed, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::Mat inside;
+  cv::distanceTransform(framed, inside, cv::DIST_L2, cv::DIST_MASK_5);
+  double deepest = 0.0;
+  cv::minMaxLoc(inside, nullptr, &deepest);
+  if (deepest <= r) return {};  // no dent: strokes, rings or slivers only
+  const cv::Mat centres = inside > r;
+  cv::Mat toCentre;
+  cv::distanceTransform(~centres, toCentre, cv::DIST_L2, cv::DIST_MASK_5);
+  const cv::Rect own(1 + pad[0], 1 + pad[1], region.cols, region.rows);
+  const cv::Mat blob = (toCentre(own) <= r) & region;
+  if (cv::countNonZero(blob) < 4 * r * r) return {};
   // The opening rounds the blob's corners: the strokes start a few pixels beyond it.
-  cv::Mat nearBlob;
-  cv::dilate(blob, nearBlob, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(7, 7)));
-  cv::Mat rest = region & ~nearBlob;
-  // How far each pixel lies from the blob: a scratch runs out of the dent, an arc of its rim hugs it.
   cv::Mat fromBlob;
-  cv::distanceTransform(~nearBlob, fromBlob, cv::DIST_L2, 3);
+  cv::distanceTransform(~blob, fromBlob, cv::DIST_L2, cv::DIST_MASK_5);
+  const cv::Mat nearBlob = fromBlob <= 3.0f;
+  const cv::Mat rest = region & ~nearBlob;
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(rest, labels, stats, centroids, 8, CV_32S);
   std::vector<cv::Point> strokes;
@@ -1357,7 +1374,11 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
     }
     d.clipped = windowEndsEarly && rect.y + rect.height > h - ctx;
     std::vector<std::vector<cv::Point>> lines;
-    if (p.splitBlobRadiusPx > 0 && judged) lines = splitBlobAndStroke(region, p);
+    if (p.splitBlobRadiusPx > 0 && judged)
+      lines = splitBlobAndStroke(region,
+                                 {rect.x == 0, rect.y == 0 && windowY0 == 0, rect.x + rect.width >= w,
+                                  rect.y + rect.height >= h && windowY0 + h >= imageHeight},
+                                 p);
     if (lines.empty() && p.splitMinAngleDeg > 0.0 && judged && d.areaPx >= 2.0 * p.minAreaPx)
       lines = p.splitBySkeleton ? splitCrossingSkeleton(region, d, p) : splitCrossingLines(region, d, p);
     if (lines.size() == 2) {

@@ -106,6 +106,11 @@ DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy) 
     // disk of 16 px radius no longer fits.
     p.splitBlobRadiusPx = 16;
     p.maxPeakRatioAcross = 1.6;
+    // Highlights of the mouse's surface (passes 144 and 632 at seeds 2, 5, 11-13) measured sharpness
+    // 0.19-0.21 and peak ratio 1.65-2.0; true elongated regions under 0.23 (dents cut by the frame or seen
+    // obliquely) peaked at 1.47 at most (seeds 1-5, 7, 11-13).
+    p.maxPeakRatioBlunt = 1.6;
+    p.bluntEdgeSharpness = 0.23;
   }
   if (preset == DetectorPreset::kBrightFieldPitting) {
     // Chosen by a sweep on BSData's 70 labelled images (no held-out split; see `bench detection`): pits are
@@ -186,6 +191,10 @@ Result<void> validateParams(const DetectorParams& p) {
     return bad("maxPeakRatio must be 0 (off) or in [1, 100]");
   if (!(p.maxPeakRatioAcross == 0.0 || (p.maxPeakRatioAcross >= 1.0 && p.maxPeakRatioAcross <= 100.0)))
     return bad("maxPeakRatioAcross must be 0 (off) or in [1, 100]");
+  if (!(p.maxPeakRatioBlunt == 0.0 || (p.maxPeakRatioBlunt >= 1.0 && p.maxPeakRatioBlunt <= 100.0)))
+    return bad("maxPeakRatioBlunt must be 0 (off) or in [1, 100]");
+  if (!(p.bluntEdgeSharpness >= 0.0 && p.bluntEdgeSharpness <= 10.0))
+    return bad("bluntEdgeSharpness must be in [0, 10]");
   if (!(p.minPeakEdgeSharpness >= 0.0 && p.minPeakEdgeSharpness <= 10.0))
     return bad("minPeakEdgeSharpness must be in [0, 10]");
   if (!(p.scratchElongation >= 1.0)) return bad("scratchElongation must be >= 1");
@@ -1184,12 +1193,13 @@ std::vector<std::vector<cv::Point>> splitBlobAndStroke(const cv::Mat& region, co
     for (int y = bb.y; y < bb.y + bb.height; ++y)
       for (int x = bb.x; x < bb.x + bb.width; ++x)
         if (labels.at<int>(y, x) == k) pts.emplace_back(x, y);
-    // A scratch: thin (its width from area over length under the disk's radius), six radii long and
-    // elongated like a scratch. Arcs of a dent's rim measured 64-101 px (radius 16).
+    // A scratch: thinner than the disk (its width from area over length; a scratch of 22 px crossed a dent
+    // in bottle pass 1542 at seed 21), six radii long and elongated like a scratch. Arcs of a dent's rim
+    // measured 64-101 px (radius 16).
     const cv::RotatedRect rr = cv::minAreaRect(pts);
     const double len = std::max(rr.size.width, rr.size.height);
     const double width = static_cast<double>(pts.size()) / std::max(1.0, len);
-    if (len < 6.0 * r || width > r || (len + 1.0) / (width + 1.0) < 2.0 * p.scratchElongation) continue;
+    if (len < 6.0 * r || width > 2.0 * r || (len + 1.0) / (width + 1.0) < 2.0 * p.scratchElongation) continue;
     float reach = 0.0f;
     for (const cv::Point& q : pts) reach = std::max(reach, fromBlob.at<float>(q));
     // Running out of the dent (arcs of its rim stay within 33 px of it, scratches reached 78-569 px).
@@ -1370,6 +1380,10 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
       // A glint: the lobe peaks in its middle and its flanks are a small part of the peak's height. A peaked
       // region with walls steep for its peak (a dent cut by the frame, showing its bright ring) is kept.
       if (d.peakRatio > p.maxPeakRatio && !fading && d.edgeSharpness < p.minPeakEdgeSharpness * d.peakRatio)
+        continue;
+      // A blunt, peaked elongated region: a highlight (a dent is as blunt but flat inside its ring).
+      if (p.maxPeakRatioBlunt > 0.0 && elongated && d.peakRatio > p.maxPeakRatioBlunt &&
+          d.edgeSharpness < p.bluntEdgeSharpness)
         continue;
     }
     d.clipped = windowEndsEarly && rect.y + rect.height > h - ctx;

@@ -222,7 +222,8 @@ struct DetectorParams {
   bool splitOwnStrokeWidth = false;
   /// A region holding a dent and a scratch that runs out of it (they overlap) is split in two: the dent is
   /// the part a disk of this radius fits in (a morphological opening), the scratch the rest where it is
-  /// thin (under this radius), long (4 radii) and elongated (twice scratchElongation). 0 = off.
+  /// thinner than the disk, long (6 radii), elongated (twice scratchElongation) and runs out of the dent
+  /// (4 radii). 0 = off.
   int splitBlobRadiusPx = 0;
   /// Regions with Detection::peakRatio above this are specular glints, not defects, unless their outline is
   /// steep for their peak (below); 0 = off, else in [1, 100].
@@ -237,6 +238,13 @@ struct DetectorParams {
   /// fades along its length is peaked along it only (flat across every slice); a glint's lobe peaks across
   /// it too. 0 = off (the whole region's ratio decides); else in [1, 100].
   double maxPeakRatioAcross = 0.0;
+  /// An elongated region whose edges are blunt (edgeSharpness below bluntEdgeSharpness) and whose profile is
+  /// peaked (peakRatio above this, under maxPeakRatio) is a specular highlight: a dent seen obliquely or cut
+  /// by the frame is as blunt but flat (a plateau inside its ring), a scratch is sharp. Needs maxPeakRatio's
+  /// measurement and minEdgeSharpness's. 0 = off; else in [1, 100].
+  double maxPeakRatioBlunt = 0.0;
+  /// See maxPeakRatioBlunt; in [0, 10].
+  double bluntEdgeSharpness = 0.0;
   double scratchElongation = 4.0;  ///< elongation at or above which a region is a scratch
   double pitSolidity = 0.7;        ///< solidity at or above which a compact region is a pit / dent
   bool reportDust = false;         ///< also report regions in [dustMinAreaPx, minAreaPx) as kDust

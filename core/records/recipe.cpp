@@ -255,6 +255,8 @@ Result<void> readDetection(const json& obj, DetectorParams& d, std::vector<std::
   SPECSCAN_TRY(r.boolean("split_own_stroke_width", d.splitOwnStrokeWidth));
   SPECSCAN_TRY(r.integer("split_blob_radius_px", d.splitBlobRadiusPx));
   SPECSCAN_TRY(r.number("max_peak_ratio_across", d.maxPeakRatioAcross));
+  SPECSCAN_TRY(r.number("max_peak_ratio_blunt", d.maxPeakRatioBlunt));
+  SPECSCAN_TRY(r.number("blunt_edge_sharpness", d.bluntEdgeSharpness));
   SPECSCAN_TRY(r.number("min_edge_sharpness_cut", d.minEdgeSharpnessCut));
   SPECSCAN_TRY(r.number("min_edge_step_cut", d.minEdgeStepCut));
   SPECSCAN_TRY(r.boolean("merge_through_shading", d.mergeThroughShading));
@@ -339,6 +341,8 @@ json detectionJson(const DetectorParams& d) {
               {"split_own_stroke_width", d.splitOwnStrokeWidth},
               {"split_blob_radius_px", d.splitBlobRadiusPx},
               {"max_peak_ratio_across", d.maxPeakRatioAcross},
+              {"max_peak_ratio_blunt", d.maxPeakRatioBlunt},
+              {"blunt_edge_sharpness", d.bluntEdgeSharpness},
               {"min_edge_sharpness_cut", d.minEdgeSharpnessCut},
               {"min_edge_step_cut", d.minEdgeStepCut},
               {"merge_through_shading", d.mergeThroughShading},
@@ -530,6 +534,10 @@ Result<void> validateRecipe(const Recipe& r) {
                       "must be 0 (off) or in [1, 100], got " + std::to_string(d.maxPeakRatioAcross));
   SPECSCAN_TRY(inClosed("detection.min_edge_sharpness_cut", d.minEdgeSharpnessCut, 0.0, 10.0));
   SPECSCAN_TRY(inClosed("detection.min_edge_step_cut", d.minEdgeStepCut, 0.0, 255.0));
+  if (!(d.maxPeakRatioBlunt == 0.0 || (d.maxPeakRatioBlunt >= 1.0 && d.maxPeakRatioBlunt <= 100.0)))
+    return fieldError("detection.max_peak_ratio_blunt",
+                      "must be 0 (off) or in [1, 100], got " + std::to_string(d.maxPeakRatioBlunt));
+  SPECSCAN_TRY(inClosed("detection.blunt_edge_sharpness", d.bluntEdgeSharpness, 0.0, 10.0));
   if (!(d.maxPeakRatio == 0.0 || (d.maxPeakRatio >= 1.0 && d.maxPeakRatio <= 100.0)))
     return fieldError("detection.max_peak_ratio",
                       "must be 0 (off) or in [1, 100], got " + std::to_string(d.maxPeakRatio));

@@ -270,6 +270,41 @@ class TestDefectDetector : public QObject {
     QVERIFY(dets[0].box.width > 80 && dets[0].box.height > 80);
   }
 
+  void bluntPeakedElongatedRegionIsAHighlight() {
+    // An elongated lobe with soft flanks (a highlight) and an elongated plateau with soft flanks (a dent seen
+    // obliquely): both blunt, only the lobe peaked (2.1 against 1.2). The other edge and glint tests are
+    // opened up so that this one decides.
+    Image img = darkSurface(1024, 1024, 29);
+    for (int y = 0; y < 1024; ++y)
+      for (int x = 0; x < 1024; ++x) {
+        const double lx = (x - 300.0) / 14.0, ly = (y - 500.0) / 90.0;
+        addAt(img, x, y, 90.0 * std::exp(-0.5 * (lx * lx + ly * ly)));
+        const double px = std::abs(x - 700.0) - 14.0, py = std::abs(y - 500.0) - 140.0;
+        const double out = std::max(px, py);  // > 0 outside the plateau's rectangle
+        if (out < 12.0) addAt(img, x, y, 60.0 * std::min(1.0, (12.0 - out) / 12.0));
+      }
+    DetectorParams p = params(DetectorStrategy::kDefault);
+    p.minEdgeSharpness = p.minEdgeSharpnessElongated = p.minEdgeSharpnessCut = 0.001;
+    p.maxPeakRatio = 100.0;
+    p.minEdgeStep = p.minEdgeStepCut = 0.0;
+    p.maxPeakRatioBlunt = 0.0;
+    const auto both = detect(img, p);
+    QCOMPARE(static_cast<int>(both.size()), 2);
+    const Detection& lobe = both[0].box.x < 500 ? both[0] : both[1];
+    const Detection& plateau = both[0].box.x < 500 ? both[1] : both[0];
+    QVERIFY(lobe.elongation >= p.scratchElongation && plateau.elongation >= p.scratchElongation);
+    QVERIFY2(lobe.peakRatio > plateau.peakRatio + 0.2,
+             qPrintable(QString("lobe %1, plateau %2").arg(lobe.peakRatio).arg(plateau.peakRatio)));
+    p.maxPeakRatioBlunt = 0.5 * (lobe.peakRatio + plateau.peakRatio);
+    p.bluntEdgeSharpness = std::max(lobe.edgeSharpness, plateau.edgeSharpness) + 0.01;
+    const auto kept = detect(img, p);
+    QCOMPARE(static_cast<int>(kept.size()), 1);
+    QVERIFY(kept[0].box.x > 500);  // the plateau
+    const DetectorParams preset = params(DetectorStrategy::kDefault);
+    QCOMPARE(preset.maxPeakRatioBlunt, 1.6);
+    QCOMPARE(preset.bluntEdgeSharpness, 0.23);
+  }
+
   void faintDashedScratchIsOneDetection() {
     // A faint scratch broken into 5 dashes of 120 px with 45 px gaps (grazing light): one detection.
     Image img = darkSurface(1200, 400, 7);
@@ -804,6 +839,10 @@ class TestDefectDetector : public QObject {
             [](DetectorParams& q, double v) { q.mergeDashMinElongation = v; });
     refused("splitBlobRadiusPx", {-1.0, 257.0},
             [](DetectorParams& q, double v) { q.splitBlobRadiusPx = static_cast<int>(v); });
+    refused("maxPeakRatioBlunt", {-1.0, 0.5, 101.0, std::nan("")},
+            [](DetectorParams& q, double v) { q.maxPeakRatioBlunt = v; });
+    refused("bluntEdgeSharpness", {-0.1, 11.0, std::nan("")},
+            [](DetectorParams& q, double v) { q.bluntEdgeSharpness = v; });
     refused("mergeSolidApartRatio", {-0.1, 1.5, std::nan("")},
             [](DetectorParams& q, double v) { q.mergeSolidApartRatio = v; });
     refused("mergeMaxScratchAngleDeg", {-1.0, 91.0, std::nan("")},
@@ -830,6 +869,7 @@ class TestDefectDetector : public QObject {
     QCOMPARE(paper.mergeCurveArc, false);
     QCOMPARE(paper.mergeSolidApartRatio, 0.0);
     QCOMPARE(paper.splitBlobRadiusPx, 0);
+    QCOMPARE(paper.maxPeakRatioBlunt, 0.0);
     QCOMPARE(params(DetectorStrategy::kDefault).mergeEndTangent, false);
     QCOMPARE(paper.mergeMaxScratchAngleDeg, 0.0);
     QCOMPARE(paper.maxPeakRatioAcross, 0.0);

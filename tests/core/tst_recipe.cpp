@@ -119,6 +119,8 @@ class TestRecipe : public QObject {
     QCOMPARE(presetBack->recipe.detection.mergeCurveArc, dark.mergeCurveArc);
     QCOMPARE(presetBack->recipe.detection.mergeSolidApartRatio, dark.mergeSolidApartRatio);
     QCOMPARE(presetBack->recipe.detection.splitBlobRadiusPx, dark.splitBlobRadiusPx);
+    QCOMPARE(presetBack->recipe.detection.maxPeakRatioBlunt, dark.maxPeakRatioBlunt);
+    QCOMPARE(presetBack->recipe.detection.bluntEdgeSharpness, dark.bluntEdgeSharpness);
     QCOMPARE(presetBack->recipe.detection.minEdgeSharpnessCut, dark.minEdgeSharpnessCut);
     QCOMPARE(presetBack->recipe.detection.minEdgeStepCut, dark.minEdgeStepCut);
     QCOMPARE(presetBack->recipe.detection.mergeThroughShading, dark.mergeThroughShading);
@@ -208,6 +210,9 @@ class TestRecipe : public QObject {
     QTest::newRow("blobRadius") << "detection.split_blob_radius_px"
                                 << "300"
                                 << "detection.split_blob_radius_px must be in [0, 256]";
+    QTest::newRow("bluntPeak") << "detection.max_peak_ratio_blunt"
+                               << "0.5"
+                               << "detection.max_peak_ratio_blunt must be 0 (off) or in [1, 100]";
     QTest::newRow("cutSharpness") << "detection.min_edge_sharpness_cut"
                                   << "-1"
                                   << "detection.min_edge_sharpness_cut must be in [0, 10]";

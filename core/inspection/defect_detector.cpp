@@ -1517,10 +1517,7 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
     if (p.mergeRelative <= 0.0 || d.contour.empty()) continue;
     const Detection::OrientedBox& o = d.orientedBox;
     sh.compact = d.elongation < p.scratchElongation;
-    if (p.mergeSolidApartRatio > 0.0) {
-      shapeFeatures(dets[i], true);
-      sh.solid = dets[i].solidity >= p.pitSolidity;
-    }
+    sh.solid = d.solidity >= p.pitSolidity;
     sh.axis = cv::Point2f(static_cast<float>(std::cos(o.angle)), static_cast<float>(std::sin(o.angle)));
     sh.centre = cv::Point2f(static_cast<float>(o.cx), static_cast<float>(o.cy));
     sh.halfWidth = 0.5 * (o.width + 1.0);
@@ -1730,6 +1727,7 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
     m.contour.reserve(hull.size());
     for (const auto& q : hull) m.contour.push_back(PixelPoint{q.x, q.y});
     setOrientation(m, hull);
+    shapeFeatures(m, true);
     out.push_back(std::move(m));
   }
   std::sort(out.begin(), out.end(), boxOrder);
@@ -1780,16 +1778,18 @@ std::vector<Detection> finalizeDetections(std::vector<Detection> raw, const Dete
   // A fixed order first: streaming delivers tiles in any order, and merging sums floating-point values.
   std::sort(raw.begin(), raw.end(), boxOrder);
   const bool isDefault = p.strategy == DetectorStrategy::kDefault;
-  for (auto& d : raw)
+  // Solidity once per region (the merging reads it; a merged detection computes its own).
+  for (auto& d : raw) {
+    shapeFeatures(d, isDefault);
     if (isDefault &&
         (d.areaPx < p.minAreaPx || (d.box.width <= p.dustMaxExtentPx && d.box.height <= p.dustMaxExtentPx)))
       d.defectClass = DefectClass::kDust;
+  }
   std::vector<Detection> dets =
       isDefault && p.mergeDistancePx >= 0.0 ? mergeFragments(std::move(raw), p) : std::move(raw);
   std::vector<Detection> kept;
   kept.reserve(dets.size());
   for (auto& d : dets) {
-    shapeFeatures(d, isDefault);
     const double areaScore = p.minAreaPx > 0 ? clamp01(d.areaPx / (4.0 * p.minAreaPx)) : 1.0;
     if (d.defectClass == DefectClass::kDust) {
       d.score = 0.5 * (0.6 * clamp01(d.contrast / (3.0 * std::max(1.0, p.minContrast))) + 0.4 * areaScore);

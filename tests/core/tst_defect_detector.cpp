@@ -67,6 +67,15 @@ void stroke(Image& img, double x0, double y0, double x1, double y1, double width
     }
 }
 
+// Adds a Gaussian lobe (a specular highlight) of `peak` grey levels, sigma sx x sy px, centred at (cx, cy).
+void addLobe(Image& img, double cx, double cy, double sx, double sy, double peak) {
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) {
+      const double dx = (x - cx) / sx, dy = (y - cy) / sy;
+      addAt(img, x, y, peak * std::exp(-0.5 * (dx * dx + dy * dy)));
+    }
+}
+
 // Adds a dent of `radius` px as the simulator renders it in dark field: the slope profile
 // 0.35 + 0.65 r (1 - r^2) / max, a bright ring around a dimmer plateau.
 void addDent(Image& img, double cx, double cy, double radius, double gain = 90.0) {
@@ -275,10 +284,9 @@ class TestDefectDetector : public QObject {
     // obliquely): both blunt, only the lobe peaked (2.1 against 1.2). The other edge and glint tests are
     // opened up so that this one decides.
     Image img = darkSurface(1024, 1024, 29);
+    addLobe(img, 300, 500, 14, 90, 90);
     for (int y = 0; y < 1024; ++y)
       for (int x = 0; x < 1024; ++x) {
-        const double lx = (x - 300.0) / 14.0, ly = (y - 500.0) / 90.0;
-        addAt(img, x, y, 90.0 * std::exp(-0.5 * (lx * lx + ly * ly)));
         const double px = std::abs(x - 700.0) - 14.0, py = std::abs(y - 500.0) - 140.0;
         const double out = std::max(px, py);  // > 0 outside the plateau's rectangle
         if (out < 12.0) addAt(img, x, y, 60.0 * std::min(1.0, (12.0 - out) / 12.0));
@@ -365,12 +373,9 @@ class TestDefectDetector : public QObject {
     // An elongated specular glint (Gaussian, sigma 60 x 5 px, 120 grey levels: far steeper than the edge-step
     // test tolerates) and a scratch 4 px wide of the same contrast and length with step walls.
     Image img = darkSurface(1024, 512, 12);
-    for (int y = 0; y < 512; ++y)
-      for (int x = 0; x < 1024; ++x) {
-        const double dx = (x - 300.0) / 60.0, dy = (y - 150.0) / 5.0;
-        addAt(img, x, y, 120.0 * std::exp(-0.5 * (dx * dx + dy * dy)));
-        if (y >= 350 && y < 354 && x >= 600 && x < 840) addAt(img, x, y, 120.0);
-      }
+    addLobe(img, 300, 150, 60, 5, 120);
+    for (int y = 350; y < 354; ++y)
+      for (int x = 600; x < 840; ++x) addAt(img, x, y, 120.0);
     const auto dets = detect(img, params(DetectorStrategy::kDefault));
     QCOMPARE(static_cast<int>(dets.size()), 1);
     QVERIFY(qAbs(dets[0].box.y - 350) <= 3);

@@ -20,6 +20,9 @@ specscan_add_test(NAME core.ScanPlan SOURCES core/tst_scan_plan.cpp LIBS specsca
 specscan_add_test(NAME core.RegionSegmenter SOURCES core/tst_region_segmenter.cpp LIBS specscan_core LABELS core
                   TIMEOUT 300)
 specscan_add_test(NAME core.DefectDetector SOURCES core/tst_defect_detector.cpp LIBS specscan_core LABELS core)
+# A region of a simulated scan (mouse pass 393 at seed 22, crop around the crossing) as the camera gave it.
+target_compile_definitions(tst_core_DefectDetector PRIVATE
+  SPECSCAN_DETECTOR_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/core/data")
 specscan_add_test(NAME core.StreamingDetector SOURCES core/tst_streaming_detector.cpp LIBS specscan_core LABELS core)
 specscan_add_test(NAME core.GroundTruth SOURCES core/tst_ground_truth.cpp LIBS specscan_core LABELS core)
 specscan_add_test(NAME core.Evaluation SOURCES core/tst_evaluation.cpp LIBS specscan_core LABELS core)

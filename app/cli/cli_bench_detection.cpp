@@ -29,6 +29,7 @@
 #include "core/inspection/streaming_detector.h"
 #include "core/mesh/mesh_loader.h"
 #include "core/planning/scan_plan.h"
+#include "core/records/recipe.h"
 #include "core/simulation/part_defects.h"
 #include "devices/sim/sim_strobe.h"
 
@@ -334,11 +335,14 @@ struct SimOptions {
   bool printSimulated = true;
   bool printMapping = true;
   bool diagnose = false;       ///< one line per false positive / false negative of the default strategy
-  QString dumpDir;             ///< with diagnose: a PNG crop per false positive / negative written here
+  QString dumpDir;             ///< with diagnose: a PNG crop per error (and its frame) here
   QString part;                ///< only this demo part ("mirror", "mouse", "bottle"); empty = all
   std::vector<size_t> passes;  ///< only these tour indices (of the selected ones); empty = all
   /// Defect layout and camera noise. The default strategy was tuned on seed 7; other seeds are held out.
   uint64_t seed = 7;
+  /// The default strategy's parameters (the dark-field preset, or a recipe's detection section).
+  core::DetectorParams defaultParams =
+      core::detectorPreset(core::DetectorPreset::kDarkField, core::DetectorStrategy::kDefault);
 };
 
 // One image of a pass (a long pass is cut into frames of at most kSimFrameLines lines).
@@ -535,8 +539,10 @@ int simulatedScans(const SimOptions& opt) {
           return frame->truthDefectId[static_cast<size_t>(cy) * W + cx];
         };
         for (auto s : strategies) {
-          auto dets =
-              core::detectDefects(image.view(), core::detectorPreset(core::DetectorPreset::kDarkField, s));
+          auto dets = core::detectDefects(image.view(),
+                                          s == core::DetectorStrategy::kDefault
+                                              ? opt.defaultParams
+                                              : core::detectorPreset(core::DetectorPreset::kDarkField, s));
           if (!dets) return reportError(dets.error());
           std::vector<core::Detection> kept;
           for (const core::Detection& det : *dets) {
@@ -646,6 +652,13 @@ int simulatedScans(const SimOptions& opt) {
                                         {"png", dumpName("fn", tb)}});
               if (!opt.dumpDir.isEmpty())
                 dumpCrop(image, frame->truthDefectId, tb, kept, dumpName("fn", tb).toStdString());
+            }
+            // The whole frame of a pass with an error, for the context the crops cut off, and the frame
+            // as the camera gave it (to run `specscan-cli detect` on).
+            if (!opt.dumpDir.isEmpty() && (ev.counts.fp > 0 || ev.counts.fn > 0)) {
+              dumpCrop(image, frame->truthDefectId, core::PixelBox{0, 0, W, L}, kept,
+                       dumpName("frame", core::PixelBox{}).toStdString(), 1024);
+              (void)core::saveImage(image.view(), dumpName("raw", core::PixelBox{}).toStdString());
             }
           }
           byRegion[{int(s), p.region}] += ev.counts;
@@ -759,10 +772,15 @@ int runDetectionBench(const QStringList& arguments) {
       {"quick", "Throughput: 2 frames of 8192 lines; simulated / mapping: one part, 20 passes."});
   parser.addOption({"diagnose", "Simulated: also one line per false positive / negative of each strategy."});
   parser.addOption({"dump",
-                    "Simulated, with --diagnose: a PNG crop per false positive / negative in DIR; bsdata: "
-                    "each image with its truth and detections.",
+                    "Simulated, with --diagnose: a PNG crop per false positive / negative in DIR and the "
+                    "whole frame of each pass with one (also as the camera gave it); bsdata: each image "
+                    "with its truth and detections.",
                     "DIR"});
   parser.addOption({"bsdata", "Folder of BSData pitting (label/ and data/).", "DIR"});
+  parser.addOption({"recipe",
+                    "Simulated / mapping: the default strategy's parameters from this recipe's detection "
+                    "section instead of the dark-field preset (to measure a changed recipe).",
+                    "FILE"});
   parser.addOption({"part", "Simulated / mapping: only this demo part (mirror, mouse or bottle).", "NAME"});
   parser.addOption({"passes",
                     "Simulated / mapping: only these tour indices (comma-separated), to reproduce one "
@@ -819,6 +837,14 @@ int runDetectionBench(const QStringList& arguments) {
       const qlonglong seed = parser.value("seed").toLongLong(&ok);
       if (!ok || seed < 0) return reportUsageError("--seed must be an integer >= 0");
       so.seed = static_cast<uint64_t>(seed);
+    }
+    if (parser.isSet("recipe")) {
+      auto r = core::loadRecipe(parser.value("recipe").toStdString());
+      if (!r) return reportError(r.error());
+      if (r->recipe.detection.strategy != core::DetectorStrategy::kDefault)
+        return reportUsageError(
+            "--recipe: its detection strategy must be 'default' (the paper's runs beside it)");
+      so.defaultParams = r->recipe.detection;
     }
     if (!so.dumpDir.isEmpty() && !QDir().mkpath(so.dumpDir))
       return reportUsageError("--dump: cannot create the folder " + so.dumpDir);

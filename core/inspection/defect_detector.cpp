@@ -74,6 +74,7 @@ DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy) 
     // large dent's reach (mirror pass 554 at seed 2); a dent's rim pieces measured a tenth of its size and
     // solidity 0.8 (mouse pass 1 at seed 1).
     p.mergeSolidApartRatio = 0.25;
+    p.mergeRadialSpreadRatio = 0.5;
     // A curved scratch's dash of 18 x 22 px measured elongation 2.5 (bottle pass 421); a dent's arcs that
     // close on a scratch's end are rare, pits are round (below 2).
     p.mergeDashMinElongation = 2.0;
@@ -102,9 +103,18 @@ DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy) 
     p.splitMinAngleDeg = 20.0;
     p.splitBySkeleton = true;
     p.splitOwnStrokeWidth = true;
+    p.splitJunctionGap = true;
     // A scratch running out of a dent (mouse passes 529-539 at seed 5: 8-12 px wide) is cut from it where a
     // disk of 16 px radius no longer fits.
     p.splitBlobRadiusPx = 16;
+    // Scratches on dents (bottle passes 1542 and 1551 at seed 21, mouse pass 532 at seed 5) stood 83-119
+    // grey levels above the dent's opening with walls of sharpness 0.37-0.45; highlights in a dent's bowl
+    // (mouse pass 297 at seed 21, 632 at seed 5) 37-77 grey levels with 0.18-0.24.
+    p.splitBrightStrokeGrey = 24.0;
+    p.splitBrightStrokeSharpness = 0.3;
+    // Scratches across the bottle's broad highlights (passes 1191 and 1193 at seed 22) were rejected with
+    // them.
+    p.splitBrightStrokeOnShading = true;
     p.maxPeakRatioAcross = 1.6;
     // Highlights of the mouse's surface (passes 144 and 632 at seeds 2, 5, 11-13) measured sharpness
     // 0.19-0.21 and peak ratio 1.65-2.0; true elongated regions under 0.23 (dents cut by the frame or seen
@@ -170,6 +180,14 @@ Result<void> validateParams(const DetectorParams& p) {
     return bad("mergeDashMinElongation must be 0 (off) or in [1, 100]");
   if (p.splitBlobRadiusPx < 0 || p.splitBlobRadiusPx > 256)
     return bad("splitBlobRadiusPx must be in [0, 256] px (0 = off)");
+  if (!(p.splitBrightStrokeGrey >= 0.0 && p.splitBrightStrokeGrey <= 255.0))
+    return bad("splitBrightStrokeGrey must be in [0, 255] grey levels (0 = off)");
+  if (!(p.mergeRadialSpreadRatio >= 0.0 && p.mergeRadialSpreadRatio <= 10.0))
+    return bad("mergeRadialSpreadRatio must be in [0, 10]");
+  if (!(p.splitBrightStrokeSharpness >= 0.0 && p.splitBrightStrokeSharpness <= 10.0))
+    return bad("splitBrightStrokeSharpness must be in [0, 10]");
+  if (p.splitBrightStrokeGrey > 0.0 && p.splitBlobRadiusPx == 0)
+    return bad("splitBrightStrokeGrey needs splitBlobRadiusPx (the stroke's width limit)");
   if (!(p.mergeSolidApartRatio >= 0.0 && p.mergeSolidApartRatio <= 1.0))
     return bad("mergeSolidApartRatio must be in [0, 1] (0 = off)");
   if (!(p.mergeMaxScratchAngleDeg >= 0.0 && p.mergeMaxScratchAngleDeg <= 90.0))
@@ -980,6 +998,26 @@ std::vector<std::vector<cv::Point>> splitCrossingSkeleton(const cv::Mat& region,
       keep[i] = 2;  // part of the crossing
     }
   }
+  if (p.splitJunctionGap) {
+    // So are junctions less than two band widths apart that no branch joins: thinning may leave a small
+    // cycle where two strokes cross at a shallow angle, whose pixels the tracing takes for loops of each
+    // junction (mouse pass 393 at seed 22: junctions 2 px apart, each with a loop of 2 px).
+    std::vector<cv::Point2d> centre(static_cast<size_t>(nJ), cv::Point2d(0.0, 0.0));
+    std::vector<int> count(static_cast<size_t>(nJ), 0);
+    for (const cv::Point& q : skelPts)
+      if (kind.at<std::uint8_t>(q) == 3) {
+        const int id = labels.at<int>(q) - 1;
+        centre[id] += cv::Point2d(q.x, q.y);
+        ++count[id];
+      }
+    for (int a = 0; a < nJ; ++a)
+      for (int b = a + 1; b < nJ; ++b)
+        if (cv::norm(centre[a] / count[a] - centre[b] / count[b]) < 2.0 * hw) uf.unite(a, b);
+    for (size_t i = 0; i < branches.size(); ++i)
+      if (keep[i] == 1 && branches[i].a == branches[i].b && !isEnd(branches[i].a) &&
+          static_cast<double>(branches[i].path.size()) < 2.0 * hw)
+        keep[i] = 2;
+  }
   std::vector<int> degree(static_cast<size_t>(N), 0);
   for (size_t i = 0; i < branches.size(); ++i) {
     if (keep[i] != 1) continue;
@@ -1213,6 +1251,136 @@ std::vector<std::vector<cv::Point>> splitBlobAndStroke(const cv::Mat& region, co
   return {blobPts, strokes};
 }
 
+// A scratch across a dent is brighter than the dent under it (it scatters more of the line light than the
+// dent's gently sloping bowl): the two are one region that the shape alone may not split when the scratch
+// does not run far out of the dent. Within the region (outside it counts as bright, so that neither the
+// frame nor the dark surface around the dent pulls the floor down), the grey opening by a square of
+// 2 r + 1 px (r = splitBlobRadiusPx) is the region's broad level. A stroke's core is a connected part at
+// least `minGrey` above it that is thinner than the square, elongated like a scratch and (with
+// splitBrightStrokeSharpness) walled as steeply as a scratch for its height; the stroke is the core
+// extended along its axis through the region's thin parts it touches (a scratch goes on beyond the dent),
+// at least 4 r long and elongated like a scratch as a whole (a dent's ring arcs curve, which their
+// minimum-area rectangle shows as width). The rest is the dent, which must hold a disk of radius r.
+// Returns {dent, stroke} pixels (region coordinates) or nothing. `smoothRoi`: the smoothed image over the
+// region's box.
+std::vector<std::vector<cv::Point>> splitBrightStroke(const cv::Mat& region, const cv::Mat& smoothRoi,
+                                                      double minGrey, const DetectorParams& p) {
+  const int r = p.splitBlobRadiusPx;
+  if (std::min(region.cols, region.rows) < 2 * r + 1 || std::max(region.cols, region.rows) < 4 * r) return {};
+  cv::Mat framed;
+  cv::copyMakeBorder(region, framed, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::Mat inside;
+  cv::distanceTransform(framed, inside, cv::DIST_L2, cv::DIST_MASK_5);
+  double deepest = 0.0;
+  cv::minMaxLoc(inside, nullptr, &deepest);
+  if (deepest <= r) return {};  // no dent to lie on
+  cv::Mat level = smoothRoi.clone();
+  level.setTo(cv::Scalar(255), ~region);
+  cv::Mat opened;
+  cv::morphologyEx(level, opened, cv::MORPH_OPEN,
+                   cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * r + 1, 2 * r + 1)),
+                   cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(255));
+  cv::Mat above;
+  cv::subtract(level, opened, above);
+  cv::Mat strokeMask = (above >= minGrey) & region;
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(strokeMask, labels, stats, centroids, 8, CV_32S);
+  std::vector<cv::Point> stroke;
+  struct Axis {
+    cv::Point2f centre, dir;
+    float halfWidth;
+  };
+  std::vector<Axis> axes;
+  cv::Mat gx, gy;  // the smoothed image's gradient, computed for the first candidate
+  for (int k = 1; k < n; ++k) {
+    if (stats.at<int>(k, cv::CC_STAT_AREA) < p.minAreaPx) continue;
+    std::vector<cv::Point> pts;
+    const cv::Rect bb(stats.at<int>(k, cv::CC_STAT_LEFT), stats.at<int>(k, cv::CC_STAT_TOP),
+                      stats.at<int>(k, cv::CC_STAT_WIDTH), stats.at<int>(k, cv::CC_STAT_HEIGHT));
+    for (int y = bb.y; y < bb.y + bb.height; ++y)
+      for (int x = bb.x; x < bb.x + bb.width; ++x)
+        if (labels.at<int>(y, x) == k) pts.emplace_back(x, y);
+    // The part on the dent: thinner than the square, directed like a scratch.
+    const cv::RotatedRect rr = cv::minAreaRect(pts);
+    const double len = std::max(rr.size.width, rr.size.height);
+    const double width = static_cast<double>(pts.size()) / std::max(1.0, len);
+    const double elongation = (len + 1.0) / (std::min(rr.size.width, rr.size.height) + 1.0);
+    if (width > 2.0 * r || elongation < p.scratchElongation) continue;
+    // Walls as steep as a scratch's for its height above the dent (a highlight in a dent's bowl is a
+    // streak as bright and thin, but its flanks are soft): the outline's gradient (90th percentile, 2 px
+    // band) over its mean height above the opening.
+    cv::Mat core = cv::Mat::zeros(region.size(), CV_8U);
+    for (const cv::Point& q : pts) core.at<std::uint8_t>(q) = 255;
+    cv::Mat outer, inner;
+    cv::dilate(core, outer, cv::Mat(), cv::Point(-1, -1), 2);
+    if (p.splitBrightStrokeSharpness > 0.0) {
+      cv::erode(core, inner, cv::Mat(), cv::Point(-1, -1), 2);
+      const cv::Mat band = outer & ~inner;
+      if (gx.empty()) {
+        cv::Sobel(smoothRoi, gx, CV_32F, 1, 0, 3, 0.125);
+        cv::Sobel(smoothRoi, gy, CV_32F, 0, 1, 3, 0.125);
+      }
+      std::vector<float> grads;
+      for (int y = 0; y < band.rows; ++y)
+        for (int x = 0; x < band.cols; ++x)
+          if (band.at<std::uint8_t>(y, x))
+            grads.push_back(std::hypot(gx.at<float>(y, x), gy.at<float>(y, x)));
+      if (grads.empty()) continue;
+      const size_t q90 = grads.size() * 9 / 10;
+      std::nth_element(grads.begin(), grads.begin() + static_cast<long>(q90), grads.end());
+      const double height = cv::mean(above, core)[0];
+      const double sharpness = grads[q90] / std::max(1.0, height);
+      if (sharpness < p.splitBrightStrokeSharpness) continue;
+    }
+    const float angle = static_cast<float>(rr.angle * CV_PI / 180.0);
+    cv::Point2f dir(std::cos(angle), std::sin(angle));
+    if (rr.size.height > rr.size.width) dir = cv::Point2f(-dir.y, dir.x);
+    axes.push_back({rr.center, dir, static_cast<float>(0.5 * width + 3.0)});
+    stroke.insert(stroke.end(), pts.begin(), pts.end());
+  }
+  if (stroke.empty()) return {};
+  cv::Mat strokeSet = cv::Mat::zeros(region.size(), CV_8U);
+  for (const cv::Point& q : stroke) strokeSet.at<std::uint8_t>(q) = 255;
+  // The dent: where the disk fits (within r of the points deeper than r), away from the stroke.
+  const cv::Mat centres = inside > r;
+  cv::Mat toCentre;
+  cv::distanceTransform(~centres, toCentre, cv::DIST_L2, cv::DIST_MASK_5);
+  const cv::Rect own(1, 1, region.cols, region.rows);
+  cv::Mat blob = (toCentre(own) <= r) & region;
+  // The stroke goes on along its axis through the region's thin parts it touches (beyond the dent).
+  cv::Mat thin = region & ~blob, grown;
+  cv::dilate(strokeSet, grown, cv::Mat(), cv::Point(-1, -1), 2);
+  cv::Mat thinLabels;
+  const int nt = cv::connectedComponents(thin, thinLabels, 8, CV_32S);
+  std::vector<char> touches(static_cast<size_t>(nt), 0);
+  for (int y = 0; y < region.rows; ++y)
+    for (int x = 0; x < region.cols; ++x) {
+      const int l = thinLabels.at<int>(y, x);
+      if (l > 0 && grown.at<std::uint8_t>(y, x)) touches[static_cast<size_t>(l)] = 1;
+    }
+  std::vector<cv::Point> dent, line;
+  for (int y = 0; y < region.rows; ++y)
+    for (int x = 0; x < region.cols; ++x) {
+      if (!region.at<std::uint8_t>(y, x)) continue;
+      const int l = thinLabels.at<int>(y, x);
+      bool inStroke = strokeSet.at<std::uint8_t>(y, x) != 0;
+      if (!inStroke && l > 0 && touches[static_cast<size_t>(l)])
+        for (const Axis& a : axes) {
+          const cv::Point2f d = cv::Point2f(static_cast<float>(x), static_cast<float>(y)) - a.centre;
+          inStroke = inStroke || std::abs(d.x * a.dir.y - d.y * a.dir.x) <= a.halfWidth;
+        }
+      (inStroke ? line : dent).emplace_back(x, y);
+    }
+  if (static_cast<double>(dent.size()) < 4.0 * r * r) return {};
+  // The whole stroke: long and elongated like a scratch (a dent's ring arcs curve, which their minimum-area
+  // rectangle shows as width).
+  const cv::RotatedRect rr = cv::minAreaRect(line);
+  const double len = std::max(rr.size.width, rr.size.height);
+  const double elongation = (len + 1.0) / (std::min(rr.size.width, rr.size.height) + 1.0);
+  if (len < 4.0 * r || elongation < p.scratchElongation) return {};
+  return {dent, line};
+}
+
 std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imageHeight, int ownY0, int ownY1,
                                       const DetectorParams& p) {
   const cv::Mat src8 = to8bit(src, p.mono16Shift);
@@ -1336,6 +1504,60 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
       det.clipped = windowEndsEarly && rect.y + rect.height > h - ctx;
       out.push_back(std::move(det));
     };
+    // One line of a split region (`pts`, region coordinates) as a detection of its own; `other`: the other
+    // line, whose shared pixels (a crossing) do not turn this one's direction.
+    auto partOf = [&](const Detection& whole, const std::vector<cv::Point>& pts,
+                      const std::vector<cv::Point>* other) {
+      Detection part = whole;
+      cv::Mat lineMask = cv::Mat::zeros(rect.size(), CV_8U);
+      for (const cv::Point& q : pts) lineMask.at<std::uint8_t>(q) = 255;
+      const cv::Rect lr = cv::boundingRect(lineMask) + rect.tl();
+      cv::Mat lm = lineMask(lr - rect.tl());
+      double minV = 0.0, maxV = 0.0;
+      cv::minMaxLoc(src(lr), &minV, &maxV, nullptr, nullptr, lm);
+      part.meanIntensity = cv::mean(src(lr), lm)[0];
+      part.maxIntensity = maxV;
+      part.areaPx = static_cast<double>(pts.size());
+      part.box = toBox(lr, windowY0);
+      const int lcx = std::min((lr.x + lr.width / 2) / f, ncx - 1);
+      const int lcy = std::min((lr.y + lr.height / 2) / f, ncy - 1);
+      part.contrast = std::abs(cv::mean(smooth(lr), lm)[0] - bg8.at<std::uint8_t>(lcy, lcx));
+      std::vector<cv::Point> global = pts, hull;
+      for (cv::Point& q : global) q += cv::Point(rect.x, rect.y + windowY0);
+      cv::convexHull(global, hull);
+      part.contour.clear();
+      for (const cv::Point& q : hull) part.contour.push_back(PixelPoint{q.x, q.y});
+      setOrientation(part, hull);
+      if (p.splitOwnStrokeWidth && other) {
+        // Its direction and elongation are its own stroke's, outside the crossing it shares: a thin
+        // scratch's stub keeps a chunk of the wide one it ends on, which would turn its axis.
+        cv::Mat otherMask = cv::Mat::zeros(rect.size(), CV_8U);
+        for (const cv::Point& q : *other) otherMask.at<std::uint8_t>(q) = 255;
+        std::vector<cv::Point> own, ownHull;
+        for (const cv::Point& q : pts)
+          if (!otherMask.at<std::uint8_t>(q)) own.push_back(q + cv::Point(rect.x, rect.y + windowY0));
+        if (static_cast<double>(own.size()) >= p.minAreaPx) {
+          cv::convexHull(own, ownHull);
+          setOrientation(part, ownHull);
+        }
+      }
+      part.bridge = false;
+      part.clipped = windowEndsEarly && lr.y + lr.height > h - ctx;
+      return part;
+    };
+    // A region the shading tests reject may carry a scratch (a scratch across a highlight): with
+    // splitBrightStrokeOnShading the stroke above the region's broad level is kept as a detection and the
+    // rest dropped; otherwise the region is kept as a bridge (mergeThroughShading) or dropped.
+    auto reject = [&](Detection& det, bool bridge) {
+      if (p.splitBrightStrokeOnShading && p.splitBrightStrokeGrey > 0.0 && judged) {
+        const auto lines = splitBrightStroke(region, smooth(rect), p.splitBrightStrokeGrey, p);
+        if (lines.size() == 2) {
+          out.push_back(partOf(det, lines[1], nullptr));
+          return;
+        }
+      }
+      if (bridge && p.mergeThroughShading) keepAsBridge(det);
+    };
     bool weakStep = false;  // kept by minEdgeStepCut only: its rim must then be as steep as a cut dent's
     if (p.minEdgeStep > 0.0 && judged) {
       const double step = edgeStep(filled, roi, smooth);
@@ -1346,7 +1568,7 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
       const double stepLimit =
           cut && p.minEdgeStepCut > 0.0 ? std::min(p.minEdgeStep, p.minEdgeStepCut) : p.minEdgeStep;
       if ((bright ? step : -step) < stepLimit) {  // shading, not a defect
-        if (p.mergeThroughShading) keepAsBridge(d);
+        reject(d, true);
         continue;
       }
       weakStep = (bright ? step : -step) < p.minEdgeStep;
@@ -1366,7 +1588,7 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
       // compact limit).
       if (weakStep) limit = std::max(limit, p.minEdgeSharpnessCut);
       if (d.edgeSharpness < limit) {  // a specular highlight, not a defect
-        if (p.mergeThroughShading) keepAsBridge(d);
+        reject(d, true);
         continue;
       }
     }
@@ -1379,12 +1601,15 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
       const bool fading = d.peakRatioAcross > 0.0 && d.peakRatioAcross <= p.maxPeakRatioAcross;
       // A glint: the lobe peaks in its middle and its flanks are a small part of the peak's height. A peaked
       // region with walls steep for its peak (a dent cut by the frame, showing its bright ring) is kept.
-      if (d.peakRatio > p.maxPeakRatio && !fading && d.edgeSharpness < p.minPeakEdgeSharpness * d.peakRatio)
-        continue;
+      const bool glint =
+          d.peakRatio > p.maxPeakRatio && !fading && d.edgeSharpness < p.minPeakEdgeSharpness * d.peakRatio;
       // A blunt, peaked elongated region: a highlight (a dent is as blunt but flat inside its ring).
-      if (p.maxPeakRatioBlunt > 0.0 && elongated && d.peakRatio > p.maxPeakRatioBlunt &&
-          d.edgeSharpness < p.bluntEdgeSharpness)
+      const bool blunt = p.maxPeakRatioBlunt > 0.0 && elongated && d.peakRatio > p.maxPeakRatioBlunt &&
+                         d.edgeSharpness < p.bluntEdgeSharpness;
+      if (glint || blunt) {
+        reject(d, false);  // a glint joins nothing
         continue;
+      }
     }
     d.clipped = windowEndsEarly && rect.y + rect.height > h - ctx;
     std::vector<std::vector<cv::Point>> lines;
@@ -1393,48 +1618,17 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
                                  {rect.x == 0, rect.y == 0 && windowY0 == 0, rect.x + rect.width >= w,
                                   rect.y + rect.height >= h && windowY0 + h >= imageHeight},
                                  p);
+    if (lines.empty() && p.splitBrightStrokeGrey > 0.0 && judged)
+      lines = splitBrightStroke(region, smooth(rect), p.splitBrightStrokeGrey, p);
     if (lines.empty() && p.splitMinAngleDeg > 0.0 && judged && d.areaPx >= 2.0 * p.minAreaPx)
       lines = p.splitBySkeleton ? splitCrossingSkeleton(region, d, p) : splitCrossingLines(region, d, p);
     if (lines.size() == 2) {
       const long long key = (static_cast<long long>(top) << 32) | (static_cast<long long>(rect.x) << 16) |
                             (rect.width & 0xffff);
       for (int k = 0; k < 2; ++k) {
-        Detection part = d;
-        cv::Mat lineMask = cv::Mat::zeros(rect.size(), CV_8U);
-        for (const cv::Point& q : lines[k]) lineMask.at<std::uint8_t>(q) = 255;
-        const cv::Rect lr = cv::boundingRect(lineMask) + rect.tl();
-        cv::Mat lm = lineMask(lr - rect.tl());
-        double minV = 0.0, maxV = 0.0;
-        cv::minMaxLoc(src(lr), &minV, &maxV, nullptr, nullptr, lm);
-        part.meanIntensity = cv::mean(src(lr), lm)[0];
-        part.maxIntensity = maxV;
-        part.areaPx = static_cast<double>(lines[k].size());
-        part.box = toBox(lr, windowY0);
-        const int lcx = std::min((lr.x + lr.width / 2) / f, ncx - 1);
-        const int lcy = std::min((lr.y + lr.height / 2) / f, ncy - 1);
-        part.contrast = std::abs(cv::mean(smooth(lr), lm)[0] - bg8.at<std::uint8_t>(lcy, lcx));
-        std::vector<cv::Point> pts = lines[k], hull;
-        for (cv::Point& q : pts) q += cv::Point(rect.x, rect.y + windowY0);
-        cv::convexHull(pts, hull);
-        part.contour.clear();
-        for (const cv::Point& q : hull) part.contour.push_back(PixelPoint{q.x, q.y});
-        setOrientation(part, hull);
-        if (p.splitOwnStrokeWidth) {
-          // Its direction and elongation are its own stroke's, outside the crossing it shares: a thin
-          // scratch's stub keeps a chunk of the wide one it ends on, which would turn its axis.
-          cv::Mat otherMask = cv::Mat::zeros(rect.size(), CV_8U);
-          for (const cv::Point& q : lines[1 - k]) otherMask.at<std::uint8_t>(q) = 255;
-          std::vector<cv::Point> own, ownHull;
-          for (const cv::Point& q : lines[k])
-            if (!otherMask.at<std::uint8_t>(q)) own.push_back(q + cv::Point(rect.x, rect.y + windowY0));
-          if (static_cast<double>(own.size()) >= p.minAreaPx) {
-            cv::convexHull(own, ownHull);
-            setOrientation(part, ownHull);
-          }
-        }
+        Detection part = partOf(d, lines[k], &lines[1 - k]);
         part.splitGroup = key;
         part.splitLine = k;
-        part.clipped = windowEndsEarly && lr.y + lr.height > h - ctx;
         out.push_back(std::move(part));
       }
       continue;
@@ -1619,8 +1813,22 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
     if (!a.compact && !b.compact) return dashes(a, b, reach) ? reach : 0.0;
     // Two solid regions of comparable size (a whole dent, a whole stroke) are two defects: the compact
     // reach gathers the arcs of one ring, which are hollow, and the small pieces of its rim.
-    const bool twoDefects = p.mergeSolidApartRatio > 0.0 && a.solid && b.solid &&
+    const bool wholeApart = p.mergeSolidApartRatio > 0.0 && a.solid && b.solid &&
                             std::min(a.size, b.size) >= p.mergeSolidApartRatio * std::max(a.size, b.size);
+    // A solid dent's rim pieces and ring arcs lie around its centre at about one distance (their width
+    // apart); a scratch that passes the dent spans a range of distances as long as itself.
+    auto passesBy = [&](int dent, int other) {
+      const Shape &c = shapes[dent], &o = shapes[other];
+      if (p.mergeRadialSpreadRatio <= 0.0 || !c.compact || !c.solid || o.compact) return false;
+      double lo = 1e30, hi = 0.0;
+      for (const PixelPoint& q : dets[other].contour) {
+        const double r = std::hypot(q.x - c.centre.x, q.y - c.centre.y);
+        lo = std::min(lo, r);
+        hi = std::max(hi, r);
+      }
+      return hi - lo > p.mergeRadialSpreadRatio * c.size;
+    };
+    const bool twoDefects = wholeApart || passesBy(i, j) || passesBy(j, i);
     const double compactReach =
         twoDefects ? 0.0 : p.mergeRelative * std::max(a.compact ? a.size : 0.0, b.compact ? b.size : 0.0);
     // A dash too short to be elongated like a scratch, yet clearly directed, that continues a scratch is

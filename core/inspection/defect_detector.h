@@ -159,6 +159,12 @@ struct DetectorParams {
   /// regions' reach, which gathers the arcs of one dent's ring (hollow) and the small pieces of its rim.
   /// Dashes still join as dashes. 0 = off; else in (0, 1].
   double mergeSolidApartRatio = 0.0;
+  /// With mergeRelative: a solid compact region (a whole dent) does not gather an elongated region by its
+  /// reach when the elongated one's outline spans a range of distances from the dent's centre above this
+  /// fraction of the dent's size: the dent's rim pieces and ring arcs lie around it at about one distance,
+  /// a scratch passing it spans distances as long as itself (a bent scratch is hollow, so the solid-apart
+  /// test above does not see it whole). Dashes still join as dashes. 0 = off; else in (0, 10].
+  double mergeRadialSpreadRatio = 0.0;
   /// mergeDistancePx between two regions of which one is elongated (a scratch) is measured between their
   /// outlines (convex hulls), not their boxes: a long diagonal scratch's box covers much surface it does not,
   /// and a dash of another scratch crossing near it lies inside that box. false = boxes only.
@@ -220,11 +226,31 @@ struct DetectorParams {
   /// stub that is a line of its own, where the wide stroke's width would make it a spur. Never wider than
   /// the region's width (the spurs of a wide stroke's ends read its width).
   bool splitOwnStrokeWidth = false;
+  /// With splitBySkeleton: junctions of the skeleton less than two band widths apart are one crossing even
+  /// when no branch joins them, and loops shorter than that are part of it (thinning leaves a small cycle
+  /// where two strokes cross at a shallow angle). false = only junctions a short branch joins.
+  bool splitJunctionGap = false;
   /// A region holding a dent and a scratch that runs out of it (they overlap) is split in two: the dent is
   /// the part a disk of this radius fits in (a morphological opening), the scratch the rest where it is
   /// thinner than the disk, long (6 radii), elongated (twice scratchElongation) and runs out of the dent
   /// (4 radii). 0 = off.
   int splitBlobRadiusPx = 0;
+  /// A region holding a dent and a stroke at least this many grey levels brighter than the dent's broad
+  /// level (a scratch across it, which scatters more light than its bowl) is split in two even where the
+  /// scratch does not run out of the dent: the stroke is the part of the region above its grey opening by a
+  /// square of 2 splitBlobRadiusPx + 1 px, thinner than the square, elongated like a scratch
+  /// (scratchElongation) and, with its continuation beyond the dent, at least 4 radii long. Needs
+  /// splitBlobRadiusPx. 0 = off; else in (0, 255].
+  double splitBrightStrokeGrey = 0.0;
+  /// With splitBrightStrokeGrey: the stroke's walls must be this steep for its height above the dent (the
+  /// 90th percentile of the gradient along its outline over its mean height): a scratch's walls are a step,
+  /// a highlight in a dent's bowl is a streak as thin and bright with soft flanks. 0 = not tested; else in
+  /// [0, 10].
+  double splitBrightStrokeSharpness = 0.0;
+  /// With splitBrightStrokeGrey: a region the shading or glint tests reject (a broad highlight) is searched
+  /// for such a stroke too (a scratch across the highlight), which is then kept as a detection of its own
+  /// and the highlight dropped. false = rejected regions are dropped whole (or kept as bridges).
+  bool splitBrightStrokeOnShading = false;
   /// Regions with Detection::peakRatio above this are specular glints, not defects, unless their outline is
   /// steep for their peak (below); 0 = off, else in [1, 100].
   double maxPeakRatio = 0.0;

@@ -249,11 +249,16 @@ Result<void> readDetection(const json& obj, DetectorParams& d, std::vector<std::
   SPECSCAN_TRY(r.boolean("merge_curve_arc", d.mergeCurveArc));
   SPECSCAN_TRY(r.number("merge_dash_min_elongation", d.mergeDashMinElongation));
   SPECSCAN_TRY(r.number("merge_solid_apart_ratio", d.mergeSolidApartRatio));
+  SPECSCAN_TRY(r.number("merge_radial_spread_ratio", d.mergeRadialSpreadRatio));
   SPECSCAN_TRY(r.boolean("merge_outline_gap", d.mergeOutlineGap));
   SPECSCAN_TRY(r.number("merge_max_scratch_angle_deg", d.mergeMaxScratchAngleDeg));
   SPECSCAN_TRY(r.boolean("merge_end_tangent", d.mergeEndTangent));
   SPECSCAN_TRY(r.boolean("split_own_stroke_width", d.splitOwnStrokeWidth));
+  SPECSCAN_TRY(r.boolean("split_junction_gap", d.splitJunctionGap));
   SPECSCAN_TRY(r.integer("split_blob_radius_px", d.splitBlobRadiusPx));
+  SPECSCAN_TRY(r.number("split_bright_stroke_grey", d.splitBrightStrokeGrey));
+  SPECSCAN_TRY(r.number("split_bright_stroke_sharpness", d.splitBrightStrokeSharpness));
+  SPECSCAN_TRY(r.boolean("split_bright_stroke_on_shading", d.splitBrightStrokeOnShading));
   SPECSCAN_TRY(r.number("max_peak_ratio_across", d.maxPeakRatioAcross));
   SPECSCAN_TRY(r.number("max_peak_ratio_blunt", d.maxPeakRatioBlunt));
   SPECSCAN_TRY(r.number("blunt_edge_sharpness", d.bluntEdgeSharpness));
@@ -335,11 +340,16 @@ json detectionJson(const DetectorParams& d) {
               {"merge_curve_arc", d.mergeCurveArc},
               {"merge_dash_min_elongation", d.mergeDashMinElongation},
               {"merge_solid_apart_ratio", d.mergeSolidApartRatio},
+              {"merge_radial_spread_ratio", d.mergeRadialSpreadRatio},
               {"merge_outline_gap", d.mergeOutlineGap},
               {"merge_max_scratch_angle_deg", d.mergeMaxScratchAngleDeg},
               {"merge_end_tangent", d.mergeEndTangent},
               {"split_own_stroke_width", d.splitOwnStrokeWidth},
+              {"split_junction_gap", d.splitJunctionGap},
               {"split_blob_radius_px", d.splitBlobRadiusPx},
+              {"split_bright_stroke_grey", d.splitBrightStrokeGrey},
+              {"split_bright_stroke_sharpness", d.splitBrightStrokeSharpness},
+              {"split_bright_stroke_on_shading", d.splitBrightStrokeOnShading},
               {"max_peak_ratio_across", d.maxPeakRatioAcross},
               {"max_peak_ratio_blunt", d.maxPeakRatioBlunt},
               {"blunt_edge_sharpness", d.bluntEdgeSharpness},
@@ -522,9 +532,15 @@ Result<void> validateRecipe(const Recipe& r) {
   SPECSCAN_TRY(inClosed("detection.merge_curve_turn_deg", d.mergeCurveTurnDeg, 0.0, 45.0));
   SPECSCAN_TRY(inClosed("detection.merge_max_scratch_angle_deg", d.mergeMaxScratchAngleDeg, 0.0, 90.0));
   SPECSCAN_TRY(inClosed("detection.merge_solid_apart_ratio", d.mergeSolidApartRatio, 0.0, 1.0));
+  SPECSCAN_TRY(inClosed("detection.merge_radial_spread_ratio", d.mergeRadialSpreadRatio, 0.0, 10.0));
   if (d.splitBlobRadiusPx < 0 || d.splitBlobRadiusPx > 256)
     return fieldError("detection.split_blob_radius_px",
                       "must be in [0, 256] (0 = off), got " + std::to_string(d.splitBlobRadiusPx));
+  SPECSCAN_TRY(inClosed("detection.split_bright_stroke_grey", d.splitBrightStrokeGrey, 0.0, 255.0));
+  SPECSCAN_TRY(inClosed("detection.split_bright_stroke_sharpness", d.splitBrightStrokeSharpness, 0.0, 10.0));
+  if (d.splitBrightStrokeGrey > 0.0 && d.splitBlobRadiusPx == 0)
+    return fieldError("detection.split_bright_stroke_grey",
+                      "needs detection.split_blob_radius_px (the stroke's width limit), which is 0");
   if (!(d.mergeDashMinElongation == 0.0 ||
         (d.mergeDashMinElongation >= 1.0 && d.mergeDashMinElongation <= 100.0)))
     return fieldError("detection.merge_dash_min_elongation",

@@ -10,6 +10,7 @@
 #include "core/inspection/defect_detector.h"
 #include "core/inspection/evaluation.h"
 #include "core/inspection/ground_truth.h"
+#include "core/inspection/image.h"
 
 using namespace specscan::core;
 
@@ -263,7 +264,92 @@ class TestDefectDetector : public QObject {
     QCOMPARE(scratches, 1);
     DetectorParams whole = p;
     whole.splitBlobRadiusPx = 0;
+    whole.splitBrightStrokeGrey = 0.0;  // it needs the radius
     QCOMPARE(static_cast<int>(detect(img, whole).size()), 1);
+  }
+
+  void bentScratchPassingADentStaysApart() {
+    // A dent 200 px across and a bent scratch 50 px beside it: beyond the fixed merging distance, within
+    // the dent's relative reach (half its size). The bent scratch's hull is hollow, so the solid-apart test
+    // does not see it whole; its outline spans 170-300 px from the dent's centre (a rim arc would span its
+    // own width).
+    Image img = darkSurface(1024, 1024, 37);
+    addDent(img, 300, 300, 100);
+    stroke(img, 450, 150, 470, 330, 8, 60);
+    stroke(img, 470, 330, 440, 560, 8, 60);
+    const DetectorParams p = params(DetectorStrategy::kDefault);
+    QCOMPARE(p.mergeRadialSpreadRatio, 0.5);
+    QCOMPARE(static_cast<int>(detect(img, p).size()), 2);
+    DetectorParams gather = p;
+    gather.mergeRadialSpreadRatio = 0.0;
+    QCOMPARE(static_cast<int>(detect(img, gather).size()), 1);
+  }
+
+  void brightScratchAcrossADentIsItsOwnDetection() {
+    // A scratch 8 px wide, 106 px long, that lies on a dent 240 px across and runs only 28 px out of it (too
+    // little for the dent split's reach): brighter than the dent's broad level by ~80 grey levels, it is the
+    // part of the region above the region's grey opening.
+    Image img = darkSurface(1024, 1024, 31);
+    addDent(img, 400, 400, 120);
+    stroke(img, 430, 430, 510, 500, 8, 80);
+    const DetectorParams p = params(DetectorStrategy::kDefault);
+    QCOMPARE(p.splitBrightStrokeGrey, 24.0);
+    const auto dets = detect(img, p);
+    QCOMPARE(static_cast<int>(dets.size()), 2);
+    int scratches = 0;
+    for (const Detection& d : dets)
+      if (d.defectClass == DefectClass::kScratch) {
+        ++scratches;
+        QVERIFY(d.box.x >= 420 && d.box.right() <= 520 && d.box.width > 70);
+      } else {
+        QVERIFY(d.box.x < 290 && d.box.width > 200);  // the dent
+      }
+    QCOMPARE(scratches, 1);
+    DetectorParams shapeOnly = p;
+    shapeOnly.splitBrightStrokeGrey = 0.0;
+    QCOMPARE(static_cast<int>(detect(img, shapeOnly).size()), 1);
+    // A dent alone holds no such stroke: its broad ring is its own level.
+    Image plain = darkSurface(1024, 1024, 31);
+    addDent(plain, 400, 400, 120);
+    QCOMPARE(static_cast<int>(detect(plain, p).size()), 1);
+  }
+
+  void shallowCrossingWithAGapInItsSkeletonIsSplit() {
+    // Two curved scratches (3 and 10 px wide) crossing at a shallow angle, cut from a simulated scan (mouse
+    // pass 393 at seed 22): thinning leaves a 2 px cycle at the crossing, so the skeleton has two junctions
+    // 2 px apart that no branch joins, each with a loop.
+    auto img = loadImage(std::string(SPECSCAN_DETECTOR_DATA_DIR) + "/shallow_crossing.png");
+    QVERIFY2(img.ok(), img.ok() ? "" : img.error().message.c_str());
+    const DetectorParams p = params(DetectorStrategy::kDefault);
+    QVERIFY(p.splitJunctionGap);
+    const auto dets = detect(*img, p);
+    QCOMPARE(static_cast<int>(dets.size()), 2);
+    for (const Detection& d : dets) QCOMPARE(d.defectClass, DefectClass::kScratch);
+    DetectorParams joinedOnly = p;
+    joinedOnly.splitJunctionGap = false;
+    QCOMPARE(static_cast<int>(detect(*img, joinedOnly).size()), 1);
+  }
+
+  void scratchAcrossAHighlightIsFound() {
+    // A broad highlight (a Gaussian lobe, sigma 60 px) with a sharp scratch 180 px long inside it: the region
+    // is the lobe's, whose soft outline the shading tests reject. The stroke above the region's broad level
+    // is kept on its own.
+    Image img = darkSurface(1024, 1024, 41);
+    addLobe(img, 500, 500, 60, 60, 120);
+    stroke(img, 420, 460, 580, 540, 8, 70);
+    const DetectorParams p = params(DetectorStrategy::kDefault);
+    QVERIFY(p.splitBrightStrokeOnShading);
+    const auto dets = detect(img, p);
+    QCOMPARE(static_cast<int>(dets.size()), 1);
+    QCOMPARE(dets[0].defectClass, DefectClass::kScratch);
+    QVERIFY(dets[0].box.x >= 410 && dets[0].box.right() <= 592 && dets[0].box.width > 150);
+    DetectorParams whole = p;
+    whole.splitBrightStrokeOnShading = false;
+    QVERIFY(detect(img, whole).empty());
+    // The highlight alone stays rejected.
+    Image plain = darkSurface(1024, 1024, 41);
+    addLobe(plain, 500, 500, 60, 60, 120);
+    QVERIFY(detect(plain, p).empty());
   }
 
   void dentInAFramesCornerIsFound() {
@@ -844,6 +930,12 @@ class TestDefectDetector : public QObject {
             [](DetectorParams& q, double v) { q.mergeDashMinElongation = v; });
     refused("splitBlobRadiusPx", {-1.0, 257.0},
             [](DetectorParams& q, double v) { q.splitBlobRadiusPx = static_cast<int>(v); });
+    refused("splitBrightStrokeGrey", {-1.0, 256.0, std::nan(""), 24.0},  // 24 without splitBlobRadiusPx
+            [](DetectorParams& q, double v) { q.splitBrightStrokeGrey = v; });
+    refused("mergeRadialSpreadRatio", {-0.1, 11.0, std::nan("")},
+            [](DetectorParams& q, double v) { q.mergeRadialSpreadRatio = v; });
+    refused("splitBrightStrokeSharpness", {-0.1, 11.0, std::nan("")},
+            [](DetectorParams& q, double v) { q.splitBrightStrokeSharpness = v; });
     refused("maxPeakRatioBlunt", {-1.0, 0.5, 101.0, std::nan("")},
             [](DetectorParams& q, double v) { q.maxPeakRatioBlunt = v; });
     refused("bluntEdgeSharpness", {-0.1, 11.0, std::nan("")},
@@ -874,6 +966,12 @@ class TestDefectDetector : public QObject {
     QCOMPARE(paper.mergeCurveArc, false);
     QCOMPARE(paper.mergeSolidApartRatio, 0.0);
     QCOMPARE(paper.splitBlobRadiusPx, 0);
+    QCOMPARE(paper.splitBrightStrokeGrey, 0.0);
+    QCOMPARE(paper.mergeRadialSpreadRatio, 0.0);
+    QCOMPARE(paper.splitBrightStrokeOnShading, false);
+    QCOMPARE(paper.splitJunctionGap, false);
+    QCOMPARE(paper.splitJunctionGap, false);
+    QCOMPARE(paper.splitBrightStrokeSharpness, 0.0);
     QCOMPARE(paper.maxPeakRatioBlunt, 0.0);
     QCOMPARE(params(DetectorStrategy::kDefault).mergeEndTangent, false);
     QCOMPARE(paper.mergeMaxScratchAngleDeg, 0.0);

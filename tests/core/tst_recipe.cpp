@@ -119,6 +119,11 @@ class TestRecipe : public QObject {
     QCOMPARE(presetBack->recipe.detection.mergeCurveArc, dark.mergeCurveArc);
     QCOMPARE(presetBack->recipe.detection.mergeSolidApartRatio, dark.mergeSolidApartRatio);
     QCOMPARE(presetBack->recipe.detection.splitBlobRadiusPx, dark.splitBlobRadiusPx);
+    QCOMPARE(presetBack->recipe.detection.splitBrightStrokeGrey, dark.splitBrightStrokeGrey);
+    QCOMPARE(presetBack->recipe.detection.mergeRadialSpreadRatio, dark.mergeRadialSpreadRatio);
+    QCOMPARE(presetBack->recipe.detection.splitBrightStrokeOnShading, dark.splitBrightStrokeOnShading);
+    QCOMPARE(presetBack->recipe.detection.splitJunctionGap, dark.splitJunctionGap);
+    QCOMPARE(presetBack->recipe.detection.splitBrightStrokeSharpness, dark.splitBrightStrokeSharpness);
     QCOMPARE(presetBack->recipe.detection.maxPeakRatioBlunt, dark.maxPeakRatioBlunt);
     QCOMPARE(presetBack->recipe.detection.bluntEdgeSharpness, dark.bluntEdgeSharpness);
     QCOMPARE(presetBack->recipe.detection.minEdgeSharpnessCut, dark.minEdgeSharpnessCut);
@@ -210,6 +215,15 @@ class TestRecipe : public QObject {
     QTest::newRow("blobRadius") << "detection.split_blob_radius_px"
                                 << "300"
                                 << "detection.split_blob_radius_px must be in [0, 256]";
+    QTest::newRow("radialSpread") << "detection.merge_radial_spread_ratio"
+                                  << "11"
+                                  << "detection.merge_radial_spread_ratio must be in [0, 10]";
+    QTest::newRow("strokeSharpness") << "detection.split_bright_stroke_sharpness"
+                                     << "-1"
+                                     << "detection.split_bright_stroke_sharpness must be in [0, 10]";
+    QTest::newRow("brightStroke") << "detection.split_bright_stroke_grey"
+                                  << "300"
+                                  << "detection.split_bright_stroke_grey must be in [0, 255]";
     QTest::newRow("bluntPeak") << "detection.max_peak_ratio_blunt"
                                << "0.5"
                                << "detection.max_peak_ratio_blunt must be 0 (off) or in [1, 100]";

@@ -1186,6 +1186,17 @@ std::vector<std::vector<cv::Point>> splitCrossingSkeleton(const cv::Mat& region,
   return out;
 }
 
+// The pixels of component k of connectedComponentsWithStats' output.
+std::vector<cv::Point> componentPixels(const cv::Mat& labels, const cv::Mat& stats, int k) {
+  std::vector<cv::Point> pts;
+  const cv::Rect bb(stats.at<int>(k, cv::CC_STAT_LEFT), stats.at<int>(k, cv::CC_STAT_TOP),
+                    stats.at<int>(k, cv::CC_STAT_WIDTH), stats.at<int>(k, cv::CC_STAT_HEIGHT));
+  for (int y = bb.y; y < bb.y + bb.height; ++y)
+    for (int x = bb.x; x < bb.x + bb.width; ++x)
+      if (labels.at<int>(y, x) == k) pts.emplace_back(x, y);
+  return pts;
+}
+
 // A dent with a scratch running out of it is one region: the dent is the part a disk of radius
 // splitBlobRadiusPx fits in (an opening), the scratch the rest, where it is long and thin. Returns the blob's
 // and the strokes' pixels (region coordinates), or nothing when the region is not such a pair.
@@ -1225,12 +1236,7 @@ std::vector<std::vector<cv::Point>> splitBlobAndStroke(const cv::Mat& region, co
   std::vector<cv::Point> strokes;
   for (int k = 1; k < n; ++k) {
     if (stats.at<int>(k, cv::CC_STAT_AREA) < p.minAreaPx) continue;
-    std::vector<cv::Point> pts;
-    const cv::Rect bb(stats.at<int>(k, cv::CC_STAT_LEFT), stats.at<int>(k, cv::CC_STAT_TOP),
-                      stats.at<int>(k, cv::CC_STAT_WIDTH), stats.at<int>(k, cv::CC_STAT_HEIGHT));
-    for (int y = bb.y; y < bb.y + bb.height; ++y)
-      for (int x = bb.x; x < bb.x + bb.width; ++x)
-        if (labels.at<int>(y, x) == k) pts.emplace_back(x, y);
+    const std::vector<cv::Point> pts = componentPixels(labels, stats, k);
     // A scratch: thinner than the disk (its width from area over length; a scratch of 22 px crossed a dent
     // in bottle pass 1542 at seed 21), six radii long and elongated like a scratch. Arcs of a dent's rim
     // measured 64-101 px (radius 16).
@@ -1294,12 +1300,7 @@ std::vector<std::vector<cv::Point>> splitBrightStroke(const cv::Mat& region, con
   cv::Mat gx, gy;  // the smoothed image's gradient, computed for the first candidate
   for (int k = 1; k < n; ++k) {
     if (stats.at<int>(k, cv::CC_STAT_AREA) < p.minAreaPx) continue;
-    std::vector<cv::Point> pts;
-    const cv::Rect bb(stats.at<int>(k, cv::CC_STAT_LEFT), stats.at<int>(k, cv::CC_STAT_TOP),
-                      stats.at<int>(k, cv::CC_STAT_WIDTH), stats.at<int>(k, cv::CC_STAT_HEIGHT));
-    for (int y = bb.y; y < bb.y + bb.height; ++y)
-      for (int x = bb.x; x < bb.x + bb.width; ++x)
-        if (labels.at<int>(y, x) == k) pts.emplace_back(x, y);
+    const std::vector<cv::Point> pts = componentPixels(labels, stats, k);
     // The part on the dent: thinner than the square, directed like a scratch.
     const cv::RotatedRect rr = cv::minAreaRect(pts);
     const double len = std::max(rr.size.width, rr.size.height);

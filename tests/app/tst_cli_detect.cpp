@@ -76,6 +76,23 @@ class TestCliDetect : public QObject {
     QCOMPARE(run({"detect", dir.filePath("empty.png"), "--strategy", "magic"}).exitCode, 2);
     QCOMPARE(run({"detect"}).exitCode, 2);
   }
+  void benchRecipeErrorsAreClear() {
+    // `bench detection --recipe FILE`: a missing or malformed recipe is a clear error before any scan is
+    // rendered.
+    QTemporaryDir dir;
+    const auto missing =
+        run({"bench", "detection", "--case", "simulated", "--recipe", dir.filePath("none.json")});
+    QCOMPARE(missing.exitCode, 2);
+    QVERIFY2(missing.err.contains("none.json"), missing.err.constData());
+    QFile bad(dir.filePath("bad.json"));
+    QVERIFY(bad.open(QIODevice::WriteOnly));
+    bad.write("{ not json");
+    bad.close();
+    const auto malformed =
+        run({"bench", "detection", "--case", "simulated", "--recipe", dir.filePath("bad.json")});
+    QCOMPARE(malformed.exitCode, 2);
+    QVERIFY(malformed.err.startsWith("specscan-cli: error: "));
+  }
 };
 
 QTEST_GUILESS_MAIN(TestCliDetect)

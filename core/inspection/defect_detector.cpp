@@ -112,8 +112,8 @@ DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy) 
     // (mouse pass 297 at seed 21, 632 at seed 5) 37-77 grey levels with 0.18-0.24.
     p.splitBrightStrokeGrey = 24.0;
     p.splitBrightStrokeSharpness = 0.3;
-    // Scratches across the bottle's broad highlights (passes 1191 and 1193 at seed 22) were rejected with
-    // them.
+    // Scratches across broad highlights (bottle pass 1193 at seed 22, mirror pass 492 at seed 5) were
+    // rejected with them.
     p.splitBrightStrokeOnShading = true;
     p.maxPeakRatioAcross = 1.6;
     // Highlights of the mouse's surface (passes 144 and 632 at seeds 2, 5, 11-13) measured sharpness

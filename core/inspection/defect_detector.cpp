@@ -1197,6 +1197,37 @@ std::vector<cv::Point> componentPixels(const cv::Mat& labels, const cv::Mat& sta
   return pts;
 }
 
+// Where a disk of radius r fits in a region, by distances (linear in the region's size; a disk's erosion
+// and dilation cost its area per pixel): the disk fits where the region reaches more than r from its
+// border. Zeros around it: the box's sides are the region's border, except where `cut` (left, top, right,
+// bottom) says the frame cuts it, which it continues beyond.
+struct DiskFit {
+  cv::Mat inside;  // distance to the region's border, over the region framed and continued
+  cv::Rect own;    // the region's pixels within `inside`
+  bool fits = false;
+};
+DiskFit fitDisk(const cv::Mat& region, const std::array<bool, 4>& cut, int r) {
+  int pad[4];
+  for (int k = 0; k < 4; ++k) pad[k] = cut[k] ? r + 1 : 0;
+  cv::Mat continued, framed;
+  cv::copyMakeBorder(region, continued, pad[1], pad[3], pad[0], pad[2], cv::BORDER_REPLICATE);
+  cv::copyMakeBorder(continued, framed, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  DiskFit fit;
+  cv::distanceTransform(framed, fit.inside, cv::DIST_L2, cv::DIST_MASK_5);
+  double deepest = 0.0;
+  cv::minMaxLoc(fit.inside, nullptr, &deepest);
+  fit.fits = deepest > r;
+  fit.own = cv::Rect(1 + pad[0], 1 + pad[1], region.cols, region.rows);
+  return fit;
+}
+// The opening itself: the region's pixels within r of a point where the disk fits.
+cv::Mat diskBlob(const DiskFit& fit, const cv::Mat& region, int r) {
+  const cv::Mat centres = fit.inside > r;
+  cv::Mat toCentre;
+  cv::distanceTransform(~centres, toCentre, cv::DIST_L2, cv::DIST_MASK_5);
+  return (toCentre(fit.own) <= r) & region;
+}
+
 // A dent with a scratch running out of it is one region: the dent is the part a disk of radius
 // splitBlobRadiusPx fits in (an opening), the scratch the rest, where it is long and thin. Returns the blob's
 // and the strokes' pixels (region coordinates), or nothing when the region is not such a pair.
@@ -1205,26 +1236,11 @@ std::vector<std::vector<cv::Point>> splitBlobAndStroke(const cv::Mat& region, co
                                                        const DetectorParams& p) {
   const int r = p.splitBlobRadiusPx;
   if (std::max(region.cols, region.rows) < 6 * r || std::min(region.cols, region.rows) < 2 * r) return {};
-  // The opening by distances (linear in the region's size; a disk's erosion and dilation cost its area per
-  // pixel): the disk fits where the region reaches more than r from its border, and the blob is what lies
-  // within r of those centres. Zeros around it: the box's sides are the region's border, except where the
-  // frame cuts it, which it continues beyond (a dent cut by the side would otherwise leave a sliver along it
-  // that the disk does not fit in, mouse pass 621).
-  int pad[4];
-  for (int k = 0; k < 4; ++k) pad[k] = cut[k] ? r + 1 : 0;
-  cv::Mat continued, framed;
-  cv::copyMakeBorder(region, continued, pad[1], pad[3], pad[0], pad[2], cv::BORDER_REPLICATE);
-  cv::copyMakeBorder(continued, framed, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
-  cv::Mat inside;
-  cv::distanceTransform(framed, inside, cv::DIST_L2, cv::DIST_MASK_5);
-  double deepest = 0.0;
-  cv::minMaxLoc(inside, nullptr, &deepest);
-  if (deepest <= r) return {};  // no dent: strokes, rings or slivers only
-  const cv::Mat centres = inside > r;
-  cv::Mat toCentre;
-  cv::distanceTransform(~centres, toCentre, cv::DIST_L2, cv::DIST_MASK_5);
-  const cv::Rect own(1 + pad[0], 1 + pad[1], region.cols, region.rows);
-  const cv::Mat blob = (toCentre(own) <= r) & region;
+  // The opening: a dent cut by the frame's side is continued beyond it (it would otherwise leave a sliver
+  // along the side that the disk does not fit in, mouse pass 621).
+  const DiskFit fit = fitDisk(region, cut, r);
+  if (!fit.fits) return {};  // no dent: strokes, rings or slivers only
+  const cv::Mat blob = diskBlob(fit, region, r);
   if (cv::countNonZero(blob) < 4 * r * r) return {};
   // The opening rounds the blob's corners: the strokes start a few pixels beyond it.
   cv::Mat fromBlob;
@@ -1273,13 +1289,8 @@ std::vector<std::vector<cv::Point>> splitBrightStroke(const cv::Mat& region, con
                                                       double minGrey, const DetectorParams& p) {
   const int r = p.splitBlobRadiusPx;
   if (std::min(region.cols, region.rows) < 2 * r + 1 || std::max(region.cols, region.rows) < 4 * r) return {};
-  cv::Mat framed;
-  cv::copyMakeBorder(region, framed, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
-  cv::Mat inside;
-  cv::distanceTransform(framed, inside, cv::DIST_L2, cv::DIST_MASK_5);
-  double deepest = 0.0;
-  cv::minMaxLoc(inside, nullptr, &deepest);
-  if (deepest <= r) return {};  // no dent to lie on
+  const DiskFit fit = fitDisk(region, {false, false, false, false}, r);
+  if (!fit.fits) return {};  // no dent to lie on
   cv::Mat level = smoothRoi.clone();
   level.setTo(cv::Scalar(255), ~region);
   cv::Mat opened;
@@ -1310,11 +1321,11 @@ std::vector<std::vector<cv::Point>> splitBrightStroke(const cv::Mat& region, con
     // Walls as steep as a scratch's for its height above the dent (a highlight in a dent's bowl is a
     // streak as bright and thin, but its flanks are soft): the outline's gradient (90th percentile, 2 px
     // band) over its mean height above the opening.
-    cv::Mat core = cv::Mat::zeros(region.size(), CV_8U);
-    for (const cv::Point& q : pts) core.at<std::uint8_t>(q) = 255;
-    cv::Mat outer, inner;
-    cv::dilate(core, outer, cv::Mat(), cv::Point(-1, -1), 2);
     if (p.splitBrightStrokeSharpness > 0.0) {
+      cv::Mat core = cv::Mat::zeros(region.size(), CV_8U);
+      for (const cv::Point& q : pts) core.at<std::uint8_t>(q) = 255;
+      cv::Mat outer, inner;
+      cv::dilate(core, outer, cv::Mat(), cv::Point(-1, -1), 2);
       cv::erode(core, inner, cv::Mat(), cv::Point(-1, -1), 2);
       const cv::Mat band = outer & ~inner;
       if (gx.empty()) {
@@ -1343,11 +1354,7 @@ std::vector<std::vector<cv::Point>> splitBrightStroke(const cv::Mat& region, con
   cv::Mat strokeSet = cv::Mat::zeros(region.size(), CV_8U);
   for (const cv::Point& q : stroke) strokeSet.at<std::uint8_t>(q) = 255;
   // The dent: where the disk fits (within r of the points deeper than r), away from the stroke.
-  const cv::Mat centres = inside > r;
-  cv::Mat toCentre;
-  cv::distanceTransform(~centres, toCentre, cv::DIST_L2, cv::DIST_MASK_5);
-  const cv::Rect own(1, 1, region.cols, region.rows);
-  cv::Mat blob = (toCentre(own) <= r) & region;
+  const cv::Mat blob = diskBlob(fit, region, r);
   // The stroke goes on along its axis through the region's thin parts it touches (beyond the dent).
   cv::Mat thin = region & ~blob, grown;
   cv::dilate(strokeSet, grown, cv::Mat(), cv::Point(-1, -1), 2);

@@ -87,6 +87,22 @@ void addDent(Image& img, double cx, double cy, double radius, double gain = 90.0
     }
 }
 
+// Two detections: one scratch whose box satisfies `scratchBox`, one other (the dent) satisfying `dentBox`.
+void expectScratchAndDent(const std::vector<Detection>& dets,
+                          const std::function<bool(const PixelBox&)>& scratchBox,
+                          const std::function<bool(const PixelBox&)>& dentBox) {
+  QCOMPARE(static_cast<int>(dets.size()), 2);
+  int scratches = 0;
+  for (const Detection& d : dets)
+    if (d.defectClass == DefectClass::kScratch) {
+      ++scratches;
+      QVERIFY(scratchBox(d.box));
+    } else {
+      QVERIFY(dentBox(d.box));
+    }
+  QCOMPARE(scratches, 1);
+}
+
 }  // namespace
 
 class TestDefectDetector : public QObject {
@@ -251,17 +267,9 @@ class TestDefectDetector : public QObject {
     stroke(img, 420, 420, 720, 650, 8, 60);
     const DetectorParams p = params(DetectorStrategy::kDefault);
     QCOMPARE(p.splitBlobRadiusPx, 16);
-    const auto dets = detect(img, p);
-    QCOMPARE(static_cast<int>(dets.size()), 2);
-    int scratches = 0;
-    for (const Detection& d : dets)
-      if (d.defectClass == DefectClass::kScratch) {
-        ++scratches;
-        QVERIFY(d.box.x > 480 && d.box.right() > 700);  // only the part outside the dent
-      } else {
-        QVERIFY(d.box.x < 290 && d.box.right() < 540);  // the dent
-      }
-    QCOMPARE(scratches, 1);
+    expectScratchAndDent(
+        detect(img, p), [](const PixelBox& b) { return b.x > 480 && b.right() > 700; },  // outside the dent
+        [](const PixelBox& b) { return b.x < 290 && b.right() < 540; });
     DetectorParams whole = p;
     whole.splitBlobRadiusPx = 0;
     whole.splitBrightStrokeGrey = 0.0;  // it needs the radius
@@ -294,17 +302,9 @@ class TestDefectDetector : public QObject {
     stroke(img, 430, 430, 510, 500, 8, 80);
     const DetectorParams p = params(DetectorStrategy::kDefault);
     QCOMPARE(p.splitBrightStrokeGrey, 24.0);
-    const auto dets = detect(img, p);
-    QCOMPARE(static_cast<int>(dets.size()), 2);
-    int scratches = 0;
-    for (const Detection& d : dets)
-      if (d.defectClass == DefectClass::kScratch) {
-        ++scratches;
-        QVERIFY(d.box.x >= 420 && d.box.right() <= 520 && d.box.width > 70);
-      } else {
-        QVERIFY(d.box.x < 290 && d.box.width > 200);  // the dent
-      }
-    QCOMPARE(scratches, 1);
+    expectScratchAndDent(
+        detect(img, p), [](const PixelBox& b) { return b.x >= 420 && b.right() <= 520 && b.width > 70; },
+        [](const PixelBox& b) { return b.x < 290 && b.width > 200; });
     DetectorParams shapeOnly = p;
     shapeOnly.splitBrightStrokeGrey = 0.0;
     QCOMPARE(static_cast<int>(detect(img, shapeOnly).size()), 1);
@@ -315,7 +315,7 @@ class TestDefectDetector : public QObject {
   }
 
   void shallowCrossingWithAGapInItsSkeletonIsSplit() {
-    // Two curved scratches (3 and 10 px wide) crossing at a shallow angle, cut from a simulated scan (mouse
+    // A thin and a wide curved scratch crossing at a shallow angle, cut from a simulated scan (mouse
     // pass 393 at seed 22): thinning leaves a 2 px cycle at the crossing, so the skeleton has two junctions
     // 2 px apart that no branch joins, each with a loop.
     auto img = loadImage(std::string(SPECSCAN_DETECTOR_DATA_DIR) + "/shallow_crossing.png");

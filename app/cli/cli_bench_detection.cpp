@@ -355,7 +355,7 @@ int simulatedScans(const SimOptions& opt) {
   const char* parts[] = {"demo:mirror", "demo:mouse", "demo:bottle"};
   const core::DetectorStrategy strategies[] = {core::DetectorStrategy::kPaper,
                                                core::DetectorStrategy::kDefault};
-  std::vector<double> allExact, allPaper;
+  std::vector<double> allExact, allPaper, allDent, allDentBox, allDentSize, allDentBoxSize;
   for (const char* part : parts) {
     if (!opt.part.isEmpty() && QString(part).mid(5) != opt.part) continue;
     const auto t0 = Clock::now();
@@ -423,7 +423,8 @@ int simulatedScans(const SimOptions& opt) {
     std::map<int, int> fpOnDefect, fnFaint;
     int truthInvisible = 0;
     std::vector<double> exactErr, paperErr;
-    std::map<core::DefectType, std::vector<double>> exactByType;
+    std::map<core::DefectType, std::vector<double>> exactByType, boxByType;
+    std::vector<double> dentSizeErr, dentBoxSizeErr;
     int exactMisses = 0;
     double mpx = 0.0;
     std::vector<double> times;
@@ -664,19 +665,32 @@ int simulatedScans(const SimOptions& opt) {
           byRegion[{int(s), p.region}] += ev.counts;
           total[int(s)] += ev.counts;
           if (s != core::DetectorStrategy::kDefault) continue;
+          // The product's mapping (mapDetection) on this frame's lines, beside the box's centre and eq. 18.
+          core::PassGeometry frameGeometry = geometry;
+          frameGeometry.T_part_camera = [&geometry, j0](double line) {
+            return geometry.T_part_camera(j0 + line);
+          };
           for (size_t i = 0; i < kept.size(); ++i) {
             const int r = ev.truthOfDetection[i];
             if (r < 0) continue;
             const core::PartDefect& d = defects->defects[regionDefect[r]];
+            core::Detection byBox = kept[i];
+            byBox.circleRadiusPx = 0.0;
+            auto exact = core::mapDetection(frameGeometry, *caster, mesh, kept[i], static_cast<int>(k), 0);
+            auto box = core::mapDetection(frameGeometry, *caster, mesh, byBox, static_cast<int>(k), 0);
+            if (exact && box) {
+              exactErr.push_back(truthDistance(d, exact->position));
+              exactByType[d.type].push_back(exactErr.back());
+              boxByType[d.type].push_back(truthDistance(d, box->position));
+              if (d.type == core::DefectType::kDent) {
+                dentSizeErr.push_back(std::abs(exact->sizeM - 2.0 * d.radius));
+                dentBoxSizeErr.push_back(std::abs(box->sizeM - 2.0 * d.radius));
+              }
+            } else
+              ++exactMisses;
             // Box centre in continuous pixel coordinates -> the mapping's pixel index coordinates.
             const double col = kept[i].box.x + 0.5 * kept[i].box.width - 0.5;
             const double line = j0 + kept[i].box.y + 0.5 * kept[i].box.height - 0.5;
-            auto exact = core::mapPixelExact(geometry, *caster, mesh, col, line);
-            if (exact) {
-              exactErr.push_back(truthDistance(d, exact->position));
-              exactByType[d.type].push_back(exactErr.back());
-            } else
-              ++exactMisses;
             paperErr.push_back(truthDistance(d, core::mapPixelPaper(geometry, col, line)));
           }
         }
@@ -737,11 +751,21 @@ int simulatedScans(const SimOptions& opt) {
                       {"scratch_median_error_mm", median(exactByType[core::DefectType::kScratch]) * 1e3},
                       {"dents", static_cast<int>(exactByType[core::DefectType::kDent].size())},
                       {"dent_median_error_mm", median(exactByType[core::DefectType::kDent]) * 1e3},
+                      {"dent_p90_error_mm", percentile(exactByType[core::DefectType::kDent], 0.9) * 1e3},
+                      {"dent_box_centre_median_error_mm", median(boxByType[core::DefectType::kDent]) * 1e3},
+                      {"dent_size_median_error_mm", median(dentSizeErr) * 1e3},
+                      {"dent_box_size_median_error_mm", median(dentBoxSizeErr) * 1e3},
                       {"truth", "scratch centre line, dent centre"},
                       {"seed", static_cast<qint64>(opt.seed)}});
     }
     allExact.insert(allExact.end(), exactErr.begin(), exactErr.end());
     allPaper.insert(allPaper.end(), paperErr.begin(), paperErr.end());
+    const std::vector<double>& dents = exactByType[core::DefectType::kDent];
+    allDent.insert(allDent.end(), dents.begin(), dents.end());
+    const std::vector<double>& dentBoxes = boxByType[core::DefectType::kDent];
+    allDentBox.insert(allDentBox.end(), dentBoxes.begin(), dentBoxes.end());
+    allDentSize.insert(allDentSize.end(), dentSizeErr.begin(), dentSizeErr.end());
+    allDentBoxSize.insert(allDentBoxSize.end(), dentBoxSizeErr.begin(), dentBoxSizeErr.end());
     if (opt.quick) break;
   }
   if (opt.printMapping)
@@ -750,7 +774,12 @@ int simulatedScans(const SimOptions& opt) {
                               {"strategy", "default"},
                               {"detections", static_cast<int>(allPaper.size())},
                               {"median_error_mm", median(allExact) * 1e3},
-                              {"paper_median_error_mm", median(allPaper) * 1e3}});
+                              {"paper_median_error_mm", median(allPaper) * 1e3},
+                              {"dents", static_cast<int>(allDent.size())},
+                              {"dent_median_error_mm", median(allDent) * 1e3},
+                              {"dent_box_centre_median_error_mm", median(allDentBox) * 1e3},
+                              {"dent_size_median_error_mm", median(allDentSize) * 1e3},
+                              {"dent_box_size_median_error_mm", median(allDentBoxSize) * 1e3}});
   return kExitOk;
 }
 

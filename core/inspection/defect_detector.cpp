@@ -12,6 +12,9 @@
 #include <opencv2/imgproc.hpp>
 #include <optional>
 
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
 namespace specscan::core {
 
 const char* strategyName(DetectorStrategy s) {
@@ -1958,6 +1961,121 @@ double clamp01(double v) {
 
 namespace detail {
 
+namespace {
+
+// A dent's outline is the rim of a round hollow: its centre is the centre of the circle through the
+// outline's points, which holds where the image's side (the line's end, the pass's first or last line)
+// cuts the dent and the box's centre does not. Points are taken every 2 px along the outline's edges, the
+// edges lying along a side left out. Algebraic (Kasa) fit, then Gauss-Newton on the distances to the circle
+// (the algebraic fit draws a short arc's circle too small), in rounds that keep the points near the circle.
+// The fit is refused, and the box's centre kept, when too few points or too small a share of them are
+// kept, they span too short an arc or stray from the circle, or the circle is far larger than the region.
+struct Circle {
+  double cx = 0.0, cy = 0.0, r = 0.0;
+};
+constexpr int kCircleRounds = 3;
+constexpr double kCircleInlierPx = 2.0;
+constexpr double kCircleMaxRmsPx = 3.0, kCircleMinSpanRad = 0.15, kCircleMaxRadiusRatio = 10.0,
+                 kCircleMinShare = 0.6;
+
+std::optional<Circle> fitOutlineCircle(const Detection& d, int width, int height) {
+  constexpr double kStepPx = 2.0;
+  constexpr size_t kMinPoints = 12;
+  const std::vector<PixelPoint>& c = d.contour;
+  if (c.size() < 3) return std::nullopt;
+  auto onSide = [&](const PixelPoint& a, const PixelPoint& b) {
+    return (a.x == b.x && (a.x <= 0 || a.x >= width - 1)) || (a.y == b.y && (a.y <= 0 || a.y >= height - 1));
+  };
+  std::vector<Eigen::Vector2d> pts;
+  for (size_t i = 0; i < c.size(); ++i) {
+    const PixelPoint& a = c[i];
+    const PixelPoint& b = c[(i + 1) % c.size()];
+    if (onSide(a, b)) continue;
+    const Eigen::Vector2d pa(a.x, a.y), pb(b.x, b.y);
+    const int n = std::max(1, static_cast<int>(std::ceil((pb - pa).norm() / kStepPx)));
+    for (int k = 0; k < n; ++k) pts.push_back(pa + (pb - pa) * (static_cast<double>(k) / n));
+  }
+  if (pts.size() < kMinPoints) return std::nullopt;
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& q : pts) mean += q;
+  mean /= static_cast<double>(pts.size());
+  for (auto& q : pts) q -= mean;  // about the mean, for conditioning
+  // Kasa: x^2 + y^2 + D x + E y + F = 0.
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+  for (const auto& q : pts) {
+    const Eigen::Vector3d row(q.x(), q.y(), 1.0);
+    A += row * row.transpose();
+    rhs -= row * q.squaredNorm();
+  }
+  const Eigen::Vector3d def = A.ldlt().solve(rhs);
+  if (!def.allFinite()) return std::nullopt;
+  Eigen::Vector2d centre(-0.5 * def[0], -0.5 * def[1]);
+  const double r2 = centre.squaredNorm() - def[2];
+  if (!(r2 > 0.0)) return std::nullopt;
+  double r = std::sqrt(r2);
+  // Rounds of: the points near the circle (a scratch or a highlight joined to the dent strays from it),
+  // then Gauss-Newton on their distances.
+  std::vector<char> inlier(pts.size(), 1);
+  std::vector<double> res(pts.size());
+  size_t nIn = pts.size();
+  for (int round = 0; round < kCircleRounds; ++round) {
+    for (int it = 0; it < 10; ++it) {
+      Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d Jtr = Eigen::Vector3d::Zero();
+      for (size_t i = 0; i < pts.size(); ++i) {
+        if (!inlier[i]) continue;
+        const Eigen::Vector2d v = pts[i] - centre;
+        const double dist = v.norm();
+        if (dist < 1e-9) continue;
+        const Eigen::Vector3d J(-v.x() / dist, -v.y() / dist, -1.0);
+        JtJ += J * J.transpose();
+        Jtr += J * (dist - r);
+      }
+      const Eigen::Vector3d step = JtJ.ldlt().solve(-Jtr);
+      if (!step.allFinite()) return std::nullopt;
+      centre += step.head<2>();
+      r += step[2];
+      if (step.norm() < 1e-3) break;
+    }
+    if (!(r > 0.0)) return std::nullopt;
+    for (size_t i = 0; i < pts.size(); ++i) res[i] = std::abs((pts[i] - centre).norm() - r);
+    std::vector<double> sorted = res;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2),
+                     sorted.end());
+    const double cut = std::max(kCircleInlierPx, 2.5 * sorted[sorted.size() / 2]);
+    nIn = 0;
+    for (size_t i = 0; i < pts.size(); ++i) {
+      inlier[i] = res[i] <= cut;
+      nIn += inlier[i] ? 1 : 0;
+    }
+    if (nIn < kMinPoints) return std::nullopt;
+  }
+  // Residual and the arc the points span (the largest angular gap between neighbours, around the centre).
+  double ss = 0.0;
+  std::vector<double> angles;
+  angles.reserve(nIn);
+  for (size_t i = 0; i < pts.size(); ++i) {
+    if (!inlier[i]) continue;
+    ss += res[i] * res[i];
+    const Eigen::Vector2d v = pts[i] - centre;
+    angles.push_back(std::atan2(v.y(), v.x()));
+  }
+  const double rms = std::sqrt(ss / static_cast<double>(nIn));
+  std::sort(angles.begin(), angles.end());
+  double gap = angles.front() + 2.0 * CV_PI - angles.back();
+  for (size_t i = 1; i < angles.size(); ++i) gap = std::max(gap, angles[i] - angles[i - 1]);
+  const double span = 2.0 * CV_PI - gap;
+  const double extent = std::max(d.box.width, d.box.height);
+  const double share = static_cast<double>(nIn) / static_cast<double>(pts.size());
+  if (rms > kCircleMaxRmsPx || span < kCircleMinSpanRad || r > kCircleMaxRadiusRatio * extent ||
+      share < kCircleMinShare)
+    return std::nullopt;
+  return Circle{centre.x() + mean.x(), centre.y() + mean.y(), r};
+}
+
+}  // namespace
+
 int contextRows(const DetectorParams& p) {
   const int f = p.cellSize;
   const int gr = p.gaussianKernel / 2;
@@ -1990,7 +2108,8 @@ Result<std::vector<Detection>> detectRegionsInWindow(const ImageView& window, in
   }
 }
 
-std::vector<Detection> finalizeDetections(std::vector<Detection> raw, const DetectorParams& p) {
+std::vector<Detection> finalizeDetections(std::vector<Detection> raw, const DetectorParams& p, int imageWidth,
+                                          int imageHeight) {
   // A fixed order first: streaming delivers tiles in any order, and merging sums floating-point values.
   std::sort(raw.begin(), raw.end(), boxOrder);
   const bool isDefault = p.strategy == DetectorStrategy::kDefault;
@@ -2031,6 +2150,18 @@ std::vector<Detection> finalizeDetections(std::vector<Detection> raw, const Dete
       continue;
     kept.push_back(std::move(d));
   }
+  for (auto& d : kept) {
+    d.centreX = d.box.x + 0.5 * (d.box.width - 1);
+    d.centreY = d.box.y + 0.5 * (d.box.height - 1);
+    if (!isDefault || d.clipped ||
+        (d.defectClass != DefectClass::kPit && d.defectClass != DefectClass::kOther))
+      continue;
+    if (auto c = fitOutlineCircle(d, imageWidth, imageHeight)) {
+      d.centreX = c->cx;
+      d.centreY = c->cy;
+      d.circleRadiusPx = c->r;
+    }
+  }
   std::sort(kept.begin(), kept.end(), boxOrder);
   return kept;
 }
@@ -2045,7 +2176,7 @@ Result<std::vector<Detection>> detectDefects(const ImageView& image, const Detec
   auto raw = detail::detectRegionsInWindow(image, 0, image.height, 0, image.height, params);
   if (!raw) return raw.error();
   if (job && job->cancelled()) return JobContext::cancelledError("detecting defects");
-  auto dets = detail::finalizeDetections(std::move(*raw), params);
+  auto dets = detail::finalizeDetections(std::move(*raw), params, image.width, image.height);
   if (job) job->progress(1.0, "detecting");
   return dets;
 }

@@ -98,6 +98,13 @@ struct Detection {
   /// Default strategy: lines split from one region (two crossing scratches) share this key and are never
   /// merged back into one detection; -1 for a region that was not split.
   long long splitGroup = -1;
+  /// Default strategy: the defect's centre in pixel index coordinates (pixel (x, y) is centred on (x, y),
+  /// the coordinates mapPixelExact() takes). A pit (or a region of class other) whose outline, off the
+  /// image's sides, lies on a circle gets that circle's centre, even where a side cuts the defect and the
+  /// centre lies beyond it; any other detection, and the paper strategy, the centre of its box.
+  double centreX = 0.0, centreY = 0.0;
+  /// Radius in pixels of the circle the centre came from; 0 when the centre is the box's.
+  double circleRadiusPx = 0.0;
   int splitLine = 0;  ///< which line of its split region (0 or 1)
   /// Stage 1 only (DetectorParams::mergeThroughShading): a region the edge tests rejected as shading or a
   /// highlight, kept to join the fragments near it into one defect; never reported.
@@ -323,7 +330,10 @@ Result<std::vector<Detection>> detectRegionsInWindow(const ImageView& window, in
                                                      int ownY0, int ownY1, const DetectorParams& params);
 
 /// Stage 2, on all raw regions of an image: merges fragments (default strategy), classifies, scores, sorts.
-std::vector<Detection> finalizeDetections(std::vector<Detection> raw, const DetectorParams& params);
+/// `imageWidth` x `imageHeight` is the whole image's size: outline points on its sides are where the image
+/// cut a defect, not its edge.
+std::vector<Detection> finalizeDetections(std::vector<Detection> raw, const DetectorParams& params,
+                                          int imageWidth, int imageHeight);
 
 }  // namespace detail
 }  // namespace specscan::core

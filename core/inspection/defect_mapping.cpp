@@ -44,8 +44,12 @@ Eigen::Vector3d mapPixelPaper(const PassGeometry& pass, double column, double li
 Result<MappedDefect> mapDetection(const PassGeometry& pass, const RayCaster& caster, const Mesh& mesh,
                                   const Detection& detection, int passIndex, int detectionIndex) {
   const PixelBox& b = detection.box;
-  const double cx = b.x + 0.5 * b.width - 0.5, cy = b.y + 0.5 * b.height - 0.5;
-  auto centre = mapPixelExact(pass, caster, mesh, cx, cy);
+  const double boxX = b.x + 0.5 * b.width - 0.5, boxY = b.y + 0.5 * b.height - 0.5;
+  const double r = detection.circleRadiusPx;
+  // A dent's fitted centre may lie beyond the image's side; where its ray misses the part, the box's centre.
+  Result<SurfacePoint> centre = Error(ErrorCode::kNotFound, "no fitted centre");
+  if (r > 0.0) centre = mapPixelExact(pass, caster, mesh, detection.centreX, detection.centreY);
+  if (!centre) centre = mapPixelExact(pass, caster, mesh, boxX, boxY);
   if (!centre) return Error(centre.error()).withContext("mapping a detection");
   MappedDefect d;
   d.position = centre->position;
@@ -54,15 +58,28 @@ Result<MappedDefect> mapDetection(const PassGeometry& pass, const RayCaster& cas
   d.score = detection.score;
   d.passes = {passIndex};
   d.detections = {detectionIndex};
-  std::vector<Eigen::Vector3d> corners;
-  for (double x : {static_cast<double>(b.x), static_cast<double>(b.right() - 1)})
-    for (double y : {static_cast<double>(b.y), static_cast<double>(b.bottom() - 1)}) {
-      auto c = mapPixelExact(pass, caster, mesh, x, y);
-      if (c) corners.push_back(c->position);
-    }
-  for (size_t i = 0; i < corners.size(); ++i)
-    for (size_t j = i + 1; j < corners.size(); ++j)
-      d.sizeM = std::max(d.sizeM, (corners[i] - corners[j]).norm());
+  auto span = [&](double x0, double y0, double x1, double y1) {
+    auto p0 = mapPixelExact(pass, caster, mesh, x0, y0);
+    auto p1 = mapPixelExact(pass, caster, mesh, x1, y1);
+    return p0 && p1 ? (p0->position - p1->position).norm() : 0.0;
+  };
+  if (r > 0.0) {
+    // The fitted circle's diameters along the line and across it: the dent's whole size, where the image's
+    // side cut it.
+    const double cx = detection.centreX, cy = detection.centreY;
+    d.sizeM = std::max(span(cx - r, cy, cx + r, cy), span(cx, cy - r, cx, cy + r));
+  }
+  if (d.sizeM <= 0.0) {
+    std::vector<Eigen::Vector3d> corners;
+    for (double x : {static_cast<double>(b.x), static_cast<double>(b.right() - 1)})
+      for (double y : {static_cast<double>(b.y), static_cast<double>(b.bottom() - 1)}) {
+        auto c = mapPixelExact(pass, caster, mesh, x, y);
+        if (c) corners.push_back(c->position);
+      }
+    for (size_t i = 0; i < corners.size(); ++i)
+      for (size_t j = i + 1; j < corners.size(); ++j)
+        d.sizeM = std::max(d.sizeM, (corners[i] - corners[j]).norm());
+  }
   return d;
 }
 

@@ -51,17 +51,19 @@ Eigen::Vector3d mapPixelPaper(const PassGeometry& pass, double column, double li
 
 /// A defect on the part, from one detection or merged from several.
 struct MappedDefect {
-  Eigen::Vector3d position;  ///< part frame, m (the detection's centre)
+  Eigen::Vector3d position;  ///< part frame, m (the detection's centre, see mapDetection)
   Eigen::Vector3d normal;
-  double sizeM = 0.0;  ///< largest distance between the mapped corners of its box
+  double sizeM = 0.0;  ///< m: a fitted dent's diameter, else the largest distance between its box's corners
   DefectClass defectClass = DefectClass::kOther;
   double score = 0.0;
   std::vector<int> passes;      ///< passes (indices) it was seen in
   std::vector<int> detections;  ///< indices of the detections it came from (in the caller's list)
 };
 
-/// Maps a detection (exact mapping of its centre and box corners; corners that miss are skipped).
-/// kNotFound when even the centre misses the part.
+/// Maps a detection by exact mapping: its position is its box's centre, or for a dent with a fitted circle
+/// (Detection::circleRadiusPx > 0) the circle's centre; its size the circle's larger diameter on the part,
+/// else the largest distance between its box's mapped corners (corners that miss are skipped). kNotFound
+/// when even the box's centre misses the part.
 Result<MappedDefect> mapDetection(const PassGeometry& pass, const RayCaster& caster, const Mesh& mesh,
                                   const Detection& detection, int passIndex, int detectionIndex);
 

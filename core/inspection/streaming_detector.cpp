@@ -182,7 +182,7 @@ Result<std::vector<Detection>> StreamingDetector::finish(JobContext* job) {
     return e;
   }
   lock.unlock();
-  auto dets = detail::finalizeDetections(std::move(raw), params_);
+  auto dets = detail::finalizeDetections(std::move(raw), params_, width_, height);
   if (job) job->progress(1.0, "detecting");
   return dets;
 }

@@ -4,6 +4,7 @@
 #include <functional>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 
@@ -485,6 +486,57 @@ class TestDefectDetector : public QObject {
     QCOMPARE(static_cast<int>(dets.size()), 1);
     QVERIFY(dets[0].box.right() >= 318);
     QVERIFY(qAbs(dets[0].box.y + dets[0].box.height / 2.0 - 500) < 8);
+  }
+
+  void dentCutByTheImagesSideIsCentredOnItsRim() {
+    // Dents 240 px across as the simulator renders them, whose centres lie beyond the line's start (x = -50)
+    // and before the first line (y = -40), and one whole: each is centred on the circle of its rim, not on
+    // its box, and that circle's radius is the dent's. A scratch keeps its box's centre.
+    Image img = darkSurface(1024, 1024, 5);
+    addDent(img, -50, 600, 120);
+    addDent(img, 600, -40, 120);
+    addDent(img, 700, 600, 120);
+    stroke(img, 200, 900, 500, 960, 6, 80);
+    const auto dets = detect(img, params(DetectorStrategy::kDefault));
+    QCOMPARE(static_cast<int>(dets.size()), 4);
+    const std::vector<std::array<double, 2>> dents = {{-50, 600}, {600, -40}, {700, 600}};
+    int scratches = 0;
+    for (const Detection& d : dets) {
+      if (d.defectClass == DefectClass::kScratch) {
+        ++scratches;
+        QCOMPARE(d.circleRadiusPx, 0.0);
+        QCOMPARE(d.centreX, d.box.x + 0.5 * (d.box.width - 1));
+        QCOMPARE(d.centreY, d.box.y + 0.5 * (d.box.height - 1));
+        continue;
+      }
+      const auto near = std::min_element(dents.begin(), dents.end(), [&](const auto& a, const auto& b) {
+        return std::hypot(d.centreX - a[0], d.centreY - a[1]) <
+               std::hypot(d.centreX - b[0], d.centreY - b[1]);
+      });
+      const double err = std::hypot(d.centreX - (*near)[0], d.centreY - (*near)[1]);
+      const double boxErr =
+          std::hypot(d.box.x + 0.5 * d.box.width - (*near)[0], d.box.y + 0.5 * d.box.height - (*near)[1]);
+      qInfo("dent at (%.0f, %.0f): centre off by %.1f px (box centre %.1f px), radius %.1f px", (*near)[0],
+            (*near)[1], err, boxErr, d.circleRadiusPx);
+      QVERIFY2(err < 4.0, qPrintable(QString::number(err)));
+      QVERIFY(std::abs(d.circleRadiusPx - 120.0) < 6.0);
+      if ((*near)[0] < 0 || (*near)[1] < 0) QVERIFY(boxErr > 40.0);  // what the box's centre would give
+    }
+    QCOMPARE(scratches, 1);
+    // The paper strategy maps its boxes, as the paper did.
+    for (const Detection& d : detect(img, params(DetectorStrategy::kPaper))) QCOMPARE(d.circleRadiusPx, 0.0);
+  }
+
+  void roundishRegionOffACircleKeepsItsBoxCentre() {
+    // A solid square plateau is a pit, but its outline is not a circle: its centre stays its box's centre.
+    Image img = darkSurface(512, 512, 9);
+    for (int y = 200; y < 300; ++y)
+      for (int x = 150; x < 250; ++x) addAt(img, x, y, 90.0);
+    const auto dets = detect(img, params(DetectorStrategy::kDefault));
+    QCOMPARE(static_cast<int>(dets.size()), 1);
+    QCOMPARE(dets[0].defectClass, DefectClass::kPit);
+    QCOMPARE(dets[0].circleRadiusPx, 0.0);
+    QCOMPARE(dets[0].centreX, dets[0].box.x + 0.5 * (dets[0].box.width - 1));
   }
 
   void shadingRisingToTheFramesLastLinesIsNotADefect() {

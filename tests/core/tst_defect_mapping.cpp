@@ -124,6 +124,38 @@ class TestDefectMapping : public QObject {
     QVERIFY((merged[0].position - (0.8 * a.position + 0.9 * b.position) / 1.7).norm() < 1e-12);
     QCOMPARE(merged[1].detections, std::vector<int>{2});
   }
+  // A dent with a fitted rim circle maps at the circle's centre, beyond the image's side where it lies
+  // there, and measures the circle's diameter; where that centre's ray misses the part, the box's centre.
+  void fittedDentCentreAndSize() {
+    const Mesh m = plate(0.1);
+    auto caster = RayCaster::build(m);
+    PassGeometry pass;
+    pass.T_part_camera =
+        constantSpeedPass(lookingDown(pass.optics, {0, 0, 0}), 0.05, pass.optics.lineRateHz(0.05));
+    const double px = pass.optics.pixelFootprintM();
+    Detection d;
+    d.box = PixelBox{0, 300, 60, 200};  // cut by the line's start
+    d.defectClass = DefectClass::kPit;
+    d.centreX = -40.0;
+    d.centreY = 400.0;
+    d.circleRadiusPx = 100.0;
+    auto mapped = mapDetection(pass, *caster, m, d, 0, 0);
+    QVERIFY(mapped.ok());
+    const Eigen::Vector3d expected = mapPixelPaper(pass, -40.0, 400.0);  // exact on a flat plate
+    QVERIFY2((mapped->position - expected).norm() < 1e-7,
+             qPrintable(QString("%1 um").arg((mapped->position - expected).norm() * 1e6)));
+    QVERIFY(std::abs(mapped->sizeM - 200.0 * px) < 1e-7);
+
+    const Mesh small = plate(0.004);  // 8 mm: the line's start (7 mm sideways) and the centre beyond it miss
+    auto smallCaster = RayCaster::build(small);
+    QVERIFY(smallCaster.ok());
+    Detection e = d;
+    e.box = PixelBox{900, 300, 60, 200};
+    e.centreX = -40.0;
+    auto fallback = mapDetection(pass, *smallCaster, small, e, 0, 0);
+    QVERIFY(fallback.ok());
+    QVERIFY((fallback->position - mapPixelPaper(pass, 929.5, 399.5)).norm() < 1e-7);
+  }
 };
 
 QTEST_GUILESS_MAIN(TestDefectMapping)

@@ -47,7 +47,8 @@ bool sameDetections(const std::vector<Detection>& a, const std::vector<Detection
     const Detection& y = b[i];
     if (!(x.box == y.box) || x.areaPx != y.areaPx || x.defectClass != y.defectClass ||
         std::abs(x.score - y.score) > 1e-12 || x.meanIntensity != y.meanIntensity ||
-        x.maxIntensity != y.maxIntensity || !(x.contour == y.contour)) {
+        x.maxIntensity != y.maxIntensity || !(x.contour == y.contour) || x.centreX != y.centreX ||
+        x.centreY != y.centreY || x.circleRadiusPx != y.circleRadiusPx) {
       why = QString("detection %1 differs: box (%2,%3 %4x%5) vs (%6,%7 %8x%9)")
                 .arg(i)
                 .arg(x.box.x)
@@ -164,6 +165,7 @@ class TestStreamingDetector : public QObject {
     const DetectorParams p = params(DetectorStrategy::kDefault);
     const auto ref = whole(img, p);
     QCOMPARE(static_cast<int>(ref.size()), 1);
+    QVERIFY(ref[0].circleRadiusPx > 0.0);  // its centre is its rim's circle's, streamed or not
     StreamingOptions o;
     o.tileRows = 512;
     o.maxDefectRows = 256;

@@ -3,6 +3,7 @@
 #include <QCommandLineParser>
 #include <QDir>
 #include <QFileInfo>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 
@@ -14,6 +15,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -423,6 +425,8 @@ int simulatedScans(const SimOptions& opt) {
     std::map<int, int> fpOnDefect, fnFaint;
     int truthInvisible = 0;
     std::vector<double> exactErr, paperErr;
+    std::vector<core::MappedDefect> mapped;  // every matched detection, for the merge across passes
+    std::vector<int> mappedTruth;            // its true defect
     std::map<core::DefectType, std::vector<double>> exactByType, boxByType;
     std::vector<double> dentSizeErr, dentBoxSizeErr;
     int exactMisses = 0;
@@ -680,6 +684,9 @@ int simulatedScans(const SimOptions& opt) {
             auto box = core::mapDetection(frameGeometry, *caster, mesh, byBox, static_cast<int>(k), 0);
             if (exact && box) {
               exactErr.push_back(truthDistance(d, exact->position));
+              mapped.push_back(*exact);
+              mapped.back().detections = {static_cast<int>(mapped.size()) - 1};
+              mappedTruth.push_back(regionDefect[r]);
               exactByType[d.type].push_back(exactErr.back());
               boxByType[d.type].push_back(truthDistance(d, box->position));
               if (d.type == core::DefectType::kDent) {
@@ -736,9 +743,72 @@ int simulatedScans(const SimOptions& opt) {
                                   {"seconds", seconds}});
       }
     }
+    // The run's merge across passes (ScanRun's distance): a true defect should be one merged defect. Beside
+    // it, the merge by positions alone (the axes' ends set to the positions), as before scratches merged
+    // by their axes.
+    struct MergeStats {
+      int seen = 0, merged = 0, split = 0, splitScratches = 0, joined = 0;
+    };
+    auto mergeStats = [&](const std::vector<core::MappedDefect>& in, bool diagnose) {
+      const auto merged = core::mergeDefects(in, 0.002);
+      MergeStats st;
+      st.merged = static_cast<int>(merged.size());
+      std::map<int, std::set<size_t>> groupsOfTruth;
+      for (size_t g = 0; g < merged.size(); ++g) {
+        std::set<int> truths;
+        for (int i : merged[g].detections) {
+          truths.insert(mappedTruth[static_cast<size_t>(i)]);
+          groupsOfTruth[mappedTruth[static_cast<size_t>(i)]].insert(g);
+        }
+        if (truths.size() < 2) continue;
+        ++st.joined;
+        if (!diagnose) continue;
+        QJsonArray ids, types;
+        for (int id : truths) {
+          ids.append(id);
+          types.append(core::defectTypeName(defects->defects[static_cast<size_t>(id)].type));
+        }
+        printJsonLine(QJsonObject{{"case", "diag"},
+                                  {"part", part},
+                                  {"kind", "joined"},
+                                  {"ids", ids},
+                                  {"types", types},
+                                  {"detections", static_cast<int>(merged[g].detections.size())}});
+      }
+      st.seen = static_cast<int>(groupsOfTruth.size());
+      for (const auto& [id, groups] : groupsOfTruth) {
+        if (groups.size() < 2) continue;
+        const core::PartDefect& d = defects->defects[static_cast<size_t>(id)];
+        ++st.split;
+        if (d.type == core::DefectType::kScratch) ++st.splitScratches;
+        if (!diagnose) continue;
+        QJsonArray sizes;
+        for (size_t g : groups) sizes.append(static_cast<int>(merged[g].detections.size()));
+        printJsonLine(QJsonObject{{"case", "diag"},
+                                  {"part", part},
+                                  {"kind", "split"},
+                                  {"id", id},
+                                  {"type", core::defectTypeName(d.type)},
+                                  {"length_mm", d.length() * 1e3},
+                                  {"detections_per_piece", sizes}});
+      }
+      return st;
+    };
+    const MergeStats byAxes = mergeStats(mapped, opt.diagnose);
+    std::vector<core::MappedDefect> pointsOnly = mapped;
+    for (auto& m : pointsOnly) m.endA = m.endB = m.position;
+    const MergeStats byPositions = mergeStats(pointsOnly, false);
     if (opt.printMapping) {
       printJsonLine(
           QJsonObject{{"case", "mapping"},
+                      {"true_defects_seen", byAxes.seen},
+                      {"merged_defects", byAxes.merged},
+                      {"split_defects", byAxes.split},
+                      {"split_scratches", byAxes.splitScratches},
+                      {"joined_defects", byAxes.joined},
+                      {"merged_defects_by_position", byPositions.merged},
+                      {"split_defects_by_position", byPositions.split},
+                      {"joined_defects_by_position", byPositions.joined},
                       {"part", part},
                       {"strategy", "default"},
                       {"detections", static_cast<int>(paperErr.size())},

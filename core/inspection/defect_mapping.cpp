@@ -1,6 +1,7 @@
 #include "core/inspection/defect_mapping.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace specscan::core {
@@ -69,6 +70,17 @@ Result<MappedDefect> mapDetection(const PassGeometry& pass, const RayCaster& cas
     const double cx = detection.centreX, cy = detection.centreY;
     d.sizeM = std::max(span(cx - r, cy, cx + r, cy), span(cx, cy - r, cx, cy + r));
   }
+  d.endA = d.endB = d.position;
+  if (detection.defectClass == DefectClass::kScratch && detection.orientedBox.length > 0.0) {
+    const Detection::OrientedBox& o = detection.orientedBox;
+    const double hx = 0.5 * o.length * std::cos(o.angle), hy = 0.5 * o.length * std::sin(o.angle);
+    auto a = mapPixelExact(pass, caster, mesh, o.cx - hx, o.cy - hy);
+    auto e = mapPixelExact(pass, caster, mesh, o.cx + hx, o.cy + hy);
+    if (a && e) {
+      d.endA = a->position;
+      d.endB = e->position;
+    }
+  }
   if (d.sizeM <= 0.0) {
     std::vector<Eigen::Vector3d> corners;
     for (double x : {static_cast<double>(b.x), static_cast<double>(b.right() - 1)})
@@ -83,7 +95,39 @@ Result<MappedDefect> mapDetection(const PassGeometry& pass, const RayCaster& cas
   return d;
 }
 
-std::vector<MappedDefect> mergeDefects(const std::vector<MappedDefect>& defects, double distanceM) {
+namespace {
+
+// Distance between segments [p0, p1] and [q0, q1] (either may be a point).
+double segmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
+                       const Eigen::Vector3d& q1) {
+  const Eigen::Vector3d u = p1 - p0, v = q1 - q0, w = p0 - q0;
+  const double a = u.squaredNorm(), b = u.dot(v), c = v.squaredNorm(), d = u.dot(w), e = v.dot(w);
+  auto clamp01 = [](double t) { return std::clamp(t, 0.0, 1.0); };
+  double s = 0.0, t = 0.0;
+  const double den = a * c - b * b;
+  if (a <= 0.0 && c <= 0.0) return w.norm();
+  if (a <= 0.0) {
+    t = clamp01(e / c);
+  } else if (c <= 0.0) {
+    s = clamp01(-d / a);
+  } else {
+    s = den > 1e-18 * a * c ? clamp01((b * e - c * d) / den) : 0.0;
+    t = (b * s + e) / c;
+    if (t < 0.0) {
+      t = 0.0;
+      s = clamp01(-d / a);
+    } else if (t > 1.0) {
+      t = 1.0;
+      s = clamp01((b - d) / a);
+    }
+  }
+  return (w + s * u - t * v).norm();
+}
+
+}  // namespace
+
+std::vector<MappedDefect> mergeDefects(const std::vector<MappedDefect>& defects, double distanceM,
+                                       double scratchOffsetM) {
   const size_t n = defects.size();
   std::vector<size_t> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
@@ -92,10 +136,26 @@ std::vector<MappedDefect> mergeDefects(const std::vector<MappedDefect>& defects,
     return i;
   };
   const double d2 = distanceM * distanceM;
+  const double cosMax = std::cos(30.0 * M_PI / 180.0);
+  auto oneDefect = [&](const MappedDefect& a, const MappedDefect& b) {
+    if (a.defectClass == DefectClass::kScratch && b.defectClass == DefectClass::kScratch) {
+      const Eigen::Vector3d ua = a.endB - a.endA, ub = b.endB - b.endA;
+      const bool longA = ua.norm() >= distanceM, longB = ub.norm() >= distanceM;
+      if (longA && longB)
+        return std::abs(ua.normalized().dot(ub.normalized())) >= cosMax &&
+               segmentDistance(a.endA, a.endB, b.endA, b.endB) < scratchOffsetM;
+      if (longA || longB) {
+        const MappedDefect& l = longA ? a : b;
+        const MappedDefect& s = longA ? b : a;
+        return segmentDistance(l.endA, l.endB, s.position, s.position) < scratchOffsetM;
+      }
+    }
+    return (a.position - b.position).squaredNorm() < d2;
+  };
   // O(n^2) is fine for the defects of one part (tens to a few thousand); a grid would serve more.
   for (size_t i = 0; i < n; ++i)
     for (size_t j = i + 1; j < n; ++j)
-      if ((defects[i].position - defects[j].position).squaredNorm() < d2) parent[find(i)] = find(j);
+      if (oneDefect(defects[i], defects[j])) parent[find(i)] = find(j);
   std::vector<std::vector<size_t>> groups(n);
   for (size_t i = 0; i < n; ++i) groups[find(i)].push_back(i);
   std::vector<MappedDefect> out;
@@ -118,6 +178,23 @@ std::vector<MappedDefect> mergeDefects(const std::vector<MappedDefect>& defects,
       m.detections.insert(m.detections.end(), d.detections.begin(), d.detections.end());
     }
     m.position /= weights;
+    // A scratch's extent: the two farthest of its pieces' ends.
+    m.endA = m.endB = m.position;
+    std::vector<Eigen::Vector3d> ends;
+    for (size_t i : g)
+      if (defects[i].defectClass == DefectClass::kScratch) {
+        ends.push_back(defects[i].endA);
+        ends.push_back(defects[i].endB);
+      }
+    double farthest = -1.0;
+    for (size_t i = 0; i < ends.size(); ++i)
+      for (size_t j = i + 1; j < ends.size(); ++j)
+        if ((ends[i] - ends[j]).norm() > farthest) {
+          farthest = (ends[i] - ends[j]).norm();
+          m.endA = ends[i];
+          m.endB = ends[j];
+        }
+    m.sizeM = std::max(m.sizeM, farthest);
     if (m.normal.norm() > 0) m.normal.normalize();
     m.score = defects[best].score;
     m.defectClass = defects[best].defectClass;

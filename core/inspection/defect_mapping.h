@@ -58,6 +58,9 @@ struct MappedDefect {
   double score = 0.0;
   std::vector<int> passes;      ///< passes (indices) it was seen in
   std::vector<int> detections;  ///< indices of the detections it came from (in the caller's list)
+  /// A scratch's long axis on the part (part frame, m): the ends of its detection's oriented box, or of all
+  /// the pieces merged into it. Both equal `position` for any other defect, and where an end's ray misses.
+  Eigen::Vector3d endA = Eigen::Vector3d::Zero(), endB = Eigen::Vector3d::Zero();
 };
 
 /// Maps a detection by exact mapping: its position is its box's centre, or for a dent with a fitted circle
@@ -67,9 +70,14 @@ struct MappedDefect {
 Result<MappedDefect> mapDetection(const PassGeometry& pass, const RayCaster& caster, const Mesh& mesh,
                                   const Detection& detection, int passIndex, int detectionIndex);
 
-/// Merges defects closer than `distanceM` (single linkage) into one: score-weighted position, the largest
-/// size and score, the class of the highest-scoring member, the union of passes and detections.
-/// Deterministic.
-std::vector<MappedDefect> mergeDefects(const std::vector<MappedDefect>& defects, double distanceM);
+/// Merges the detections of one physical defect (single linkage) into one: score-weighted position, the
+/// largest size and score, the class of the highest-scoring member, the union of passes and detections, and
+/// for scratches the two farthest ends of the pieces (the size at least their distance). Two scratches are
+/// one where their long axes come within `scratchOffsetM` of each other and run within 30 degrees of one
+/// direction (the pieces of a long scratch that overlapping passes each see in part; crossing scratches
+/// stay apart); a scratch shorter than `distanceM` joins a scratch whose axis passes within `scratchOffsetM`
+/// of its centre. Any other pair is one where their positions are closer than `distanceM`. Deterministic.
+std::vector<MappedDefect> mergeDefects(const std::vector<MappedDefect>& defects, double distanceM,
+                                       double scratchOffsetM = 0.0005);
 
 }  // namespace specscan::core

@@ -859,6 +859,7 @@ void ScanRun::run() {
       if (!d.defect.hasPosition) continue;
       core::MappedDefect m;
       m.position = d.defect.position;
+      m.endA = m.endB = m.position;  // the record keeps no axis: merged with the new ones by position
       m.normal = d.defect.normal;
       m.sizeM = d.defect.sizeMm * 1e-3;
       m.defectClass = parseClass(d.defect.defectClass);

@@ -156,6 +156,73 @@ class TestDefectMapping : public QObject {
     QVERIFY(fallback.ok());
     QVERIFY((fallback->position - mapPixelPaper(pass, 929.5, 399.5)).norm() < 1e-7);
   }
+  // A scratch's mapped axis runs between its oriented box's ends.
+  void scratchAxisIsMapped() {
+    const Mesh m = plate(0.1);
+    auto caster = RayCaster::build(m);
+    PassGeometry pass;
+    pass.T_part_camera =
+        constantSpeedPass(lookingDown(pass.optics, {0, 0, 0}), 0.05, pass.optics.lineRateHz(0.05));
+    Detection d;
+    d.box = PixelBox{900, 100, 201, 9};
+    d.defectClass = DefectClass::kScratch;
+    d.orientedBox = {1000.0, 104.0, 200.0, 8.0, 0.0};
+    auto mapped = mapDetection(pass, *caster, m, d, 0, 0);
+    QVERIFY(mapped.ok());
+    QVERIFY((mapped->endA - mapPixelPaper(pass, 900.0, 104.0)).norm() < 1e-7);
+    QVERIFY((mapped->endB - mapPixelPaper(pass, 1100.0, 104.0)).norm() < 1e-7);
+    d.defectClass = DefectClass::kPit;  // any other class: no axis
+    auto pit = mapDetection(pass, *caster, m, d, 0, 0);
+    QVERIFY(pit.ok());
+    QVERIFY(pit->endA == pit->position && pit->endB == pit->position);
+  }
+
+  // Pieces of one long scratch that overlapping passes each see in part are one defect; crossing and
+  // parallel scratches, and a dent on a scratch, are not.
+  void scratchPiecesMergeByTheirAxes() {
+    auto scratch = [](Eigen::Vector3d a, Eigen::Vector3d b, int id) {
+      MappedDefect d;
+      d.position = 0.5 * (a + b);
+      d.normal = Eigen::Vector3d::UnitZ();
+      d.endA = a;
+      d.endB = b;
+      d.sizeM = (b - a).norm();
+      d.defectClass = DefectClass::kScratch;
+      d.score = 0.5;
+      d.passes = {id};
+      d.detections = {id};
+      return d;
+    };
+    const double mm = 1e-3;
+    // A 12 mm scratch along x seen as 0-7 mm and 5-12 mm (centres 5 mm apart), 0.1 mm apart laterally.
+    const MappedDefect a = scratch({0, 0, 0}, {7 * mm, 0, 0}, 0);
+    const MappedDefect b = scratch({5 * mm, 0.1 * mm, 0}, {12 * mm, 0.1 * mm, 0}, 1);
+    auto merged = mergeDefects({a, b}, 2 * mm);
+    QCOMPARE(merged.size(), size_t(1));
+    QVERIFY(std::abs(merged[0].sizeM - (b.endB - a.endA).norm()) < 1e-12);
+    QVERIFY(std::abs((merged[0].endB - merged[0].endA).norm() - merged[0].sizeM) < 1e-12);
+    QCOMPARE(merged[0].detections, (std::vector<int>{0, 1}));
+    // The same pieces merged by their positions alone (5 mm apart) stay two.
+    MappedDefect pa = a, pb = b;
+    pa.endA = pa.endB = pa.position;
+    pb.endA = pb.endB = pb.position;
+    QCOMPARE(mergeDefects({pa, pb}, 2 * mm).size(), size_t(2));
+    // A short piece (1 mm) on the long axis, 3 mm from its centre, joins it.
+    const MappedDefect shortPiece = scratch({6 * mm, 0.05 * mm, 0}, {7 * mm, 0.05 * mm, 0}, 2);
+    QCOMPARE(mergeDefects({a, shortPiece}, 2 * mm).size(), size_t(1));
+    // A scratch crossing at 90 degrees, one running parallel 1 mm away: three defects.
+    const MappedDefect crossing = scratch({3 * mm, -4 * mm, 0}, {3 * mm, 4 * mm, 0}, 3);
+    const MappedDefect parallel = scratch({0, 1 * mm, 0}, {7 * mm, 1 * mm, 0}, 4);
+    QCOMPARE(mergeDefects({a, crossing, parallel}, 2 * mm).size(), size_t(3));
+    // A dent whose centre lies on the scratch, 3 mm from the scratch's centre: two.
+    MappedDefect dent;
+    dent.position = Eigen::Vector3d(6.5 * mm, 0, 0);
+    dent.normal = Eigen::Vector3d::UnitZ();
+    dent.endA = dent.endB = dent.position;
+    dent.defectClass = DefectClass::kPit;
+    dent.detections = {5};
+    QCOMPARE(mergeDefects({a, dent}, 2 * mm).size(), size_t(2));
+  }
 };
 
 QTEST_GUILESS_MAIN(TestDefectMapping)

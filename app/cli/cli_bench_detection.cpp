@@ -423,6 +423,8 @@ int simulatedScans(const SimOptions& opt) {
     // Diagnostics: false positives centred on a true defect (fragments, second detections) and misses whose
     // peak is less than the default strategy's minimum contrast above the frame's background.
     std::map<int, int> fpOnDefect, fnFaint;
+    // The class of each matched detection against its true defect's type (scratch -> scratch, dent -> pit).
+    std::map<int, int> classRight, classMatched, dentsAsScratch, scratchesAsPit;
     int truthInvisible = 0;
     std::vector<double> exactErr, paperErr;
     std::vector<core::MappedDefect> mapped;  // every matched detection, for the merge across passes
@@ -565,6 +567,15 @@ int simulatedScans(const SimOptions& opt) {
             if (ev.truthOfDetection[i] < 0 && id >= 0 &&
                 std::find(regionDefect.begin(), regionDefect.end(), id) != regionDefect.end())
               ++fpOnDefect[int(s)];
+            if (ev.truthOfDetection[i] < 0) continue;
+            const core::DefectType t = defects->defects[regionDefect[ev.truthOfDetection[i]]].type;
+            const core::DefectClass c = kept[i].defectClass;
+            ++classMatched[int(s)];
+            if ((t == core::DefectType::kScratch && c == core::DefectClass::kScratch) ||
+                (t == core::DefectType::kDent && c == core::DefectClass::kPit))
+              ++classRight[int(s)];
+            if (t == core::DefectType::kDent && c == core::DefectClass::kScratch) ++dentsAsScratch[int(s)];
+            if (t == core::DefectType::kScratch && c == core::DefectClass::kPit) ++scratchesAsPit[int(s)];
           }
           for (size_t r = 0; r < truth.regions.size(); ++r)
             if (ev.detectionOfTruth[r] < 0 && regionPeak[r] < background + 12.0) ++fnFaint[int(s)];
@@ -721,26 +732,31 @@ int simulatedScans(const SimOptions& opt) {
                                     {"f1", c.f1()}});
         }
         const core::DetectionCounts& c = total[int(s)];
-        printJsonLine(QJsonObject{{"case", "simulated"},
-                                  {"part", part},
-                                  {"region", "all"},
-                                  {"strategy", core::strategyName(s)},
-                                  {"tp", c.tp},
-                                  {"fp", c.fp},
-                                  {"fn", c.fn},
-                                  {"precision", c.precision()},
-                                  {"recall", c.recall()},
-                                  {"f1", c.f1()},
-                                  {"dust_detections", dustDetections[int(s)]},
-                                  {"fp_on_defect", fpOnDefect[int(s)]},
-                                  {"fn_faint", fnFaint[int(s)]},
-                                  {"truth_unlit", truthInvisible},
-                                  {"defects", static_cast<int>(defects->size())},
-                                  {"seed", static_cast<qint64>(opt.seed)},
-                                  {"passes_rendered", static_cast<int>(selected.size())},
-                                  {"passes", static_cast<int>(tour.order.size())},
-                                  {"megapixels", mpx},
-                                  {"seconds", seconds}});
+        printJsonLine(
+            QJsonObject{{"case", "simulated"},
+                        {"part", part},
+                        {"region", "all"},
+                        {"strategy", core::strategyName(s)},
+                        {"tp", c.tp},
+                        {"fp", c.fp},
+                        {"fn", c.fn},
+                        {"precision", c.precision()},
+                        {"recall", c.recall()},
+                        {"f1", c.f1()},
+                        {"dust_detections", dustDetections[int(s)]},
+                        {"fp_on_defect", fpOnDefect[int(s)]},
+                        {"class_agreement",
+                         classMatched[int(s)] > 0 ? double(classRight[int(s)]) / classMatched[int(s)] : 0.0},
+                        {"dents_as_scratch", dentsAsScratch[int(s)]},
+                        {"scratches_as_pit", scratchesAsPit[int(s)]},
+                        {"fn_faint", fnFaint[int(s)]},
+                        {"truth_unlit", truthInvisible},
+                        {"defects", static_cast<int>(defects->size())},
+                        {"seed", static_cast<qint64>(opt.seed)},
+                        {"passes_rendered", static_cast<int>(selected.size())},
+                        {"passes", static_cast<int>(tour.order.size())},
+                        {"megapixels", mpx},
+                        {"seconds", seconds}});
       }
     }
     // The run's merge across passes (ScanRun's distance): a true defect should be one merged defect. Beside

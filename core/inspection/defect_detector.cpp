@@ -118,6 +118,9 @@ DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy) 
     // Scratches across broad highlights (bottle pass 1193 at seed 22, mirror pass 492 at seed 5) were
     // rejected with them.
     p.splitBrightStrokeOnShading = true;
+    // Dents beside broad highlights at the frame's side (mirror pass 1595 at seed 41, 590 at seed 43) were
+    // rejected with them.
+    p.splitDentOnShading = true;
     p.maxPeakRatioAcross = 1.6;
     // Highlights of the mouse's surface (passes 144 and 632 at seeds 2, 5, 11-13) measured sharpness
     // 0.19-0.21 and peak ratio 1.65-2.0; true elongated regions under 0.23 (dents cut by the frame or seen
@@ -189,6 +192,8 @@ Result<void> validateParams(const DetectorParams& p) {
     return bad("mergeRadialSpreadRatio must be in [0, 10]");
   if (!(p.splitBrightStrokeSharpness >= 0.0 && p.splitBrightStrokeSharpness <= 10.0))
     return bad("splitBrightStrokeSharpness must be in [0, 10]");
+  if (p.splitDentOnShading && p.splitBlobRadiusPx == 0)
+    return bad("splitDentOnShading needs splitBlobRadiusPx (the smallest dent's radius)");
   if (p.splitBrightStrokeGrey > 0.0 && p.splitBlobRadiusPx == 0)
     return bad("splitBrightStrokeGrey needs splitBlobRadiusPx (the stroke's width limit)");
   if (!(p.mergeSolidApartRatio >= 0.0 && p.mergeSolidApartRatio <= 1.0))
@@ -1392,6 +1397,179 @@ std::vector<std::vector<cv::Point>> splitBrightStroke(const cv::Mat& region, con
   return {dent, line};
 }
 
+// A dent's outline is the rim of a round hollow: its centre is the centre of the circle through the
+// outline's points, which holds where the image's side (the line's end, the pass's first or last line)
+// cuts the dent and the box's centre does not. Points are taken every 2 px along the outline's edges, the
+// edges lying along a side left out. Algebraic (Kasa) fit, then Gauss-Newton on the distances to the circle
+// (the algebraic fit draws a short arc's circle too small), in rounds that keep the points near the circle.
+// The fit is refused, and the box's centre kept, when too few points or too small a share of them are
+// kept, they span too short an arc or stray from the circle, or the circle is far larger than the region.
+struct Circle {
+  double cx = 0.0, cy = 0.0, r = 0.0;
+  double span = 0.0;  ///< radians of arc the kept points span
+};
+constexpr int kCircleRounds = 3;
+constexpr double kCircleInlierPx = 2.0;
+constexpr double kCircleMaxRmsPx = 3.0, kCircleMinSpanRad = 0.15, kCircleMaxRadiusRatio = 10.0,
+                 kCircleMinShare = 0.6;
+
+// The circle through `pts` (see above); nullopt where refused. `extent`: the region's longer box side.
+std::optional<Circle> fitCircle(std::vector<Eigen::Vector2d> pts, double extent,
+                                double maxRmsPx = kCircleMaxRmsPx, double minSpanRad = kCircleMinSpanRad) {
+  constexpr size_t kMinPoints = 12;
+  if (pts.size() < kMinPoints) return std::nullopt;
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& q : pts) mean += q;
+  mean /= static_cast<double>(pts.size());
+  for (auto& q : pts) q -= mean;  // about the mean, for conditioning
+  // Kasa: x^2 + y^2 + D x + E y + F = 0.
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+  for (const auto& q : pts) {
+    const Eigen::Vector3d row(q.x(), q.y(), 1.0);
+    A += row * row.transpose();
+    rhs -= row * q.squaredNorm();
+  }
+  const Eigen::Vector3d def = A.ldlt().solve(rhs);
+  if (!def.allFinite()) return std::nullopt;
+  Eigen::Vector2d centre(-0.5 * def[0], -0.5 * def[1]);
+  const double r2 = centre.squaredNorm() - def[2];
+  if (!(r2 > 0.0)) return std::nullopt;
+  double r = std::sqrt(r2);
+  // Rounds of: the points near the circle (a scratch or a highlight joined to the dent strays from it),
+  // then Gauss-Newton on their distances.
+  std::vector<char> inlier(pts.size(), 1);
+  std::vector<double> res(pts.size());
+  size_t nIn = pts.size();
+  for (int round = 0; round < kCircleRounds; ++round) {
+    for (int it = 0; it < 10; ++it) {
+      Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d Jtr = Eigen::Vector3d::Zero();
+      for (size_t i = 0; i < pts.size(); ++i) {
+        if (!inlier[i]) continue;
+        const Eigen::Vector2d v = pts[i] - centre;
+        const double dist = v.norm();
+        if (dist < 1e-9) continue;
+        const Eigen::Vector3d J(-v.x() / dist, -v.y() / dist, -1.0);
+        JtJ += J * J.transpose();
+        Jtr += J * (dist - r);
+      }
+      const Eigen::Vector3d step = JtJ.ldlt().solve(-Jtr);
+      if (!step.allFinite()) return std::nullopt;
+      centre += step.head<2>();
+      r += step[2];
+      if (step.norm() < 1e-3) break;
+    }
+    if (!(r > 0.0)) return std::nullopt;
+    for (size_t i = 0; i < pts.size(); ++i) res[i] = std::abs((pts[i] - centre).norm() - r);
+    std::vector<double> sorted = res;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2),
+                     sorted.end());
+    const double cut = std::max(kCircleInlierPx, 2.5 * sorted[sorted.size() / 2]);
+    nIn = 0;
+    for (size_t i = 0; i < pts.size(); ++i) {
+      inlier[i] = res[i] <= cut;
+      nIn += inlier[i] ? 1 : 0;
+    }
+    if (nIn < kMinPoints) return std::nullopt;
+  }
+  // Residual and the arc the points span (the largest angular gap between neighbours, around the centre).
+  double ss = 0.0;
+  std::vector<double> angles;
+  angles.reserve(nIn);
+  for (size_t i = 0; i < pts.size(); ++i) {
+    if (!inlier[i]) continue;
+    ss += res[i] * res[i];
+    const Eigen::Vector2d v = pts[i] - centre;
+    angles.push_back(std::atan2(v.y(), v.x()));
+  }
+  const double rms = std::sqrt(ss / static_cast<double>(nIn));
+  std::sort(angles.begin(), angles.end());
+  double gap = angles.front() + 2.0 * CV_PI - angles.back();
+  for (size_t i = 1; i < angles.size(); ++i) gap = std::max(gap, angles[i] - angles[i - 1]);
+  const double span = 2.0 * CV_PI - gap;
+  const double share = static_cast<double>(nIn) / static_cast<double>(pts.size());
+  if (rms > maxRmsPx || span < minSpanRad || r > kCircleMaxRadiusRatio * extent || share < kCircleMinShare)
+    return std::nullopt;
+  return Circle{centre.x() + mean.x(), centre.y() + mean.y(), r, span};
+}
+
+// The circle of a detection's outline: points every 2 px along its edges, those lying along the image's
+// sides left out.
+std::optional<Circle> fitOutlineCircle(const Detection& d, int width, int height) {
+  constexpr double kStepPx = 2.0;
+  const std::vector<PixelPoint>& c = d.contour;
+  if (c.size() < 3) return std::nullopt;
+  auto onSide = [&](const PixelPoint& a, const PixelPoint& b) {
+    return (a.x == b.x && (a.x <= 0 || a.x >= width - 1)) || (a.y == b.y && (a.y <= 0 || a.y >= height - 1));
+  };
+  std::vector<Eigen::Vector2d> pts;
+  for (size_t i = 0; i < c.size(); ++i) {
+    const PixelPoint& a = c[i];
+    const PixelPoint& b = c[(i + 1) % c.size()];
+    if (onSide(a, b)) continue;
+    const Eigen::Vector2d pa(a.x, a.y), pb(b.x, b.y);
+    const int n = std::max(1, static_cast<int>(std::ceil((pb - pa).norm() / kStepPx)));
+    for (int k = 0; k < n; ++k) pts.push_back(pa + (pb - pa) * (static_cast<double>(k) / n));
+  }
+  return fitCircle(std::move(pts), std::max(d.box.width, d.box.height));
+}
+
+// A dent inside a region rejected as a highlight (see DetectorParams::splitDentOnShading): the outline
+// points (every pixel of `contour`, window coordinates) whose grey-level gradient is at least half the
+// steepest's, off the image's sides, fitted by one circle. Returns the region's pixels (region
+// coordinates) inside it, or nothing.
+std::vector<cv::Point> dentOnShading(const cv::Mat& region, const cv::Rect& rect,
+                                     const std::vector<cv::Point>& contour, const cv::Mat& smooth8,
+                                     bool imageTop, bool imageBottom, const DetectorParams& p) {
+  constexpr double kMinGradient = 4.0;  // grey levels per pixel: below it nothing is a rim
+  constexpr double kMinSpanRad = 1.0;
+  // Highlights cut into bands hold steep arcs of 27-40 px radius (bottle passes 58 and 928 at seeds 42 and
+  // 43); the dents beside highlights measured 170-185 px.
+  constexpr int kMinRadiusBlobs = 4;
+  const int W = smooth8.cols, H = smooth8.rows;
+  std::vector<std::pair<cv::Point, float>> steep;
+  float top = 0.0f;
+  for (size_t i = 0; i < contour.size(); ++i) {
+    const cv::Point a = contour[i], b = contour[(i + 1) % contour.size()];
+    const int n = std::max(std::abs(b.x - a.x), std::abs(b.y - a.y));
+    for (int k = 0; k < std::max(1, n); ++k) {
+      const cv::Point q = n > 0 ? a + (b - a) * k / n : a;
+      if (q.x < 3 || q.x >= W - 3 || q.y < 1 || q.y >= H - 1) continue;
+      if ((imageTop && q.y < 3) || (imageBottom && q.y >= H - 3)) continue;
+      const float gx =
+          0.5f * (smooth8.at<std::uint8_t>(q.y, q.x + 1) - smooth8.at<std::uint8_t>(q.y, q.x - 1));
+      const float gy =
+          0.5f * (smooth8.at<std::uint8_t>(q.y + 1, q.x) - smooth8.at<std::uint8_t>(q.y - 1, q.x));
+      const float g = std::sqrt(gx * gx + gy * gy);
+      steep.emplace_back(q, g);
+      top = std::max(top, g);
+    }
+  }
+  if (top < kMinGradient) return {};
+  std::vector<Eigen::Vector2d> pts;
+  for (const auto& [q, g] : steep)
+    if (g >= 0.5f * top && g >= kMinGradient) pts.emplace_back(q.x, q.y);
+  const auto c = fitCircle(std::move(pts), std::max(rect.width, rect.height), 2.0, kMinSpanRad);
+  if (!c || c->r < kMinRadiusBlobs * p.splitBlobRadiusPx) return {};
+  std::vector<cv::Point> inside;
+  const double r2 = (c->r + 2.0) * (c->r + 2.0);
+  int total = 0;
+  for (int y = 0; y < region.rows; ++y) {
+    const std::uint8_t* m = region.ptr<std::uint8_t>(y);
+    for (int x = 0; x < region.cols; ++x) {
+      if (!m[x]) continue;
+      ++total;
+      const double dx = rect.x + x - c->cx, dy = rect.y + y - c->cy;
+      if (dx * dx + dy * dy <= r2) inside.emplace_back(x, y);
+    }
+  }
+  const double minArea = 4.0 * p.splitBlobRadiusPx * p.splitBlobRadiusPx;
+  if (static_cast<double>(inside.size()) < minArea || inside.size() * 10 > static_cast<size_t>(total) * 9)
+    return {};
+  return inside;
+}
+
 std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imageHeight, int ownY0, int ownY1,
                                       const DetectorParams& p) {
   const cv::Mat src8 = to8bit(src, p.mono16Shift);
@@ -1560,6 +1738,39 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
     // splitBrightStrokeOnShading the stroke above the region's broad level is kept as a detection and the
     // rest dropped; otherwise the region is kept as a bridge (mergeThroughShading) or dropped.
     auto reject = [&](Detection& det, bool bridge) {
+      if (p.splitDentOnShading && bright && judged) {
+        const std::vector<cv::Point> dent =
+            dentOnShading(region, rect, contours[i], smooth, windowY0 == 0, windowY0 + h >= imageHeight, p);
+        if (!dent.empty()) {
+          Detection part = partOf(det, dent, nullptr);
+          // Judged alone: its outline must be as steep as any region's (a cut one's limit where cut).
+          const cv::Rect pr(part.box.x, part.box.y - windowY0, part.box.width, part.box.height);
+          const cv::Rect proi =
+              (pr + cv::Size(2 * kOutlineBand, 2 * kOutlineBand) - cv::Point(kOutlineBand, kOutlineBand)) &
+              cv::Rect(0, 0, w, h);
+          cv::Mat pf = cv::Mat::zeros(proi.size(), CV_8U);
+          for (const cv::Point& q : dent) pf.at<std::uint8_t>(q + rect.tl() - proi.tl()) = 255;
+          // Its level is the median over its pixels: the highlight may cover part of the dent and saturate.
+          std::vector<std::uint8_t> levels;
+          levels.reserve(dent.size());
+          for (const cv::Point& q : dent) levels.push_back(smooth.at<std::uint8_t>(q + rect.tl()));
+          std::nth_element(levels.begin(), levels.begin() + static_cast<std::ptrdiff_t>(levels.size() / 2),
+                           levels.end());
+          const int pcx = std::min((pr.x + pr.width / 2) / f, ncx - 1);
+          const int pcy = std::min((pr.y + pr.height / 2) / f, ncy - 1);
+          const double level = levels[levels.size() / 2] - bg8.at<std::uint8_t>(pcy, pcx);
+          part.edgeSharpness = outlineGradient(pf, proi, smooth, windowY0 == 0, windowY0 + h >= imageHeight) /
+                               std::max(1.0, level);
+          const bool partCut = pr.x == 0 || pr.x + pr.width >= w;
+          const double limit = partCut && p.minEdgeSharpnessCut > 0.0
+                                   ? std::min(p.minEdgeSharpness, p.minEdgeSharpnessCut)
+                                   : p.minEdgeSharpness;
+          if (part.edgeSharpness >= limit) {
+            out.push_back(std::move(part));
+            return;
+          }
+        }
+      }
       if (p.splitBrightStrokeOnShading && p.splitBrightStrokeGrey > 0.0 && judged) {
         const auto lines = splitBrightStroke(region, smooth(rect), p.splitBrightStrokeGrey, p);
         if (lines.size() == 2) {
@@ -1960,121 +2171,6 @@ double clamp01(double v) {
 }  // namespace
 
 namespace detail {
-
-namespace {
-
-// A dent's outline is the rim of a round hollow: its centre is the centre of the circle through the
-// outline's points, which holds where the image's side (the line's end, the pass's first or last line)
-// cuts the dent and the box's centre does not. Points are taken every 2 px along the outline's edges, the
-// edges lying along a side left out. Algebraic (Kasa) fit, then Gauss-Newton on the distances to the circle
-// (the algebraic fit draws a short arc's circle too small), in rounds that keep the points near the circle.
-// The fit is refused, and the box's centre kept, when too few points or too small a share of them are
-// kept, they span too short an arc or stray from the circle, or the circle is far larger than the region.
-struct Circle {
-  double cx = 0.0, cy = 0.0, r = 0.0;
-};
-constexpr int kCircleRounds = 3;
-constexpr double kCircleInlierPx = 2.0;
-constexpr double kCircleMaxRmsPx = 3.0, kCircleMinSpanRad = 0.15, kCircleMaxRadiusRatio = 10.0,
-                 kCircleMinShare = 0.6;
-
-std::optional<Circle> fitOutlineCircle(const Detection& d, int width, int height) {
-  constexpr double kStepPx = 2.0;
-  constexpr size_t kMinPoints = 12;
-  const std::vector<PixelPoint>& c = d.contour;
-  if (c.size() < 3) return std::nullopt;
-  auto onSide = [&](const PixelPoint& a, const PixelPoint& b) {
-    return (a.x == b.x && (a.x <= 0 || a.x >= width - 1)) || (a.y == b.y && (a.y <= 0 || a.y >= height - 1));
-  };
-  std::vector<Eigen::Vector2d> pts;
-  for (size_t i = 0; i < c.size(); ++i) {
-    const PixelPoint& a = c[i];
-    const PixelPoint& b = c[(i + 1) % c.size()];
-    if (onSide(a, b)) continue;
-    const Eigen::Vector2d pa(a.x, a.y), pb(b.x, b.y);
-    const int n = std::max(1, static_cast<int>(std::ceil((pb - pa).norm() / kStepPx)));
-    for (int k = 0; k < n; ++k) pts.push_back(pa + (pb - pa) * (static_cast<double>(k) / n));
-  }
-  if (pts.size() < kMinPoints) return std::nullopt;
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (const auto& q : pts) mean += q;
-  mean /= static_cast<double>(pts.size());
-  for (auto& q : pts) q -= mean;  // about the mean, for conditioning
-  // Kasa: x^2 + y^2 + D x + E y + F = 0.
-  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
-  for (const auto& q : pts) {
-    const Eigen::Vector3d row(q.x(), q.y(), 1.0);
-    A += row * row.transpose();
-    rhs -= row * q.squaredNorm();
-  }
-  const Eigen::Vector3d def = A.ldlt().solve(rhs);
-  if (!def.allFinite()) return std::nullopt;
-  Eigen::Vector2d centre(-0.5 * def[0], -0.5 * def[1]);
-  const double r2 = centre.squaredNorm() - def[2];
-  if (!(r2 > 0.0)) return std::nullopt;
-  double r = std::sqrt(r2);
-  // Rounds of: the points near the circle (a scratch or a highlight joined to the dent strays from it),
-  // then Gauss-Newton on their distances.
-  std::vector<char> inlier(pts.size(), 1);
-  std::vector<double> res(pts.size());
-  size_t nIn = pts.size();
-  for (int round = 0; round < kCircleRounds; ++round) {
-    for (int it = 0; it < 10; ++it) {
-      Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
-      Eigen::Vector3d Jtr = Eigen::Vector3d::Zero();
-      for (size_t i = 0; i < pts.size(); ++i) {
-        if (!inlier[i]) continue;
-        const Eigen::Vector2d v = pts[i] - centre;
-        const double dist = v.norm();
-        if (dist < 1e-9) continue;
-        const Eigen::Vector3d J(-v.x() / dist, -v.y() / dist, -1.0);
-        JtJ += J * J.transpose();
-        Jtr += J * (dist - r);
-      }
-      const Eigen::Vector3d step = JtJ.ldlt().solve(-Jtr);
-      if (!step.allFinite()) return std::nullopt;
-      centre += step.head<2>();
-      r += step[2];
-      if (step.norm() < 1e-3) break;
-    }
-    if (!(r > 0.0)) return std::nullopt;
-    for (size_t i = 0; i < pts.size(); ++i) res[i] = std::abs((pts[i] - centre).norm() - r);
-    std::vector<double> sorted = res;
-    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2),
-                     sorted.end());
-    const double cut = std::max(kCircleInlierPx, 2.5 * sorted[sorted.size() / 2]);
-    nIn = 0;
-    for (size_t i = 0; i < pts.size(); ++i) {
-      inlier[i] = res[i] <= cut;
-      nIn += inlier[i] ? 1 : 0;
-    }
-    if (nIn < kMinPoints) return std::nullopt;
-  }
-  // Residual and the arc the points span (the largest angular gap between neighbours, around the centre).
-  double ss = 0.0;
-  std::vector<double> angles;
-  angles.reserve(nIn);
-  for (size_t i = 0; i < pts.size(); ++i) {
-    if (!inlier[i]) continue;
-    ss += res[i] * res[i];
-    const Eigen::Vector2d v = pts[i] - centre;
-    angles.push_back(std::atan2(v.y(), v.x()));
-  }
-  const double rms = std::sqrt(ss / static_cast<double>(nIn));
-  std::sort(angles.begin(), angles.end());
-  double gap = angles.front() + 2.0 * CV_PI - angles.back();
-  for (size_t i = 1; i < angles.size(); ++i) gap = std::max(gap, angles[i] - angles[i - 1]);
-  const double span = 2.0 * CV_PI - gap;
-  const double extent = std::max(d.box.width, d.box.height);
-  const double share = static_cast<double>(nIn) / static_cast<double>(pts.size());
-  if (rms > kCircleMaxRmsPx || span < kCircleMinSpanRad || r > kCircleMaxRadiusRatio * extent ||
-      share < kCircleMinShare)
-    return std::nullopt;
-  return Circle{centre.x() + mean.x(), centre.y() + mean.y(), r};
-}
-
-}  // namespace
 
 int contextRows(const DetectorParams& p) {
   const int f = p.cellSize;

@@ -258,6 +258,12 @@ struct DetectorParams {
   /// for such a stroke too (a scratch across the highlight), which is then kept as a detection of its own
   /// and the highlight dropped. false = rejected regions are dropped whole (or kept as bridges).
   bool splitBrightStrokeOnShading = false;
+  /// A bright region the shading or glint tests reject (a highlight) is searched for a dent it holds: the
+  /// steep points of its outline (gradient at least half the steepest's) that lie on one circle of at
+  /// least 4 splitBlobRadiusPx, spanning 1 rad of arc or more. The region's part inside that circle is then
+  /// judged alone by the sharpness test and, when it passes, kept as a detection and the highlight dropped.
+  /// Needs splitBlobRadiusPx. false = rejected regions are dropped whole (or kept as bridges).
+  bool splitDentOnShading = false;
   /// Regions with Detection::peakRatio above this are specular glints, not defects, unless their outline is
   /// steep for their peak (below); 0 = off, else in [1, 100].
   double maxPeakRatio = 0.0;

@@ -274,6 +274,7 @@ class TestDefectDetector : public QObject {
     DetectorParams whole = p;
     whole.splitBlobRadiusPx = 0;
     whole.splitBrightStrokeGrey = 0.0;  // it needs the radius
+    whole.splitDentOnShading = false;   // so does this
     QCOMPARE(static_cast<int>(detect(img, whole).size()), 1);
   }
 
@@ -351,6 +352,35 @@ class TestDefectDetector : public QObject {
     Image plain = darkSurface(1024, 1024, 41);
     addLobe(plain, 500, 500, 60, 60, 120);
     QVERIFY(detect(plain, p).empty());
+  }
+
+  void dentBesideAHighlightIsFound() {
+    // A 480 x 420 px crop of the simulated mirror pass 1595 (seed 41): a dent 370 px across, cut by the
+    // line's end, with a broad saturated highlight across its lower half that runs on to the left. Dent and
+    // highlight are one region, whose soft outline the sharpness test rejects. The steep arc of the dent's
+    // rim is found on the region's outline and the part inside its circle is kept as the dent.
+    auto img = loadImage(std::string(SPECSCAN_DETECTOR_DATA_DIR) + "/dent_beside_highlight.png");
+    QVERIFY2(img.ok(), img ? "" : img.error().toString().c_str());
+    const DetectorParams p = params(DetectorStrategy::kDefault);
+    QVERIFY(p.splitDentOnShading);
+    const auto dets = detect(*img, p);
+    QCOMPARE(static_cast<int>(dets.size()), 1);
+    const PixelBox& b = dets[0].box;
+    QVERIFY2(std::abs(b.x - 110) <= 6 && std::abs(b.y - 80) <= 6 && b.right() == img->width() &&
+                 std::abs(b.height - 335) <= 8,
+             qPrintable(QString("%1 %2 %3 x %4").arg(b.x).arg(b.y).arg(b.width).arg(b.height)));
+    QVERIFY(dets[0].circleRadiusPx > 150.0);  // centred on its rim's circle
+    DetectorParams whole = p;
+    whole.splitDentOnShading = false;
+    QVERIFY(detect(*img, whole).empty());
+  }
+
+  void highlightAloneIsNotADentOnShading() {
+    // A long, broad highlight (a Gaussian lobe, sigma 50 x 600 px) running beside the frame's right side:
+    // its outline holds no steep arc, so it stays rejected.
+    Image img = darkSurface(320, 2400, 43);
+    addLobe(img, 150, 1200, 50, 600, 200);
+    QVERIFY(detect(img, params(DetectorStrategy::kDefault)).empty());
   }
 
   void dentInAFramesCornerIsFound() {
@@ -984,6 +1014,13 @@ class TestDefectDetector : public QObject {
             [](DetectorParams& q, double v) { q.splitBlobRadiusPx = static_cast<int>(v); });
     refused("splitBrightStrokeGrey", {-1.0, 256.0, std::nan(""), 24.0},  // 24 without splitBlobRadiusPx
             [](DetectorParams& q, double v) { q.splitBrightStrokeGrey = v; });
+    {
+      DetectorParams q;
+      q.splitDentOnShading = true;  // without splitBlobRadiusPx
+      const auto r = validateParams(q);
+      QVERIFY(!r.ok());
+      QVERIFY(r.error().message.find("splitDentOnShading") != std::string::npos);
+    }
     refused("mergeRadialSpreadRatio", {-0.1, 11.0, std::nan("")},
             [](DetectorParams& q, double v) { q.mergeRadialSpreadRatio = v; });
     refused("splitBrightStrokeSharpness", {-0.1, 11.0, std::nan("")},
@@ -1021,6 +1058,7 @@ class TestDefectDetector : public QObject {
     QCOMPARE(paper.splitBrightStrokeGrey, 0.0);
     QCOMPARE(paper.mergeRadialSpreadRatio, 0.0);
     QCOMPARE(paper.splitBrightStrokeOnShading, false);
+    QCOMPARE(paper.splitDentOnShading, false);
     QCOMPARE(paper.splitJunctionGap, false);
     QCOMPARE(paper.splitJunctionGap, false);
     QCOMPARE(paper.splitBrightStrokeSharpness, 0.0);

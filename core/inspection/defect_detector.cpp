@@ -121,6 +121,7 @@ DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy) 
     // Dents beside broad highlights at the frame's side (mirror pass 1595 at seed 41, 590 at seed 43) were
     // rejected with them.
     p.splitDentOnShading = true;
+    p.classifyCutDents = true;
     p.maxPeakRatioAcross = 1.6;
     // Highlights of the mouse's surface (passes 144 and 632 at seeds 2, 5, 11-13) measured sharpness
     // 0.19-0.21 and peak ratio 1.65-2.0; true elongated regions under 0.23 (dents cut by the frame or seen
@@ -1570,6 +1571,40 @@ std::vector<cv::Point> dentOnShading(const cv::Mat& region, const cv::Rect& rect
   return inside;
 }
 
+// A dent cut to a segment by the image's side (DetectorParams::classifyCutDents): its outline runs along
+// the side for most of the region's extent there, and off the side it is one arc whose circle's centre lies
+// beyond that side. A scratch crossing the side meets it with its width only; one running along the side
+// has a straight outline off it (no circle, or one far larger than the region).
+bool isCutDent(const Detection& d, int width, int height) {
+  constexpr double kMinContact = 0.7;
+  constexpr double kMaxRadiusRatio = 3.0;
+  const std::vector<PixelPoint>& c = d.contour;
+  double along[4] = {0.0, 0.0, 0.0, 0.0};  // left, right, top, bottom
+  for (size_t i = 0; i < c.size(); ++i) {
+    const PixelPoint& a = c[i];
+    const PixelPoint& b = c[(i + 1) % c.size()];
+    if (a.x == b.x && a.x <= 0) along[0] += std::abs(b.y - a.y);
+    if (a.x == b.x && a.x >= width - 1) along[1] += std::abs(b.y - a.y);
+    if (a.y == b.y && a.y <= 0) along[2] += std::abs(b.x - a.x);
+    if (a.y == b.y && a.y >= height - 1) along[3] += std::abs(b.x - a.x);
+  }
+  const int side = static_cast<int>(std::max_element(along, along + 4) - along);
+  const double span = side < 2 ? d.box.height : d.box.width;
+  if (along[side] < kMinContact * span || span < std::max(d.box.width, d.box.height)) return false;
+  const auto circle = fitOutlineCircle(d, width, height);
+  if (!circle || circle->r > kMaxRadiusRatio * span) return false;
+  switch (side) {
+    case 0:
+      return circle->cx < 0.0;
+    case 1:
+      return circle->cx > width - 1;
+    case 2:
+      return circle->cy < 0.0;
+    default:
+      return circle->cy > height - 1;
+  }
+}
+
 std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imageHeight, int ownY0, int ownY1,
                                       const DetectorParams& p) {
   const cv::Mat src8 = to8bit(src, p.mono16Shift);
@@ -2227,7 +2262,9 @@ std::vector<Detection> finalizeDetections(std::vector<Detection> raw, const Dete
       continue;
     }
     if (d.elongation >= p.scratchElongation)
-      d.defectClass = DefectClass::kScratch;
+      d.defectClass = isDefault && p.classifyCutDents && !d.clipped && isCutDent(d, imageWidth, imageHeight)
+                          ? DefectClass::kPit
+                          : DefectClass::kScratch;
     else if (d.solidity >= p.pitSolidity)
       d.defectClass = DefectClass::kPit;
     else

@@ -264,6 +264,10 @@ struct DetectorParams {
   /// judged alone by the sharpness test and, when it passes, kept as a detection and the highlight dropped.
   /// Needs splitBlobRadiusPx. false = rejected regions are dropped whole (or kept as bridges).
   bool splitDentOnShading = false;
+  /// An elongated detection the image's side cuts along its length, whose outline off that side is one arc
+  /// of a circle centred beyond the side (a dent cut to a segment), is classed a pit, not a scratch, and
+  /// centred on that circle. false = classed by its elongation alone.
+  bool classifyCutDents = false;
   /// Regions with Detection::peakRatio above this are specular glints, not defects, unless their outline is
   /// steep for their peak (below); 0 = off, else in [1, 100].
   double maxPeakRatio = 0.0;

@@ -260,6 +260,7 @@ Result<void> readDetection(const json& obj, DetectorParams& d, std::vector<std::
   SPECSCAN_TRY(r.number("split_bright_stroke_sharpness", d.splitBrightStrokeSharpness));
   SPECSCAN_TRY(r.boolean("split_bright_stroke_on_shading", d.splitBrightStrokeOnShading));
   SPECSCAN_TRY(r.boolean("split_dent_on_shading", d.splitDentOnShading));
+  SPECSCAN_TRY(r.boolean("classify_cut_dents", d.classifyCutDents));
   SPECSCAN_TRY(r.number("max_peak_ratio_across", d.maxPeakRatioAcross));
   SPECSCAN_TRY(r.number("max_peak_ratio_blunt", d.maxPeakRatioBlunt));
   SPECSCAN_TRY(r.number("blunt_edge_sharpness", d.bluntEdgeSharpness));
@@ -352,6 +353,7 @@ json detectionJson(const DetectorParams& d) {
               {"split_bright_stroke_sharpness", d.splitBrightStrokeSharpness},
               {"split_bright_stroke_on_shading", d.splitBrightStrokeOnShading},
               {"split_dent_on_shading", d.splitDentOnShading},
+              {"classify_cut_dents", d.classifyCutDents},
               {"max_peak_ratio_across", d.maxPeakRatioAcross},
               {"max_peak_ratio_blunt", d.maxPeakRatioBlunt},
               {"blunt_edge_sharpness", d.bluntEdgeSharpness},

@@ -557,6 +557,34 @@ class TestDefectDetector : public QObject {
     for (const Detection& d : detect(img, params(DetectorStrategy::kPaper))) QCOMPARE(d.circleRadiusPx, 0.0);
   }
 
+  void dentCutToASegmentIsAPit() {
+    // A dent 240 px across whose centre lies 80 px beyond the line's start shows a segment 40 x 180 px:
+    // elongated like a scratch, but its outline runs along the side and off it is one arc centred beyond
+    // the side. A scratch crossing the side and one running along it stay scratches.
+    Image img = darkSurface(1024, 1024, 13);
+    addDent(img, -80, 300, 120);
+    stroke(img, -20, 700, 300, 820, 8, 80);  // crossing the side
+    stroke(img, 2, 900, 2, 1010, 6, 80);     // along the side
+    const DetectorParams p = params(DetectorStrategy::kDefault);
+    QVERIFY(p.classifyCutDents);
+    const auto dets = detect(img, p);
+    QCOMPARE(static_cast<int>(dets.size()), 3);
+    for (const Detection& d : dets) {
+      if (d.box.y < 500) {
+        QCOMPARE(d.defectClass, DefectClass::kPit);
+        QVERIFY2(std::hypot(d.centreX + 80.0, d.centreY - 300.0) < 6.0,
+                 qPrintable(QString("%1 %2").arg(d.centreX).arg(d.centreY)));
+      } else {
+        QCOMPARE(d.defectClass, DefectClass::kScratch);
+      }
+    }
+    DetectorParams byShape = p;
+    byShape.classifyCutDents = false;
+    const auto before = detect(img, byShape);
+    QCOMPARE(static_cast<int>(before.size()), 3);
+    for (const Detection& d : before) QCOMPARE(d.defectClass, DefectClass::kScratch);
+  }
+
   void roundishRegionOffACircleKeepsItsBoxCentre() {
     // A solid square plateau is a pit, but its outline is not a circle: its centre stays its box's centre.
     Image img = darkSurface(512, 512, 9);
@@ -1059,6 +1087,7 @@ class TestDefectDetector : public QObject {
     QCOMPARE(paper.mergeRadialSpreadRatio, 0.0);
     QCOMPARE(paper.splitBrightStrokeOnShading, false);
     QCOMPARE(paper.splitDentOnShading, false);
+    QCOMPARE(paper.classifyCutDents, false);
     QCOMPARE(paper.splitJunctionGap, false);
     QCOMPARE(paper.splitJunctionGap, false);
     QCOMPARE(paper.splitBrightStrokeSharpness, 0.0);

@@ -124,6 +124,8 @@ class TestRecipe : public QObject {
     QCOMPARE(presetBack->recipe.detection.splitBrightStrokeOnShading, dark.splitBrightStrokeOnShading);
     QCOMPARE(presetBack->recipe.detection.splitDentOnShading, dark.splitDentOnShading);
     QVERIFY(dark.splitDentOnShading);
+    QCOMPARE(presetBack->recipe.detection.classifyCutDents, dark.classifyCutDents);
+    QVERIFY(dark.classifyCutDents);
     QCOMPARE(presetBack->recipe.detection.splitJunctionGap, dark.splitJunctionGap);
     QCOMPARE(presetBack->recipe.detection.splitBrightStrokeSharpness, dark.splitBrightStrokeSharpness);
     QCOMPARE(presetBack->recipe.detection.maxPeakRatioBlunt, dark.maxPeakRatioBlunt);

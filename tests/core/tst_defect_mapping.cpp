@@ -30,6 +30,14 @@ Eigen::Isometry3d lookingDown(const CameraOptics& o, const Eigen::Vector3d& over
   return T;
 }
 
+// A pass over the part's origin at 50 mm/s, the line rate giving square pixels.
+PassGeometry passOverOrigin() {
+  PassGeometry pass;
+  pass.T_part_camera =
+      constantSpeedPass(lookingDown(pass.optics, {0, 0, 0}), 0.05, pass.optics.lineRateHz(0.05));
+  return pass;
+}
+
 }  // namespace
 
 class TestDefectMapping : public QObject {
@@ -40,9 +48,7 @@ class TestDefectMapping : public QObject {
     const Mesh m = plate(0.1);
     auto caster = RayCaster::build(m);
     QVERIFY(caster.ok());
-    PassGeometry pass;
-    pass.T_part_camera =
-        constantSpeedPass(lookingDown(pass.optics, {0, 0, 0}), 0.05, pass.optics.lineRateHz(0.05));
+    const PassGeometry pass = passOverOrigin();
     for (double column : {0.0, 100.0, 1023.5, 2047.0})
       for (double line : {0.0, 10.0, 5000.0}) {
         auto exact = mapPixelExact(pass, *caster, m, column, line);
@@ -95,9 +101,7 @@ class TestDefectMapping : public QObject {
   void detectionSizeAndMerge() {
     const Mesh m = plate(0.1);
     auto caster = RayCaster::build(m);
-    PassGeometry pass;
-    pass.T_part_camera =
-        constantSpeedPass(lookingDown(pass.optics, {0, 0, 0}), 0.05, pass.optics.lineRateHz(0.05));
+    const PassGeometry pass = passOverOrigin();
     Detection d;
     d.box = PixelBox{1000, 200, 11, 11};
     d.score = 0.8;
@@ -129,9 +133,7 @@ class TestDefectMapping : public QObject {
   void fittedDentCentreAndSize() {
     const Mesh m = plate(0.1);
     auto caster = RayCaster::build(m);
-    PassGeometry pass;
-    pass.T_part_camera =
-        constantSpeedPass(lookingDown(pass.optics, {0, 0, 0}), 0.05, pass.optics.lineRateHz(0.05));
+    const PassGeometry pass = passOverOrigin();
     const double px = pass.optics.pixelFootprintM();
     Detection d;
     d.box = PixelBox{0, 300, 60, 200};  // cut by the line's start
@@ -160,9 +162,7 @@ class TestDefectMapping : public QObject {
   void scratchAxisIsMapped() {
     const Mesh m = plate(0.1);
     auto caster = RayCaster::build(m);
-    PassGeometry pass;
-    pass.T_part_camera =
-        constantSpeedPass(lookingDown(pass.optics, {0, 0, 0}), 0.05, pass.optics.lineRateHz(0.05));
+    const PassGeometry pass = passOverOrigin();
     Detection d;
     d.box = PixelBox{900, 100, 201, 9};
     d.defectClass = DefectClass::kScratch;

@@ -320,6 +320,15 @@ double percentile(std::vector<double> v, double q) {
 
 // Distance (m) of a mapped point to where the defect truly is: a scratch's centre line (a pass sees only part
 // of a long scratch, so its midpoint is not the target), a dent's or a dust particle's centre.
+// One `simulated` line's counts: part, region ("all" for the part), strategy, TP / FP / FN, P / R / F.
+QJsonObject countsJson(const QString& part, const QJsonValue& region, core::DetectorStrategy s,
+                       const core::DetectionCounts& c) {
+  return QJsonObject{
+      {"case", "simulated"},  {"part", part}, {"region", region}, {"strategy", core::strategyName(s)},
+      {"tp", c.tp},           {"fp", c.fp},   {"fn", c.fn},       {"precision", c.precision()},
+      {"recall", c.recall()}, {"f1", c.f1()}};
+}
+
 double truthDistance(const core::PartDefect& d, const Eigen::Vector3d& p) {
   if (d.type != core::DefectType::kScratch || d.points.size() < 2) return (p - d.centre).norm();
   double best = std::numeric_limits<double>::infinity();
@@ -720,43 +729,27 @@ int simulatedScans(const SimOptions& opt) {
       for (auto s : strategies) {
         for (const auto& [key, c] : byRegion) {
           if (key.first != int(s) || c.tp + c.fp + c.fn == 0) continue;
-          printJsonLine(QJsonObject{{"case", "simulated"},
-                                    {"part", part},
-                                    {"region", key.second},
-                                    {"strategy", core::strategyName(s)},
-                                    {"tp", c.tp},
-                                    {"fp", c.fp},
-                                    {"fn", c.fn},
-                                    {"precision", c.precision()},
-                                    {"recall", c.recall()},
-                                    {"f1", c.f1()}});
+          printJsonLine(countsJson(part, key.second, s, c));
         }
         const core::DetectionCounts& c = total[int(s)];
-        printJsonLine(
-            QJsonObject{{"case", "simulated"},
-                        {"part", part},
-                        {"region", "all"},
-                        {"strategy", core::strategyName(s)},
-                        {"tp", c.tp},
-                        {"fp", c.fp},
-                        {"fn", c.fn},
-                        {"precision", c.precision()},
-                        {"recall", c.recall()},
-                        {"f1", c.f1()},
-                        {"dust_detections", dustDetections[int(s)]},
-                        {"fp_on_defect", fpOnDefect[int(s)]},
-                        {"class_agreement",
-                         classMatched[int(s)] > 0 ? double(classRight[int(s)]) / classMatched[int(s)] : 0.0},
-                        {"dents_as_scratch", dentsAsScratch[int(s)]},
-                        {"scratches_as_pit", scratchesAsPit[int(s)]},
-                        {"fn_faint", fnFaint[int(s)]},
-                        {"truth_unlit", truthInvisible},
-                        {"defects", static_cast<int>(defects->size())},
-                        {"seed", static_cast<qint64>(opt.seed)},
-                        {"passes_rendered", static_cast<int>(selected.size())},
-                        {"passes", static_cast<int>(tour.order.size())},
-                        {"megapixels", mpx},
-                        {"seconds", seconds}});
+        QJsonObject all = countsJson(part, "all", s, c);
+        const QJsonObject extra{
+            {"dust_detections", dustDetections[int(s)]},
+            {"fp_on_defect", fpOnDefect[int(s)]},
+            {"class_agreement",
+             classMatched[int(s)] > 0 ? double(classRight[int(s)]) / classMatched[int(s)] : 0.0},
+            {"dents_as_scratch", dentsAsScratch[int(s)]},
+            {"scratches_as_pit", scratchesAsPit[int(s)]},
+            {"fn_faint", fnFaint[int(s)]},
+            {"truth_unlit", truthInvisible},
+            {"defects", static_cast<int>(defects->size())},
+            {"seed", static_cast<qint64>(opt.seed)},
+            {"passes_rendered", static_cast<int>(selected.size())},
+            {"passes", static_cast<int>(tour.order.size())},
+            {"megapixels", mpx},
+            {"seconds", seconds}};
+        for (auto it = extra.begin(); it != extra.end(); ++it) all.insert(it.key(), it.value());
+        printJsonLine(all);
       }
     }
     // The run's merge across passes (ScanRun's distance): a true defect should be one merged defect. Beside

@@ -1237,6 +1237,19 @@ cv::Mat diskBlob(const DiskFit& fit, const cv::Mat& region, int r) {
   return (toCentre(fit.own) <= r) & region;
 }
 
+// The minimum-area rectangle of a component's pixels, its long side and its mean width (area over length).
+struct StrokeShape {
+  cv::RotatedRect rect;
+  double length = 0.0, width = 0.0;
+};
+StrokeShape strokeShape(const std::vector<cv::Point>& pts) {
+  StrokeShape sh;
+  sh.rect = cv::minAreaRect(pts);
+  sh.length = std::max(sh.rect.size.width, sh.rect.size.height);
+  sh.width = static_cast<double>(pts.size()) / std::max(1.0, sh.length);
+  return sh;
+}
+
 // A dent with a scratch running out of it is one region: the dent is the part a disk of radius
 // splitBlobRadiusPx fits in (an opening), the scratch the rest, where it is long and thin. Returns the blob's
 // and the strokes' pixels (region coordinates), or nothing when the region is not such a pair.
@@ -1265,9 +1278,8 @@ std::vector<std::vector<cv::Point>> splitBlobAndStroke(const cv::Mat& region, co
     // A scratch: thinner than the disk (its width from area over length; a scratch of 22 px crossed a dent
     // in bottle pass 1542 at seed 21), six radii long and elongated like a scratch. Arcs of a dent's rim
     // measured 64-101 px (radius 16).
-    const cv::RotatedRect rr = cv::minAreaRect(pts);
-    const double len = std::max(rr.size.width, rr.size.height);
-    const double width = static_cast<double>(pts.size()) / std::max(1.0, len);
+    const StrokeShape sh = strokeShape(pts);
+    const double len = sh.length, width = sh.width;
     if (len < 6.0 * r || width > 2.0 * r || (len + 1.0) / (width + 1.0) < 2.0 * p.scratchElongation) continue;
     float reach = 0.0f;
     for (const cv::Point& q : pts) reach = std::max(reach, fromBlob.at<float>(q));
@@ -1322,9 +1334,9 @@ std::vector<std::vector<cv::Point>> splitBrightStroke(const cv::Mat& region, con
     if (stats.at<int>(k, cv::CC_STAT_AREA) < p.minAreaPx) continue;
     const std::vector<cv::Point> pts = componentPixels(labels, stats, k);
     // The part on the dent: thinner than the square, directed like a scratch.
-    const cv::RotatedRect rr = cv::minAreaRect(pts);
-    const double len = std::max(rr.size.width, rr.size.height);
-    const double width = static_cast<double>(pts.size()) / std::max(1.0, len);
+    const StrokeShape sh = strokeShape(pts);
+    const cv::RotatedRect& rr = sh.rect;
+    const double len = sh.length, width = sh.width;
     const double elongation = (len + 1.0) / (std::min(rr.size.width, rr.size.height) + 1.0);
     if (width > 2.0 * r || elongation < p.scratchElongation) continue;
     // Walls as steep as a scratch's for its height above the dent (a highlight in a dent's bowl is a
@@ -1407,7 +1419,6 @@ std::vector<std::vector<cv::Point>> splitBrightStroke(const cv::Mat& region, con
 // kept, they span too short an arc or stray from the circle, or the circle is far larger than the region.
 struct Circle {
   double cx = 0.0, cy = 0.0, r = 0.0;
-  double span = 0.0;  ///< radians of arc the kept points span
 };
 constexpr int kCircleRounds = 3;
 constexpr double kCircleInlierPx = 2.0;
@@ -1492,7 +1503,7 @@ std::optional<Circle> fitCircle(std::vector<Eigen::Vector2d> pts, double extent,
   const double share = static_cast<double>(nIn) / static_cast<double>(pts.size());
   if (rms > maxRmsPx || span < minSpanRad || r > kCircleMaxRadiusRatio * extent || share < kCircleMinShare)
     return std::nullopt;
-  return Circle{centre.x() + mean.x(), centre.y() + mean.y(), r, span};
+  return Circle{centre.x() + mean.x(), centre.y() + mean.y(), r};
 }
 
 // The circle of a detection's outline: points every 2 px along its edges, those lying along the image's
@@ -1526,7 +1537,7 @@ std::vector<cv::Point> dentOnShading(const cv::Mat& region, const cv::Rect& rect
   constexpr double kMinGradient = 4.0;  // grey levels per pixel: below it nothing is a rim
   constexpr double kMinSpanRad = 1.0;
   // Highlights cut into bands hold steep arcs of 27-40 px radius (bottle passes 58 and 928 at seeds 42 and
-  // 43); the dents beside highlights measured 170-185 px.
+  // 43); the dents beside highlights are 335-342 px tall (boxes).
   constexpr int kMinRadiusBlobs = 4;
   const int W = smooth8.cols, H = smooth8.rows;
   std::vector<std::pair<cv::Point, float>> steep;
@@ -1575,7 +1586,7 @@ std::vector<cv::Point> dentOnShading(const cv::Mat& region, const cv::Rect& rect
 // the side for most of the region's extent there, and off the side it is one arc whose circle's centre lies
 // beyond that side. A scratch crossing the side meets it with its width only; one running along the side
 // has a straight outline off it (no circle, or one far larger than the region).
-bool isCutDent(const Detection& d, int width, int height) {
+std::optional<Circle> cutDentCircle(const Detection& d, int width, int height) {
   constexpr double kMinContact = 0.7;
   constexpr double kMaxRadiusRatio = 3.0;
   const std::vector<PixelPoint>& c = d.contour;
@@ -1590,19 +1601,14 @@ bool isCutDent(const Detection& d, int width, int height) {
   }
   const int side = static_cast<int>(std::max_element(along, along + 4) - along);
   const double span = side < 2 ? d.box.height : d.box.width;
-  if (along[side] < kMinContact * span || span < std::max(d.box.width, d.box.height)) return false;
+  if (along[side] < kMinContact * span || span < std::max(d.box.width, d.box.height)) return std::nullopt;
   const auto circle = fitOutlineCircle(d, width, height);
-  if (!circle || circle->r > kMaxRadiusRatio * span) return false;
-  switch (side) {
-    case 0:
-      return circle->cx < 0.0;
-    case 1:
-      return circle->cx > width - 1;
-    case 2:
-      return circle->cy < 0.0;
-    default:
-      return circle->cy > height - 1;
-  }
+  if (!circle || circle->r > kMaxRadiusRatio * span) return std::nullopt;
+  const bool beyond = side == 0   ? circle->cx < 0.0
+                      : side == 1 ? circle->cx > width - 1
+                      : side == 2 ? circle->cy < 0.0
+                                  : circle->cy > height - 1;
+  return beyond ? circle : std::nullopt;
 }
 
 std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imageHeight, int ownY0, int ownY1,
@@ -1769,6 +1775,13 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
       part.clipped = windowEndsEarly && lr.y + lr.height > h - ctx;
       return part;
     };
+    // The sharpness a region's outline needs: by its shape; a region cut by the frame's left or right
+    // border has the shape of the cut, not its own, and needs at most the cut limit.
+    auto sharpnessLimit = [&](bool elongated, bool cut) {
+      const double byShape =
+          elongated && p.minEdgeSharpnessElongated > 0.0 ? p.minEdgeSharpnessElongated : p.minEdgeSharpness;
+      return cut && p.minEdgeSharpnessCut > 0.0 ? std::min(byShape, p.minEdgeSharpnessCut) : byShape;
+    };
     // A region the shading tests reject may carry a scratch (a scratch across a highlight): with
     // splitBrightStrokeOnShading the stroke above the region's broad level is kept as a detection and the
     // rest dropped; otherwise the region is kept as a bridge (mergeThroughShading) or dropped.
@@ -1796,11 +1809,7 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
           const double level = levels[levels.size() / 2] - bg8.at<std::uint8_t>(pcy, pcx);
           part.edgeSharpness = outlineGradient(pf, proi, smooth, windowY0 == 0, windowY0 + h >= imageHeight) /
                                std::max(1.0, level);
-          const bool partCut = pr.x == 0 || pr.x + pr.width >= w;
-          const double limit = partCut && p.minEdgeSharpnessCut > 0.0
-                                   ? std::min(p.minEdgeSharpness, p.minEdgeSharpnessCut)
-                                   : p.minEdgeSharpness;
-          if (part.edgeSharpness >= limit) {
+          if (part.edgeSharpness >= sharpnessLimit(false, pr.x == 0 || pr.x + pr.width >= w)) {
             out.push_back(std::move(part));
             return;
           }
@@ -1837,9 +1846,7 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
       // A region cut by the frame's left or right border has the shape of the cut, not its own (a dent
       // cut down its length looks elongated).
       const bool cut = rect.x == 0 || rect.x + rect.width >= w;
-      const double byShape =
-          elongated && p.minEdgeSharpnessElongated > 0.0 ? p.minEdgeSharpnessElongated : p.minEdgeSharpness;
-      double limit = cut && p.minEdgeSharpnessCut > 0.0 ? std::min(byShape, p.minEdgeSharpnessCut) : byShape;
+      double limit = sharpnessLimit(elongated, cut);
       // Kept by the border's lower step limit: the weaker step is only a defect's behind a rim as steep as
       // the cut limit asks, whatever the region's shape (a compact highlight cut by the border passes the
       // compact limit).
@@ -2261,11 +2268,16 @@ std::vector<Detection> finalizeDetections(std::vector<Detection> raw, const Dete
       d.score = 0.5 * (0.6 * clamp01(d.contrast / (3.0 * std::max(1.0, p.minContrast))) + 0.4 * areaScore);
       continue;
     }
-    if (d.elongation >= p.scratchElongation)
-      d.defectClass = isDefault && p.classifyCutDents && !d.clipped && isCutDent(d, imageWidth, imageHeight)
-                          ? DefectClass::kPit
-                          : DefectClass::kScratch;
-    else if (d.solidity >= p.pitSolidity)
+    if (d.elongation >= p.scratchElongation) {
+      d.defectClass = DefectClass::kScratch;
+      if (isDefault && p.classifyCutDents && !d.clipped)
+        if (auto c = cutDentCircle(d, imageWidth, imageHeight)) {
+          d.defectClass = DefectClass::kPit;
+          d.centreX = c->cx;
+          d.centreY = c->cy;
+          d.circleRadiusPx = c->r;
+        }
+    } else if (d.solidity >= p.pitSolidity)
       d.defectClass = DefectClass::kPit;
     else
       d.defectClass = DefectClass::kOther;
@@ -2284,6 +2296,7 @@ std::vector<Detection> finalizeDetections(std::vector<Detection> raw, const Dete
     kept.push_back(std::move(d));
   }
   for (auto& d : kept) {
+    if (d.circleRadiusPx > 0.0) continue;  // a cut dent, centred when classed
     d.centreX = d.box.x + 0.5 * (d.box.width - 1);
     d.centreY = d.box.y + 0.5 * (d.box.height - 1);
     if (!isDefault || d.clipped ||

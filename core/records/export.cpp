@@ -95,7 +95,14 @@ std::vector<std::string> defectFields(const DefectExportRow& d) {
           std::to_string(x.boxX),
           std::to_string(x.boxY),
           std::to_string(x.boxWidth),
-          std::to_string(x.boxHeight)};
+          std::to_string(x.boxHeight),
+          x.hasAxis ? "1" : "0",
+          x.hasAxis ? num(x.axisA.x()) : "",
+          x.hasAxis ? num(x.axisA.y()) : "",
+          x.hasAxis ? num(x.axisA.z()) : "",
+          x.hasAxis ? num(x.axisB.x()) : "",
+          x.hasAxis ? num(x.axisB.y()) : "",
+          x.hasAxis ? num(x.axisB.z()) : ""};
 }
 
 nlohmann::json paretoJson(const std::vector<ParetoEntry>& p) {
@@ -149,10 +156,11 @@ const std::vector<std::string>& runCsvColumns() {
 
 const std::vector<std::string>& defectCsvColumns() {
   static const std::vector<std::string> c{
-      "result_id", "serial_number", "lot_number",  "product_id",   "defect_id", "patch",
-      "class",     "size_mm",       "score",       "auto_verdict", "decision",  "reason_code",
-      "comment",   "reviewer",      "review_time", "has_position", "x_m",       "y_m",
-      "z_m",       "box_x",         "box_y",       "box_width",    "box_height"};
+      "result_id",  "serial_number", "lot_number",  "product_id",   "defect_id",  "patch",
+      "class",      "size_mm",       "score",       "auto_verdict", "decision",   "reason_code",
+      "comment",    "reviewer",      "review_time", "has_position", "x_m",        "y_m",
+      "z_m",        "box_x",         "box_y",       "box_width",    "box_height", "has_axis",
+      "axis_a_x_m", "axis_a_y_m",    "axis_a_z_m",  "axis_b_x_m",   "axis_b_y_m", "axis_b_z_m"};
   return c;
 }
 
@@ -219,6 +227,17 @@ std::string defectsToJson(const std::vector<DefectExportRow>& defects) {
     o["box_y"] = x.boxY;
     o["box_width"] = x.boxWidth;
     o["box_height"] = x.boxHeight;
+    o["has_axis"] = x.hasAxis;
+    for (const char* k : {"axis_a_x_m", "axis_a_y_m", "axis_a_z_m", "axis_b_x_m", "axis_b_y_m", "axis_b_z_m"})
+      o[k] = nullptr;
+    if (x.hasAxis) {
+      o["axis_a_x_m"] = x.axisA.x();
+      o["axis_a_y_m"] = x.axisA.y();
+      o["axis_a_z_m"] = x.axisA.z();
+      o["axis_b_x_m"] = x.axisB.x();
+      o["axis_b_y_m"] = x.axisB.y();
+      o["axis_b_z_m"] = x.axisB.z();
+    }
     j["defects"].push_back(o);
   }
   return j.dump(2) + "\n";

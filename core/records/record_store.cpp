@@ -488,6 +488,15 @@ CREATE TRIGGER run_verdicts_append_only_d BEFORE DELETE ON run_verdicts BEGIN SE
     R"SQL(
 ALTER TABLE runs ADD COLUMN operator TEXT NOT NULL DEFAULT '';
 )SQL",
+    // 5: a scratch's long axis on the part (both ends, part frame; NULL: no axis)
+    R"SQL(
+ALTER TABLE defects ADD COLUMN axis_a_x_m REAL;
+ALTER TABLE defects ADD COLUMN axis_a_y_m REAL;
+ALTER TABLE defects ADD COLUMN axis_a_z_m REAL;
+ALTER TABLE defects ADD COLUMN axis_b_x_m REAL;
+ALTER TABLE defects ADD COLUMN axis_b_y_m REAL;
+ALTER TABLE defects ADD COLUMN axis_b_z_m REAL;
+)SQL",
 };
 static_assert(sizeof(kMigrations) / sizeof(kMigrations[0]) == RecordStore::kSchemaVersion,
               "one migration step per schema version");
@@ -982,6 +991,9 @@ Result<void> RecordStore::recordPatch(const PatchRecord& patch, const std::vecto
     if (!(d.score >= 0.0 && d.score <= 1.0) || !(d.sizeMm >= 0.0))
       return makeError(ErrorCode::kInvalidArgument,
                        "defect " + std::to_string(i) + ": score must be in [0, 1] and sizeMm >= 0");
+    if (d.hasAxis && (!d.hasPosition || !d.axisA.allFinite() || !d.axisB.allFinite()))
+      return makeError(ErrorCode::kInvalidArgument,
+                       "defect " + std::to_string(i) + ": an axis needs a position and two finite ends");
   }
   if (patch.status == PatchStatus::kPending)
     return makeError(ErrorCode::kInvalidArgument,
@@ -1068,8 +1080,9 @@ Result<void> RecordStore::recordPatch(const PatchRecord& patch, const std::vecto
     Stmt s(db,
            "INSERT INTO defects(run, patch, image, box_x, box_y, box_width, box_height, has_position, x_m, "
            "y_m, z_m, "
-           "nx, ny, nz, size_mm, defect_class, score, auto_verdict) "
-           "VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+           "nx, ny, nz, size_mm, defect_class, score, auto_verdict, axis_a_x_m, axis_a_y_m, axis_a_z_m, "
+           "axis_b_x_m, axis_b_y_m, axis_b_z_m) "
+           "VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
     s.bind(1, runId).bind(2, patchId);
     if (d.imageIndex >= 0)
       s.bind(3, imageIds[static_cast<size_t>(d.imageIndex)]);
@@ -1078,6 +1091,14 @@ Result<void> RecordStore::recordPatch(const PatchRecord& patch, const std::vecto
     s.bind(4, d.boxX).bind(5, d.boxY).bind(6, d.boxWidth).bind(7, d.boxHeight).bind(8, d.hasPosition);
     for (int k = 0; k < 3; ++k) s.bind(9 + k, d.position[k]).bind(12 + k, d.normal[k]);
     s.bind(15, d.sizeMm).bind(16, d.defectClass).bind(17, d.score).bind(18, verdictName(d.autoVerdict));
+    for (int k = 0; k < 3; ++k) {
+      if (d.hasAxis) {
+        s.bind(19 + k, d.axisA[k]).bind(22 + k, d.axisB[k]);
+      } else {
+        s.bindNull(19 + k);
+        s.bindNull(22 + k);
+      }
+    }
     if (s.step() != SQLITE_DONE) return s.error(what + " in " + impl_->path);
   }
   {
@@ -1448,13 +1469,15 @@ Result<RunDetail> RecordStore::loadRun(const std::string& resultId) {
     if (rc != SQLITE_DONE) return s.error("reading the images of run " + resultId);
   }
   {
-    Stmt s(db,
-           "SELECT d.id, p.tour_index, coalesce(d.image, 0), d.box_x, d.box_y, d.box_width, d.box_height, "
-           "d.has_position, d.x_m, d.y_m, d.z_m, d.nx, d.ny, d.nz, d.size_mm, d.defect_class, d.score, "
-           "d.auto_verdict, "
-           "v.decision, v.user, v.time FROM defects d JOIN patches p ON p.id = d.patch "
-           "LEFT JOIN reviews v ON v.id = (SELECT max(id) FROM reviews WHERE defect = d.id) "
-           "WHERE d.run = ? ORDER BY p.tour_index, d.id");
+    Stmt s(
+        db,
+        "SELECT d.id, p.tour_index, coalesce(d.image, 0), d.box_x, d.box_y, d.box_width, d.box_height, "
+        "d.has_position, d.x_m, d.y_m, d.z_m, d.nx, d.ny, d.nz, d.size_mm, d.defect_class, d.score, "
+        "d.auto_verdict, "
+        "v.decision, v.user, v.time, d.axis_a_x_m, d.axis_a_y_m, d.axis_a_z_m, d.axis_b_x_m, d.axis_b_y_m, "
+        "d.axis_b_z_m FROM defects d JOIN patches p ON p.id = d.patch "
+        "LEFT JOIN reviews v ON v.id = (SELECT max(id) FROM reviews WHERE defect = d.id) "
+        "WHERE d.run = ? ORDER BY p.tour_index, d.id");
     s.bind(1, runId);
     int rc;
     while ((rc = s.step()) == SQLITE_ROW) {
@@ -1480,6 +1503,12 @@ Result<RunDetail> RecordStore::loadRun(const std::string& resultId) {
         if (dec) r.reviewDecision = *dec;
         r.reviewUser = s.text(19);
         r.reviewTimeUtc = s.text(20);
+      }
+      x.hasAxis = x.hasPosition;
+      for (int k = 21; k < 27; ++k) x.hasAxis = x.hasAxis && !s.isNull(k);
+      if (x.hasAxis) {
+        x.axisA = {s.real(21), s.real(22), s.real(23)};
+        x.axisB = {s.real(24), s.real(25), s.real(26)};
       }
       d.defects.push_back(std::move(r));
     }

@@ -134,6 +134,11 @@ struct DefectRecord {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();   ///< part frame, m
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();    ///< part frame, unit
   double sizeMm = 0.0;                                  ///< largest extent on the part, mm
+  /// A scratch's long axis on the part (part frame, m; core::MappedDefect::endA/endB), so that a resumed run
+  /// merges the stored pieces with new ones by their axes. Needs hasPosition; absent for other defects and
+  /// for records made before schema version 5.
+  bool hasAxis = false;
+  Eigen::Vector3d axisA = Eigen::Vector3d::Zero(), axisB = Eigen::Vector3d::Zero();
   std::string defectClass;               ///< defectClassName(): "scratch", "pit", "dust", "other"
   double score = 0.0;                    ///< [0, 1]
   Verdict autoVerdict = Verdict::kFail;  ///< the recipe's verdict rule applied to this defect
@@ -310,7 +315,7 @@ std::string defaultRecordsPath();
 class RecordStore {
  public:
   /// Schema version this build writes (PRAGMA user_version).
-  static constexpr int kSchemaVersion = 4;
+  static constexpr int kSchemaVersion = 5;
   /// A processing run owned by a process on another host counts as interrupted after this long without a
   /// heartbeat (s).
   static constexpr double kHeartbeatTimeoutS = 120.0;

@@ -749,6 +749,9 @@ ScanRun::PassResult ScanRun::scanPatch(int k, int attempt, core::PatchRecord& re
       rec.position = m->position;
       rec.normal = m->normal;
       rec.sizeMm = m->sizeM * 1e3;
+      rec.hasAxis = m->endA != m->endB;  // a scratch's (see MappedDefect)
+      rec.axisA = m->endA;
+      rec.axisB = m->endB;
       mapped.push_back(*m);
     }
     rec.autoVerdict = core::defectCounts(config_.recipe.verdict, {rec.defectClass, rec.sizeMm, rec.score})
@@ -859,7 +862,10 @@ void ScanRun::run() {
       if (!d.defect.hasPosition) continue;
       core::MappedDefect m;
       m.position = d.defect.position;
-      m.endA = m.endB = m.position;  // the record keeps no axis: merged with the new ones by position
+      // A scratch recorded with its axis merges with new pieces by it; others (and records made before the
+      // axis was stored) by position.
+      m.endA = d.defect.hasAxis ? d.defect.axisA : m.position;
+      m.endB = d.defect.hasAxis ? d.defect.axisB : m.position;
       m.normal = d.defect.normal;
       m.sizeM = d.defect.sizeMm * 1e-3;
       m.defectClass = parseClass(d.defect.defectClass);

@@ -201,6 +201,8 @@ class TestRecordStore : public QObject {
     auto migrated = (*store)->loadRun(*id);
     REQUIRE_OK(migrated);
     QVERIFY(migrated->summary.operatorName.empty());
+    QCOMPARE(rawCount(path, "SELECT count(*) FROM pragma_table_info('defects') WHERE name LIKE 'axis_%'"),
+             6LL);
     QVERIFY(!detail::createDatabaseAtVersion(freshPath(), 99));
   }
 
@@ -320,8 +322,12 @@ class TestRecordStore : public QObject {
       QCOMPARE(started->summary.operatorName, std::string("anna.k"));
     }
     REQUIRE_OK(s.setPatchStatus(*id, 0, PatchStatus::kScanning));
-    REQUIRE_OK(s.recordPatch(patchRec(*id, 0), {blob(1), blob(2)},
-                             {defect(0, 0.9), defect(1, 0.4), defect(-1, 0.2)}));
+    DefectRecord withAxis = defect(0, 0.9);
+    withAxis.hasAxis = true;
+    withAxis.axisA = {0.008, 0.02, 0.03};
+    withAxis.axisB = {0.012, 0.021, 0.0299};
+    REQUIRE_OK(
+        s.recordPatch(patchRec(*id, 0), {blob(1), blob(2)}, {withAxis, defect(1, 0.4), defect(-1, 0.2)}));
     QCOMPARE(*s.resumePoint(*id), 1);
     PatchRecord failed = patchRec(*id, 1);
     failed.status = PatchStatus::kFailed;
@@ -337,6 +343,17 @@ class TestRecordStore : public QObject {
     QVERIFY(!s.recordPatch(patchRec(*id, 7)));
     QVERIFY(!s.recordPatch(patchRec("no-such-run", 0)));
     QVERIFY(!s.recordPatch(patchRec(*id, 2), {}, {defect(3, 0.5)}));  // image index out of range
+    // An axis needs a position and finite ends.
+    DefectRecord badAxis = defect(-1, 0.5);
+    badAxis.hasAxis = true;
+    badAxis.axisB.x() = std::nan("");
+    auto refused = s.recordPatch(patchRec(*id, 2), {}, {badAxis});
+    QVERIFY(!refused);
+    QCOMPARE(refused.error().code, ErrorCode::kInvalidArgument);
+    QVERIFY(msgOf(refused.error()).contains("axis"));
+    badAxis.axisB.x() = 0.0;
+    badAxis.hasPosition = false;
+    QVERIFY(!s.recordPatch(patchRec(*id, 2), {}, {badAxis}));
     REQUIRE_OK(s.appendEvent(*id, EventLevel::kInfo, "stage", "detect"));
     REQUIRE_OK(s.heartbeat(*id));
     {
@@ -404,6 +421,10 @@ class TestRecordStore : public QObject {
     QCOMPARE(detail->defects[0].defect.score, 0.9);
     QCOMPARE(detail->defects[0].defect.position.y(), 0.02);
     QCOMPARE(detail->defects[0].defect.autoVerdict, Verdict::kFail);
+    QVERIFY(detail->defects[0].defect.hasAxis);
+    QCOMPARE(detail->defects[0].defect.axisA, withAxis.axisA);
+    QCOMPARE(detail->defects[0].defect.axisB, withAxis.axisB);
+    QVERIFY(!detail->defects[1].defect.hasAxis);
     QVERIFY(detail->events.size() >= 3);
     QCOMPARE(detail->events.front().kind, std::string("state"));
     // Read-only stores refuse writes with a clear error.

@@ -24,6 +24,13 @@ DefectRecord defect(const std::string& cls) {
   d.sizeMm = 1.0;
   d.score = 0.7;
   d.defectClass = cls;
+  if (cls == "scratch") {  // mapped, with its axis
+    d.hasPosition = true;
+    d.position = {0.01, 0.0, 0.0};
+    d.hasAxis = true;
+    d.axisA = {0.008, 0.0, 0.0};
+    d.axisB = {0.012, 0.0, 0.0};
+  }
   return d;
 }
 
@@ -185,6 +192,11 @@ class TestStatistics : public QObject {
       const auto& r = (*drows)[i];
       QCOMPARE(r.size(), defectCsvColumns().size());
       QCOMPARE(r[4], std::to_string((*defects)[i - 1].defect.id));
+      // The axis columns: filled for a scratch, empty for the others.
+      const bool scratch = r[6] == "scratch";
+      QCOMPARE(r[23], std::string(scratch ? "1" : "0"));
+      QCOMPARE(r[24], std::string(scratch ? "0.008" : ""));
+      QCOMPARE(r[29], std::string(scratch ? "0" : ""));
       if (r[10] == "reject") {
         sawComment = true;
         QCOMPARE(r[11], std::string("reflection"));
@@ -221,6 +233,12 @@ class TestStatistics : public QObject {
     QVERIFY(!jd.is_discarded());
     QCOMPARE(jd["defects"].size(), size_t(5));
     QVERIFY(jd["defects"][0]["size_mm"].is_number());
+    for (const auto& d : jd["defects"]) {
+      const bool scratch = d["class"].get<std::string>() == "scratch";
+      QCOMPARE(d["has_axis"].get<bool>(), scratch);
+      QCOMPARE(d["axis_b_x_m"].is_number(), scratch);
+      if (scratch) QCOMPARE(d["axis_b_x_m"].get<double>(), 0.012);
+    }
     auto st = computeStatistics(**store);
     REQUIRE_OK(st);
     auto js = nlohmann::json::parse(statisticsToJson(*st), nullptr, false);

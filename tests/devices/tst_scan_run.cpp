@@ -7,6 +7,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <thread>
 
 #include "core/kinematics/reachability.h"
@@ -373,6 +374,33 @@ class TestScanRun : public QObject {
     QVERIFY(after);
     QCOMPARE(after->summary.state, core::RunState::kCompleted);
     verifyRecord(*h, o2);
+    // Scratches are stored with their axes (through the position) and the resumed run merges the stored
+    // ones by them: a scratch seen only before the failure keeps its length.
+    std::set<int> before;
+    for (const auto& p : detail->patches)
+      if (p.status == core::PatchStatus::kDone) before.insert(p.index);
+    int storedScratches = 0;
+    for (const auto& d : after->defects) {
+      const core::DefectRecord& x = d.defect;
+      if (!x.hasPosition) continue;
+      QCOMPARE(x.hasAxis, x.defectClass == "scratch");
+      if (!x.hasAxis) continue;
+      storedScratches += before.count(d.patchIndex) ? 1 : 0;
+      const Eigen::Vector3d u = x.axisB - x.axisA;
+      QVERIFY(u.norm() > 0.0);
+      const double t = std::clamp((x.position - x.axisA).dot(u) / u.squaredNorm(), 0.0, 1.0);
+      QVERIFY2((x.axisA + t * u - x.position).norm() < 1e-3, std::to_string(d.id).c_str());
+    }
+    QVERIFY(storedScratches > 0);
+    int oldOnly = 0;
+    for (const core::MappedDefect& m : o2.mergedDefects) {
+      if (m.defectClass != core::DefectClass::kScratch) continue;
+      if (!std::all_of(m.passes.begin(), m.passes.end(), [&](int k) { return before.count(k) > 0; }))
+        continue;
+      ++oldOnly;
+      QVERIFY(m.endA != m.endB);
+    }
+    QVERIFY(oldOnly > 0);
   }
 
   void reconnectGiveUpFailsAndResumes() {

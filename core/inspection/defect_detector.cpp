@@ -78,6 +78,9 @@ DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy) 
     // solidity 0.8 (mouse pass 1 at seed 1).
     p.mergeSolidApartRatio = 0.25;
     p.mergeRadialSpreadRatio = 0.5;
+    // A bent scratch ending 1-2 px from a dent (mouse passes 68 and 281-282 at seed 51) was one detection
+    // with it through the fixed distance.
+    p.mergeRadialSpreadNear = true;
     // A curved scratch's dash of 18 x 22 px measured elongation 2.5 (bottle pass 421); a dent's arcs that
     // close on a scratch's end are rare, pits are round (below 2).
     p.mergeDashMinElongation = 2.0;
@@ -122,6 +125,14 @@ DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy) 
     // rejected with them.
     p.splitDentOnShading = true;
     p.classifyCutDents = true;
+    // A highlight streak across a dent (mouse pass 503 at seed 51) and highlights that scratches end in at
+    // the frame's end (bottle passes 277 and 665 at seed 51) were kept as parts of splits.
+    p.judgeSplitParts = true;
+    // A scratch running 79 px along the frame's side was split there as a cut dent (bottle pass 955 at seed
+    // 51).
+    p.splitCutDentArc = true;
+    // A scratch as wide as the highlight streak it crosses (mouse pass 503 at seed 53) was rejected with it.
+    p.splitCrossingOnShading = true;
     p.maxPeakRatioAcross = 1.6;
     // Highlights of the mouse's surface (passes 144 and 632 at seeds 2, 5, 11-13) measured sharpness
     // 0.19-0.21 and peak ratio 1.65-2.0; true elongated regions under 0.23 (dents cut by the frame or seen
@@ -381,9 +392,9 @@ double edgeStep(const cv::Mat& filled, const cv::Rect& roi, const cv::Mat& smoot
 // sharp on its rim side only, so not the mean). `filled` / `roi` as for edgeStep.
 // The image's own borders are no edge of the region (a highlight cut by the frame would show its steep
 // flank there): band pixels within 3 px of the left / right border, and of the top / bottom when the window
-// holds the image's first / last row, are left out.
+// holds the image's first / last row, are left out, and so are those `exclude` (over `roi`) marks.
 double outlineGradient(const cv::Mat& filled, const cv::Rect& roi, const cv::Mat& smooth8, bool imageTop,
-                       bool imageBottom) {
+                       bool imageBottom, const cv::Mat* exclude = nullptr) {
   const cv::Mat se = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5));
   cv::Mat grown, shrunk, band;
   cv::dilate(filled, grown, se);
@@ -398,11 +409,12 @@ double outlineGradient(const cv::Mat& filled, const cv::Rect& roi, const cv::Mat
     const int gy0 = roi.y + y;
     if ((imageTop && gy0 < 3) || (imageBottom && gy0 >= H - 3)) continue;
     const std::uint8_t* m = band.ptr<std::uint8_t>(y);
+    const std::uint8_t* e = exclude ? exclude->ptr<std::uint8_t>(y) : nullptr;
     const float* a = gx.ptr<float>(y);
     const float* c = gy.ptr<float>(y);
     for (int x = 0; x < roi.width; ++x) {
       const int gx0 = roi.x + x;
-      if (m[x] && gx0 >= 3 && gx0 < W - 3) g.push_back(std::sqrt(a[x] * a[x] + c[x] * c[x]));
+      if (m[x] && !(e && e[x]) && gx0 >= 3 && gx0 < W - 3) g.push_back(std::sqrt(a[x] * a[x] + c[x] * c[x]));
     }
   }
   if (g.empty()) return 0.0;
@@ -1250,6 +1262,141 @@ StrokeShape strokeShape(const std::vector<cv::Point>& pts) {
   return sh;
 }
 
+// A dent's outline is the rim of a round hollow: its centre is the centre of the circle through the
+// outline's points, which holds where the image's side (the line's end, the pass's first or last line)
+// cuts the dent and the box's centre does not. Points are taken every 2 px along the outline's edges, the
+// edges lying along a side left out. Algebraic (Kasa) fit, then Gauss-Newton on the distances to the circle
+// (the algebraic fit draws a short arc's circle too small), in rounds that keep the points near the circle.
+// The fit is refused, and the box's centre kept, when too few points or too small a share of them are
+// kept, they span too short an arc or stray from the circle, or the circle is far larger than the region.
+struct Circle {
+  double cx = 0.0, cy = 0.0, r = 0.0;
+};
+constexpr int kCircleRounds = 3;
+constexpr double kCircleInlierPx = 2.0;
+constexpr double kCircleMaxRmsPx = 3.0, kCircleMinSpanRad = 0.15, kCircleMaxRadiusRatio = 10.0,
+                 kCircleMinShare = 0.6;
+
+// The circle through `pts` (see above); nullopt where refused. `extent`: the region's longer box side.
+std::optional<Circle> fitCircle(std::vector<Eigen::Vector2d> pts, double extent,
+                                double maxRmsPx = kCircleMaxRmsPx, double minSpanRad = kCircleMinSpanRad) {
+  constexpr size_t kMinPoints = 12;
+  if (pts.size() < kMinPoints) return std::nullopt;
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& q : pts) mean += q;
+  mean /= static_cast<double>(pts.size());
+  for (auto& q : pts) q -= mean;  // about the mean, for conditioning
+  // Kasa: x^2 + y^2 + D x + E y + F = 0.
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+  for (const auto& q : pts) {
+    const Eigen::Vector3d row(q.x(), q.y(), 1.0);
+    A += row * row.transpose();
+    rhs -= row * q.squaredNorm();
+  }
+  const Eigen::Vector3d def = A.ldlt().solve(rhs);
+  if (!def.allFinite()) return std::nullopt;
+  Eigen::Vector2d centre(-0.5 * def[0], -0.5 * def[1]);
+  const double r2 = centre.squaredNorm() - def[2];
+  if (!(r2 > 0.0)) return std::nullopt;
+  double r = std::sqrt(r2);
+  // Rounds of: the points near the circle (a scratch or a highlight joined to the dent strays from it),
+  // then Gauss-Newton on their distances.
+  std::vector<char> inlier(pts.size(), 1);
+  std::vector<double> res(pts.size());
+  size_t nIn = pts.size();
+  for (int round = 0; round < kCircleRounds; ++round) {
+    for (int it = 0; it < 10; ++it) {
+      Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d Jtr = Eigen::Vector3d::Zero();
+      for (size_t i = 0; i < pts.size(); ++i) {
+        if (!inlier[i]) continue;
+        const Eigen::Vector2d v = pts[i] - centre;
+        const double dist = v.norm();
+        if (dist < 1e-9) continue;
+        const Eigen::Vector3d J(-v.x() / dist, -v.y() / dist, -1.0);
+        JtJ += J * J.transpose();
+        Jtr += J * (dist - r);
+      }
+      const Eigen::Vector3d step = JtJ.ldlt().solve(-Jtr);
+      if (!step.allFinite()) return std::nullopt;
+      centre += step.head<2>();
+      r += step[2];
+      if (step.norm() < 1e-3) break;
+    }
+    if (!(r > 0.0)) return std::nullopt;
+    for (size_t i = 0; i < pts.size(); ++i) res[i] = std::abs((pts[i] - centre).norm() - r);
+    std::vector<double> sorted = res;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2),
+                     sorted.end());
+    const double cut = std::max(kCircleInlierPx, 2.5 * sorted[sorted.size() / 2]);
+    nIn = 0;
+    for (size_t i = 0; i < pts.size(); ++i) {
+      inlier[i] = res[i] <= cut;
+      nIn += inlier[i] ? 1 : 0;
+    }
+    if (nIn < kMinPoints) return std::nullopt;
+  }
+  // Residual and the arc the points span (the largest angular gap between neighbours, around the centre).
+  double ss = 0.0;
+  std::vector<double> angles;
+  angles.reserve(nIn);
+  for (size_t i = 0; i < pts.size(); ++i) {
+    if (!inlier[i]) continue;
+    ss += res[i] * res[i];
+    const Eigen::Vector2d v = pts[i] - centre;
+    angles.push_back(std::atan2(v.y(), v.x()));
+  }
+  const double rms = std::sqrt(ss / static_cast<double>(nIn));
+  std::sort(angles.begin(), angles.end());
+  double gap = angles.front() + 2.0 * CV_PI - angles.back();
+  for (size_t i = 1; i < angles.size(); ++i) gap = std::max(gap, angles[i] - angles[i - 1]);
+  const double span = 2.0 * CV_PI - gap;
+  const double share = static_cast<double>(nIn) / static_cast<double>(pts.size());
+  if (rms > maxRmsPx || span < minSpanRad || r > kCircleMaxRadiusRatio * extent || share < kCircleMinShare)
+    return std::nullopt;
+  return Circle{centre.x() + mean.x(), centre.y() + mean.y(), r};
+}
+
+// Whether `blob` (a region's part, region coordinates, cut by the frame's sides `cut`: left, top, right,
+// bottom) is a dent the frame cuts to a segment: its outline off the cut sides, and off `strokes` (within 3
+// px: the cut to them is no rim), lies on one circle (fitCircle) centred beyond a cut side, with a radius at
+// most 3x the blob's extent along that side and a chord there no longer than 1.25x that extent (+ 4 px): the
+// segment's contact with the side is the circle's chord. A scratch running along the side fills a band there
+// whose outline is straight or, for a bent scratch, an arc far longer than the contact (a chord of 171 px for
+// 79 px, bottle pass 955 at seed 51).
+bool cutSegmentArc(const cv::Mat& blob, const std::array<bool, 4>& cut,
+                   const std::vector<cv::Point>& strokes) {
+  constexpr double kMaxRadiusRatio = 3.0, kMaxChordRatio = 1.25, kChordSlackPx = 4.0;
+  constexpr int kCutPx = 3;
+  cv::Mat nearStroke = cv::Mat::zeros(blob.size(), CV_8U);
+  for (const cv::Point& q : strokes) nearStroke.at<std::uint8_t>(q) = 255;
+  cv::dilate(nearStroke, nearStroke,
+             cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * kCutPx + 1, 2 * kCutPx + 1)));
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(blob.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  std::vector<Eigen::Vector2d> pts;
+  const int W = blob.cols, H = blob.rows;
+  for (const auto& c : contours)
+    for (const cv::Point& q : c) {
+      const bool onSide = (cut[0] && q.x <= 0) || (cut[1] && q.y <= 0) || (cut[2] && q.x >= W - 1) ||
+                          (cut[3] && q.y >= H - 1);
+      if (!onSide && !nearStroke.at<std::uint8_t>(q)) pts.emplace_back(q.x, q.y);
+    }
+  const cv::Rect box = cv::boundingRect(blob);
+  const auto c = fitCircle(std::move(pts), std::max(box.width, box.height));
+  if (!c) return false;
+  // The circle's distance beyond each side; its chord there is the segment's contact with the side.
+  const double beyond[4] = {-c->cx, -c->cy, c->cx - (W - 1), c->cy - (H - 1)};
+  for (int k = 0; k < 4; ++k) {
+    const double contact = k % 2 == 0 ? box.height : box.width;
+    if (!cut[k] || beyond[k] <= 0.0 || c->r > kMaxRadiusRatio * contact) continue;
+    const double chord = 2.0 * std::sqrt(std::max(0.0, c->r * c->r - beyond[k] * beyond[k]));
+    if (chord <= kMaxChordRatio * contact + kChordSlackPx) return true;
+  }
+  return false;
+}
+
 // A dent with a scratch running out of it is one region: the dent is the part a disk of radius
 // splitBlobRadiusPx fits in (an opening), the scratch the rest, where it is long and thin. Returns the blob's
 // and the strokes' pixels (region coordinates), or nothing when the region is not such a pair.
@@ -1290,6 +1437,9 @@ std::vector<std::vector<cv::Point>> splitBlobAndStroke(const cv::Mat& region, co
   if (strokes.empty()) return {};
   std::vector<cv::Point> blobPts;
   cv::Mat blobPart = region & nearBlob;
+  if (p.splitCutDentArc && !fitDisk(region, {false, false, false, false}, r).fits &&
+      !cutSegmentArc(blobPart, cut, strokes))
+    return {};
   cv::findNonZero(blobPart, blobPts);
   return {blobPts, strokes};
 }
@@ -1408,102 +1558,6 @@ std::vector<std::vector<cv::Point>> splitBrightStroke(const cv::Mat& region, con
   const double elongation = (len + 1.0) / (std::min(rr.size.width, rr.size.height) + 1.0);
   if (len < 4.0 * r || elongation < p.scratchElongation) return {};
   return {dent, line};
-}
-
-// A dent's outline is the rim of a round hollow: its centre is the centre of the circle through the
-// outline's points, which holds where the image's side (the line's end, the pass's first or last line)
-// cuts the dent and the box's centre does not. Points are taken every 2 px along the outline's edges, the
-// edges lying along a side left out. Algebraic (Kasa) fit, then Gauss-Newton on the distances to the circle
-// (the algebraic fit draws a short arc's circle too small), in rounds that keep the points near the circle.
-// The fit is refused, and the box's centre kept, when too few points or too small a share of them are
-// kept, they span too short an arc or stray from the circle, or the circle is far larger than the region.
-struct Circle {
-  double cx = 0.0, cy = 0.0, r = 0.0;
-};
-constexpr int kCircleRounds = 3;
-constexpr double kCircleInlierPx = 2.0;
-constexpr double kCircleMaxRmsPx = 3.0, kCircleMinSpanRad = 0.15, kCircleMaxRadiusRatio = 10.0,
-                 kCircleMinShare = 0.6;
-
-// The circle through `pts` (see above); nullopt where refused. `extent`: the region's longer box side.
-std::optional<Circle> fitCircle(std::vector<Eigen::Vector2d> pts, double extent,
-                                double maxRmsPx = kCircleMaxRmsPx, double minSpanRad = kCircleMinSpanRad) {
-  constexpr size_t kMinPoints = 12;
-  if (pts.size() < kMinPoints) return std::nullopt;
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (const auto& q : pts) mean += q;
-  mean /= static_cast<double>(pts.size());
-  for (auto& q : pts) q -= mean;  // about the mean, for conditioning
-  // Kasa: x^2 + y^2 + D x + E y + F = 0.
-  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
-  for (const auto& q : pts) {
-    const Eigen::Vector3d row(q.x(), q.y(), 1.0);
-    A += row * row.transpose();
-    rhs -= row * q.squaredNorm();
-  }
-  const Eigen::Vector3d def = A.ldlt().solve(rhs);
-  if (!def.allFinite()) return std::nullopt;
-  Eigen::Vector2d centre(-0.5 * def[0], -0.5 * def[1]);
-  const double r2 = centre.squaredNorm() - def[2];
-  if (!(r2 > 0.0)) return std::nullopt;
-  double r = std::sqrt(r2);
-  // Rounds of: the points near the circle (a scratch or a highlight joined to the dent strays from it),
-  // then Gauss-Newton on their distances.
-  std::vector<char> inlier(pts.size(), 1);
-  std::vector<double> res(pts.size());
-  size_t nIn = pts.size();
-  for (int round = 0; round < kCircleRounds; ++round) {
-    for (int it = 0; it < 10; ++it) {
-      Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
-      Eigen::Vector3d Jtr = Eigen::Vector3d::Zero();
-      for (size_t i = 0; i < pts.size(); ++i) {
-        if (!inlier[i]) continue;
-        const Eigen::Vector2d v = pts[i] - centre;
-        const double dist = v.norm();
-        if (dist < 1e-9) continue;
-        const Eigen::Vector3d J(-v.x() / dist, -v.y() / dist, -1.0);
-        JtJ += J * J.transpose();
-        Jtr += J * (dist - r);
-      }
-      const Eigen::Vector3d step = JtJ.ldlt().solve(-Jtr);
-      if (!step.allFinite()) return std::nullopt;
-      centre += step.head<2>();
-      r += step[2];
-      if (step.norm() < 1e-3) break;
-    }
-    if (!(r > 0.0)) return std::nullopt;
-    for (size_t i = 0; i < pts.size(); ++i) res[i] = std::abs((pts[i] - centre).norm() - r);
-    std::vector<double> sorted = res;
-    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2),
-                     sorted.end());
-    const double cut = std::max(kCircleInlierPx, 2.5 * sorted[sorted.size() / 2]);
-    nIn = 0;
-    for (size_t i = 0; i < pts.size(); ++i) {
-      inlier[i] = res[i] <= cut;
-      nIn += inlier[i] ? 1 : 0;
-    }
-    if (nIn < kMinPoints) return std::nullopt;
-  }
-  // Residual and the arc the points span (the largest angular gap between neighbours, around the centre).
-  double ss = 0.0;
-  std::vector<double> angles;
-  angles.reserve(nIn);
-  for (size_t i = 0; i < pts.size(); ++i) {
-    if (!inlier[i]) continue;
-    ss += res[i] * res[i];
-    const Eigen::Vector2d v = pts[i] - centre;
-    angles.push_back(std::atan2(v.y(), v.x()));
-  }
-  const double rms = std::sqrt(ss / static_cast<double>(nIn));
-  std::sort(angles.begin(), angles.end());
-  double gap = angles.front() + 2.0 * CV_PI - angles.back();
-  for (size_t i = 1; i < angles.size(); ++i) gap = std::max(gap, angles[i] - angles[i - 1]);
-  const double span = 2.0 * CV_PI - gap;
-  const double share = static_cast<double>(nIn) / static_cast<double>(pts.size());
-  if (rms > maxRmsPx || span < minSpanRad || r > kCircleMaxRadiusRatio * extent || share < kCircleMinShare)
-    return std::nullopt;
-  return Circle{centre.x() + mean.x(), centre.y() + mean.y(), r};
 }
 
 // The circle of a detection's outline: points every 2 px along its edges, those lying along the image's
@@ -1627,12 +1681,19 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
   if (p.backgroundOpeningCells > 0) {
     // Bright defects: the floor under them (opening); dark ones: the ceiling over them (closing); both
     // polarities keep the median. The noise is the quietest level around (opening), not a defect's edges.
+    // Beyond the image's edges the noise is the edge's own (replicated), not continued as a ramp: the edges
+    // of a scratch along the frame's end raise the sigma of its last cells, which point reflection extended
+    // into a rising ramp that the opening kept (117 grey levels against 1 around; bottle pass 521 at seed
+    // 51, whose scratch then lost its middle at the last lines).
     const bool top = windowY0 == 0, bottom = windowY0 + h >= imageHeight;
     if (p.polarity == DefectPolarity::kBright)
       openGrid(bg8, p.backgroundOpeningCells, cv::MORPH_OPEN, top, bottom);
     if (p.polarity == DefectPolarity::kDark)
       openGrid(bg8, p.backgroundOpeningCells, cv::MORPH_CLOSE, top, bottom);
-    openGrid(noise8, p.backgroundOpeningCells, cv::MORPH_OPEN, top, bottom);
+    const int k = 2 * p.backgroundOpeningCells + 1;
+    cv::morphologyEx(noise8, noise8, cv::MORPH_OPEN,
+                     cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k)), cv::Point(-1, -1), 1,
+                     cv::BORDER_REPLICATE);
   }
   const int ncx = mean8.cols, ncy = mean8.rows;
   const bool wantBright = p.polarity != DefectPolarity::kDark;
@@ -1782,6 +1843,49 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
           elongated && p.minEdgeSharpnessElongated > 0.0 ? p.minEdgeSharpnessElongated : p.minEdgeSharpness;
       return cut && p.minEdgeSharpnessCut > 0.0 ? std::min(byShape, p.minEdgeSharpnessCut) : byShape;
     };
+    // A part of the region (`pts`, region coordinates) judged alone: its outline's gradient (outlineGradient)
+    // off the frame's sides and, with `other`, off the cut to the other part (within 3 px of its pixels),
+    // over its median grey level above the background (a highlight may cover part of it and saturate).
+    auto aloneSharpness = [&](const std::vector<cv::Point>& pts, const std::vector<cv::Point>* other) {
+      const cv::Rect pr = cv::boundingRect(pts) + rect.tl();
+      const cv::Rect proi =
+          (pr + cv::Size(2 * kOutlineBand, 2 * kOutlineBand) - cv::Point(kOutlineBand, kOutlineBand)) &
+          cv::Rect(0, 0, w, h);
+      cv::Mat pf = cv::Mat::zeros(proi.size(), CV_8U);
+      for (const cv::Point& q : pts) pf.at<std::uint8_t>(q + rect.tl() - proi.tl()) = 255;
+      cv::Mat cutOff;
+      if (other) {
+        constexpr int kCutPx = 3;
+        cv::Mat grown = cv::Mat::zeros(proi.height + 2 * kCutPx, proi.width + 2 * kCutPx, CV_8U);
+        const cv::Rect inGrown(0, 0, grown.cols, grown.rows);
+        for (const cv::Point& q : *other) {
+          const cv::Point g = q + rect.tl() - proi.tl() + cv::Point(kCutPx, kCutPx);
+          if (inGrown.contains(g)) grown.at<std::uint8_t>(g) = 255;
+        }
+        cv::dilate(grown, grown,
+                   cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * kCutPx + 1, 2 * kCutPx + 1)));
+        cutOff = grown(cv::Rect(kCutPx, kCutPx, proi.width, proi.height));
+      }
+      std::vector<std::uint8_t> levels;
+      levels.reserve(pts.size());
+      for (const cv::Point& q : pts) levels.push_back(smooth.at<std::uint8_t>(q + rect.tl()));
+      std::nth_element(levels.begin(), levels.begin() + static_cast<std::ptrdiff_t>(levels.size() / 2),
+                       levels.end());
+      const int pcx = std::min((pr.x + pr.width / 2) / f, ncx - 1);
+      const int pcy = std::min((pr.y + pr.height / 2) / f, ncy - 1);
+      const double median = levels[levels.size() / 2], under = bg8.at<std::uint8_t>(pcy, pcx);
+      const double level = bright ? median - under : under - median;
+      return outlineGradient(pf, proi, smooth, windowY0 == 0, windowY0 + h >= imageHeight,
+                             other ? &cutOff : nullptr) /
+             std::max(1.0, level);
+    };
+    // Whether a part (as aloneSharpness) passes the sharpness test for its shape.
+    auto sharpAlone = [&](Detection& part, const std::vector<cv::Point>& pts,
+                          const std::vector<cv::Point>* other) {
+      const bool cut = part.box.x == 0 || part.box.x + part.box.width >= w;
+      part.edgeSharpness = aloneSharpness(pts, other);
+      return part.edgeSharpness >= sharpnessLimit(part.elongation >= p.scratchElongation, cut);
+    };
     // A region the shading tests reject may carry a scratch (a scratch across a highlight): with
     // splitBrightStrokeOnShading the stroke above the region's broad level is kept as a detection and the
     // rest dropped; otherwise the region is kept as a bridge (mergeThroughShading) or dropped.
@@ -1792,24 +1896,9 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
         if (!dent.empty()) {
           Detection part = partOf(det, dent, nullptr);
           // Judged alone: its outline must be as steep as any region's (a cut one's limit where cut).
-          const cv::Rect pr(part.box.x, part.box.y - windowY0, part.box.width, part.box.height);
-          const cv::Rect proi =
-              (pr + cv::Size(2 * kOutlineBand, 2 * kOutlineBand) - cv::Point(kOutlineBand, kOutlineBand)) &
-              cv::Rect(0, 0, w, h);
-          cv::Mat pf = cv::Mat::zeros(proi.size(), CV_8U);
-          for (const cv::Point& q : dent) pf.at<std::uint8_t>(q + rect.tl() - proi.tl()) = 255;
-          // Its level is the median over its pixels: the highlight may cover part of the dent and saturate.
-          std::vector<std::uint8_t> levels;
-          levels.reserve(dent.size());
-          for (const cv::Point& q : dent) levels.push_back(smooth.at<std::uint8_t>(q + rect.tl()));
-          std::nth_element(levels.begin(), levels.begin() + static_cast<std::ptrdiff_t>(levels.size() / 2),
-                           levels.end());
-          const int pcx = std::min((pr.x + pr.width / 2) / f, ncx - 1);
-          const int pcy = std::min((pr.y + pr.height / 2) / f, ncy - 1);
-          const double level = levels[levels.size() / 2] - bg8.at<std::uint8_t>(pcy, pcx);
-          part.edgeSharpness = outlineGradient(pf, proi, smooth, windowY0 == 0, windowY0 + h >= imageHeight) /
-                               std::max(1.0, level);
-          if (part.edgeSharpness >= sharpnessLimit(false, pr.x == 0 || pr.x + pr.width >= w)) {
+          part.edgeSharpness = aloneSharpness(dent, nullptr);
+          if (part.edgeSharpness >=
+              sharpnessLimit(false, part.box.x == 0 || part.box.x + part.box.width >= w)) {
             out.push_back(std::move(part));
             return;
           }
@@ -1820,6 +1909,20 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
         if (lines.size() == 2) {
           out.push_back(partOf(det, lines[1], nullptr));
           return;
+        }
+      }
+      if (p.splitCrossingOnShading && p.splitMinAngleDeg > 0.0 && judged && det.areaPx >= 2.0 * p.minAreaPx) {
+        const auto lines =
+            p.splitBySkeleton ? splitCrossingSkeleton(region, det, p) : splitCrossingLines(region, det, p);
+        if (lines.size() == 2) {
+          bool kept = false;
+          for (int k = 0; k < 2; ++k) {
+            Detection part = partOf(det, lines[k], &lines[1 - k]);
+            if (!sharpAlone(part, lines[k], &lines[1 - k])) continue;
+            out.push_back(std::move(part));
+            kept = true;
+          }
+          if (kept) return;
         }
       }
       if (bridge && p.mergeThroughShading) keepAsBridge(det);
@@ -1886,6 +1989,19 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
       lines = splitBrightStroke(region, smooth(rect), p.splitBrightStrokeGrey, p);
     if (lines.empty() && p.splitMinAngleDeg > 0.0 && judged && d.areaPx >= 2.0 * p.minAreaPx)
       lines = p.splitBySkeleton ? splitCrossingSkeleton(region, d, p) : splitCrossingLines(region, d, p);
+    if (lines.size() == 2 && p.judgeSplitParts) {
+      // A part that fails alone is no defect (a highlight a scratch ends in); the other is kept alone.
+      Detection part0 = partOf(d, lines[0], &lines[1]), part1 = partOf(d, lines[1], &lines[0]);
+      const bool keep0 = sharpAlone(part0, lines[0], &lines[1]);
+      const bool keep1 = sharpAlone(part1, lines[1], &lines[0]);
+      if (keep0 != keep1) {
+        Detection kept = partOf(d, keep0 ? lines[0] : lines[1], nullptr);
+        kept.edgeSharpness = (keep0 ? part0 : part1).edgeSharpness;
+        out.push_back(std::move(kept));
+        continue;
+      }
+      if (!keep0) lines.clear();  // both fail alone: the region, which passed, stays whole
+    }
     if (lines.size() == 2) {
       const long long key = (static_cast<long long>(top) << 32) | (static_cast<long long>(rect.x) << 16) |
                             (rect.width & 0xffff);
@@ -1941,6 +2057,8 @@ double outlineGap(const std::vector<cv::Point>& a, const std::vector<cv::Point>&
   }
   return best;
 }
+
+constexpr double kDentOverStroke = 3.0;
 
 std::vector<Detection> mergeFragments(std::vector<Detection> dets, const DetectorParams& p) {
   const int n = static_cast<int>(dets.size());
@@ -2070,6 +2188,27 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
              std::abs(turnA) + std::abs(turnB) <= 2.0 * limit;
     }
   };
+  // A solid dent's rim pieces and ring arcs lie around its centre at about one distance (their width
+  // apart); a scratch that passes the dent spans a range of distances as long as itself.
+  auto passesBy = [&](int dent, int other) {
+    const Shape &c = shapes[dent], &o = shapes[other];
+    if (p.mergeRadialSpreadRatio <= 0.0 || !c.compact || !c.solid || o.compact) return false;
+    double lo = 1e30, hi = 0.0;
+    for (const PixelPoint& q : dets[other].contour) {
+      const double r = std::hypot(q.x - c.centre.x, q.y - c.centre.y);
+      lo = std::min(lo, r);
+      hi = std::max(hi, r);
+    }
+    return hi - lo > p.mergeRadialSpreadRatio * c.size;
+  };
+  // Within the fixed distance the dent must also be far wider than the scratch's stroke: a wide scratch's
+  // piece cut off by the frame's side is compact and solid too (35 x 29 px beside a scratch 30 px wide,
+  // bottle pass 418 at seed 11), and belongs to it.
+  auto passesNear = [&](int dent, int other) {
+    const Detection &c = dets[dent], &o = dets[other];
+    const double strokeWidth = o.areaPx / std::max(1.0, o.orientedBox.length);
+    return std::min(c.box.width, c.box.height) >= kDentOverStroke * strokeWidth && passesBy(dent, other);
+  };
   auto relativeReach = [&](int i, int j) {
     const Shape &a = shapes[i], &b = shapes[j];
     if (p.mergeRelative <= 0.0) return 0.0;
@@ -2079,19 +2218,6 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
     // reach gathers the arcs of one ring, which are hollow, and the small pieces of its rim.
     const bool wholeApart = p.mergeSolidApartRatio > 0.0 && a.solid && b.solid &&
                             std::min(a.size, b.size) >= p.mergeSolidApartRatio * std::max(a.size, b.size);
-    // A solid dent's rim pieces and ring arcs lie around its centre at about one distance (their width
-    // apart); a scratch that passes the dent spans a range of distances as long as itself.
-    auto passesBy = [&](int dent, int other) {
-      const Shape &c = shapes[dent], &o = shapes[other];
-      if (p.mergeRadialSpreadRatio <= 0.0 || !c.compact || !c.solid || o.compact) return false;
-      double lo = 1e30, hi = 0.0;
-      for (const PixelPoint& q : dets[other].contour) {
-        const double r = std::hypot(q.x - c.centre.x, q.y - c.centre.y);
-        lo = std::min(lo, r);
-        hi = std::max(hi, r);
-      }
-      return hi - lo > p.mergeRadialSpreadRatio * c.size;
-    };
     const bool twoDefects = wholeApart || passesBy(i, j) || passesBy(j, i);
     const double compactReach =
         twoDefects ? 0.0 : p.mergeRelative * std::max(a.compact ? a.size : 0.0, b.compact ? b.size : 0.0);
@@ -2140,7 +2266,10 @@ std::vector<Detection> mergeFragments(std::vector<Detection> dets, const Detecto
                  scratchB = !dets[j].bridge && shapes[j].elongation >= p.scratchElongation;
       const bool atAngle = p.mergeMaxScratchAngleDeg > 0.0 && scratchA && scratchB &&
                            std::abs(shapes[i].axis.dot(shapes[j].axis)) < cosScratchAngle;
-      const bool nearEnough = gap <= p.mergeDistancePx && !atAngle &&
+      // A scratch ending by a whole dent or passing it is a defect of its own (mergeRadialSpreadNear).
+      const bool passing = p.mergeRadialSpreadNear && gap <= p.mergeDistancePx && !dets[i].bridge &&
+                           !dets[j].bridge && (passesNear(i, j) || passesNear(j, i));
+      const bool nearEnough = gap <= p.mergeDistancePx && !atAngle && !passing &&
                               (!p.mergeOutlineGap || !(scratchA || scratchB) ||
                                outlineGap(hullOf(i), hullOf(j)) <= p.mergeDistancePx);
       // A shading region only joins what its outline comes within the fixed distance of.

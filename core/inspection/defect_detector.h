@@ -172,6 +172,12 @@ struct DetectorParams {
   /// a scratch passing it spans distances as long as itself (a bent scratch is hollow, so the solid-apart
   /// test above does not see it whole). Dashes still join as dashes. 0 = off; else in (0, 10].
   double mergeRadialSpreadRatio = 0.0;
+  /// With mergeRadialSpreadRatio: such a dent and elongated region stay apart within mergeDistancePx too (a
+  /// scratch that ends a few pixels from a dent, or passes it, is a defect of its own), when the dent's
+  /// shorter box side is at least 3x the elongated region's stroke width (its area over its length; a wide
+  /// scratch's piece cut off by the frame is compact and solid too). false = the fixed distance joins them.
+  /// Nothing without mergeRadialSpreadRatio.
+  bool mergeRadialSpreadNear = false;
   /// mergeDistancePx between two regions of which one is elongated (a scratch) is measured between their
   /// outlines (convex hulls), not their boxes: a long diagonal scratch's box covers much surface it does not,
   /// and a dash of another scratch crossing near it lies inside that box. false = boxes only.
@@ -268,6 +274,23 @@ struct DetectorParams {
   /// of a circle centred beyond the side (a dent cut to a segment), is classed a pit, not a scratch, and
   /// centred on that circle. false = classed by its elongation alone.
   bool classifyCutDents = false;
+  /// The two parts of a split region (a dent and the scratch running out of it or lying on it, two crossing
+  /// strokes) are each judged alone by the sharpness test, on the free part of their outline (within 3 px
+  /// of the other part it is a cut, not an edge), their level the median grey level: a part that fails (a
+  /// highlight that a scratch ends in, a highlight streak across a dent) is dropped, the other kept alone.
+  /// Where both fail the region stays whole. The limit is the region's (minEdgeSharpness and the fields
+  /// after it); nothing is dropped without it. false = both parts kept as split.
+  bool judgeSplitParts = false;
+  /// With splitBlobRadiusPx: a dent that the disk fits only with the region continued beyond the frame's side
+  /// (a dent cut to a segment) is split from a scratch only when its outline off the side is an arc of a
+  /// circle centred beyond the side: a scratch running along the side fills a band there that the
+  /// continuation widens as much, with a straight outline. false = the disk alone decides.
+  bool splitCutDentArc = false;
+  /// A region the shading or glint tests reject is split into two crossing strokes as an accepted one is
+  /// (splitMinAngleDeg, splitBySkeleton): each stroke judged alone as with judgeSplitParts is kept (a
+  /// scratch across a highlight streak, as wide as the streak), the others dropped. Nothing without
+  /// splitMinAngleDeg. false = not split.
+  bool splitCrossingOnShading = false;
   /// Regions with Detection::peakRatio above this are specular glints, not defects, unless their outline is
   /// steep for their peak (below); 0 = off, else in [1, 100].
   double maxPeakRatio = 0.0;

@@ -250,6 +250,7 @@ Result<void> readDetection(const json& obj, DetectorParams& d, std::vector<std::
   SPECSCAN_TRY(r.number("merge_dash_min_elongation", d.mergeDashMinElongation));
   SPECSCAN_TRY(r.number("merge_solid_apart_ratio", d.mergeSolidApartRatio));
   SPECSCAN_TRY(r.number("merge_radial_spread_ratio", d.mergeRadialSpreadRatio));
+  SPECSCAN_TRY(r.boolean("merge_radial_spread_near", d.mergeRadialSpreadNear));
   SPECSCAN_TRY(r.boolean("merge_outline_gap", d.mergeOutlineGap));
   SPECSCAN_TRY(r.number("merge_max_scratch_angle_deg", d.mergeMaxScratchAngleDeg));
   SPECSCAN_TRY(r.boolean("merge_end_tangent", d.mergeEndTangent));
@@ -261,6 +262,9 @@ Result<void> readDetection(const json& obj, DetectorParams& d, std::vector<std::
   SPECSCAN_TRY(r.boolean("split_bright_stroke_on_shading", d.splitBrightStrokeOnShading));
   SPECSCAN_TRY(r.boolean("split_dent_on_shading", d.splitDentOnShading));
   SPECSCAN_TRY(r.boolean("classify_cut_dents", d.classifyCutDents));
+  SPECSCAN_TRY(r.boolean("judge_split_parts", d.judgeSplitParts));
+  SPECSCAN_TRY(r.boolean("split_cut_dent_arc", d.splitCutDentArc));
+  SPECSCAN_TRY(r.boolean("split_crossing_on_shading", d.splitCrossingOnShading));
   SPECSCAN_TRY(r.number("max_peak_ratio_across", d.maxPeakRatioAcross));
   SPECSCAN_TRY(r.number("max_peak_ratio_blunt", d.maxPeakRatioBlunt));
   SPECSCAN_TRY(r.number("blunt_edge_sharpness", d.bluntEdgeSharpness));
@@ -343,6 +347,7 @@ json detectionJson(const DetectorParams& d) {
               {"merge_dash_min_elongation", d.mergeDashMinElongation},
               {"merge_solid_apart_ratio", d.mergeSolidApartRatio},
               {"merge_radial_spread_ratio", d.mergeRadialSpreadRatio},
+              {"merge_radial_spread_near", d.mergeRadialSpreadNear},
               {"merge_outline_gap", d.mergeOutlineGap},
               {"merge_max_scratch_angle_deg", d.mergeMaxScratchAngleDeg},
               {"merge_end_tangent", d.mergeEndTangent},
@@ -354,6 +359,9 @@ json detectionJson(const DetectorParams& d) {
               {"split_bright_stroke_on_shading", d.splitBrightStrokeOnShading},
               {"split_dent_on_shading", d.splitDentOnShading},
               {"classify_cut_dents", d.classifyCutDents},
+              {"judge_split_parts", d.judgeSplitParts},
+              {"split_cut_dent_arc", d.splitCutDentArc},
+              {"split_crossing_on_shading", d.splitCrossingOnShading},
               {"max_peak_ratio_across", d.maxPeakRatioAcross},
               {"max_peak_ratio_blunt", d.maxPeakRatioBlunt},
               {"blunt_edge_sharpness", d.bluntEdgeSharpness},

@@ -278,6 +278,35 @@ class TestDefectDetector : public QObject {
     QCOMPARE(static_cast<int>(detect(img, whole).size()), 1);
   }
 
+  void scratchOutOfACutDentIsItsOwnDetection() {
+    // A dent 200 px across cut by the frame's left side to a segment 25 px deep, with a scratch running out
+    // of it: the disk fits only with the segment continued beyond the side, and its outline off the side is
+    // an arc whose chord is the segment's contact with the side (132 px), so the two are split.
+    Image img = darkSurface(700, 600, 29);
+    addDent(img, -75, 300, 100);
+    stroke(img, 10, 300, 400, 420, 8, 60);
+    const DetectorParams p = params(DetectorStrategy::kDefault);
+    QVERIFY(p.splitCutDentArc);
+    expectScratchAndDent(
+        detect(img, p), [](const PixelBox& b) { return b.x > 20 && b.right() > 380; },
+        [](const PixelBox& b) { return b.x == 0 && b.right() < 40; });
+  }
+
+  void scratchAlongTheFrameSideIsOneDetection() {
+    // A 240 x 600 px crop of the simulated bottle pass 955 (seed 51): a bent scratch runs 79 px along the
+    // frame's left side. Continued beyond the side, its band there holds the dent's disk; its outline is an
+    // arc whose chord at the side (171 px) is twice the contact, so it is no cut dent and stays one scratch.
+    auto img = loadImage(std::string(SPECSCAN_DETECTOR_DATA_DIR) + "/scratch_along_side.png");
+    QVERIFY2(img.ok(), img ? "" : img.error().toString().c_str());
+    const DetectorParams p = params(DetectorStrategy::kDefault);
+    const auto dets = detect(*img, p);
+    QCOMPARE(static_cast<int>(dets.size()), 1);
+    QCOMPARE(dets[0].defectClass, DefectClass::kScratch);
+    DetectorParams byDisk = p;
+    byDisk.splitCutDentArc = false;
+    QCOMPARE(static_cast<int>(detect(*img, byDisk).size()), 2);
+  }
+
   void bentScratchPassingADentStaysApart() {
     // A dent 200 px across and a bent scratch 50 px beside it: beyond the fixed merging distance, within
     // the dent's relative reach (half its size). The bent scratch's hull is hollow, so the solid-apart test
@@ -373,6 +402,104 @@ class TestDefectDetector : public QObject {
     DetectorParams whole = p;
     whole.splitDentOnShading = false;
     QVERIFY(detect(*img, whole).empty());
+  }
+
+  void scratchAcrossAHighlightStreakIsFound() {
+    // A 400 x 300 px crop of the simulated mouse pass 503 (seed 53): a scratch 18 px wide crosses a
+    // highlight streak about as thick. Scratch and streak are one region, rejected for the streak's soft
+    // outline; split into its two crossing strokes, the scratch passes the sharpness test alone, the streak
+    // does not.
+    auto img = loadImage(std::string(SPECSCAN_DETECTOR_DATA_DIR) + "/crossing_highlight.png");
+    QVERIFY2(img.ok(), img ? "" : img.error().toString().c_str());
+    const DetectorParams p = params(DetectorStrategy::kDefault);
+    QVERIFY(p.splitCrossingOnShading);
+    const auto dets = detect(*img, p);
+    QCOMPARE(static_cast<int>(dets.size()), 1);
+    QCOMPARE(dets[0].defectClass, DefectClass::kScratch);
+    const PixelBox& b = dets[0].box;
+    QVERIFY2(std::abs(b.x - 79) <= 4 && std::abs(b.y - 25) <= 4 && std::abs(b.width - 42) <= 6 &&
+                 std::abs(b.height - 236) <= 6,
+             qPrintable(QString("%1 %2 %3 x %4").arg(b.x).arg(b.y).arg(b.width).arg(b.height)));
+    DetectorParams whole = p;
+    whole.splitCrossingOnShading = false;
+    QVERIFY(detect(*img, whole).empty());
+  }
+
+  void scratchEndingByADentIsADefectOfItsOwn() {
+    // A 720 x 400 px crop of the simulated mouse pass 281 (seed 51): a bent scratch ends 1-2 px from a
+    // whole dent. Within the fixed merge distance, yet it spans distances from the dent's centre far beyond
+    // the dent's rim: two defects.
+    auto img = loadImage(std::string(SPECSCAN_DETECTOR_DATA_DIR) + "/scratch_by_dent.png");
+    QVERIFY2(img.ok(), img ? "" : img.error().toString().c_str());
+    const DetectorParams p = params(DetectorStrategy::kDefault);
+    QVERIFY(p.mergeRadialSpreadNear);
+    const auto dets = detect(*img, p);
+    QCOMPARE(static_cast<int>(dets.size()), 2);
+    int pits = 0, scratches = 0;
+    for (const Detection& d : dets) {
+      pits += d.defectClass == DefectClass::kPit ? 1 : 0;
+      scratches += d.defectClass == DefectClass::kScratch ? 1 : 0;
+    }
+    QCOMPARE(pits, 1);
+    QCOMPARE(scratches, 1);
+    DetectorParams near = p;
+    near.mergeRadialSpreadNear = false;
+    QCOMPARE(static_cast<int>(detect(*img, near).size()), 1);
+  }
+
+  void wideScratchsPieceAtTheSideJoinsIt() {
+    // The simulated bottle pass 418 (seed 11, 240 x 348 px): a scratch 30 px wide, of which the frame's side
+    // leaves a compact, solid piece 35 x 29 px with a gap of a few pixels. The piece is no dent (it is hardly
+    // wider than the stroke), so the fixed distance still joins them.
+    auto img = loadImage(std::string(SPECSCAN_DETECTOR_DATA_DIR) + "/wide_scratch_cut_piece.png");
+    QVERIFY2(img.ok(), img ? "" : img.error().toString().c_str());
+    const DetectorParams p = params(DetectorStrategy::kDefault);
+    QVERIFY(p.mergeRadialSpreadNear);
+    const auto dets = detect(*img, p);
+    QCOMPARE(static_cast<int>(dets.size()), 1);
+    QCOMPARE(dets[0].defectClass, DefectClass::kScratch);
+    QCOMPARE(dets[0].box.x, 0);
+  }
+
+  void highlightPartsOfSplitsAreDropped_data() {
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<int>("cls");
+    // Mouse pass 503 at seed 51 (380 x 240 px): a highlight streak across a dent, split from it as a
+    // scratch running out of the dent.
+    QTest::newRow("streak on a dent") << "streak_on_dent.png" << static_cast<int>(DefectClass::kPit);
+    // Bottle pass 277 at seed 51 (the last 400 lines): a scratch ends in a highlight at the frame's end;
+    // the brighter scratch was split from the highlight, which was kept as a dent.
+    QTest::newRow("scratch into a highlight")
+        << "scratch_into_highlight.png" << static_cast<int>(DefectClass::kScratch);
+  }
+  void highlightPartsOfSplitsAreDropped() {
+    QFETCH(QString, file);
+    QFETCH(int, cls);
+    auto img = loadImage(std::string(SPECSCAN_DETECTOR_DATA_DIR) + "/" + file.toStdString());
+    QVERIFY2(img.ok(), img ? "" : img.error().toString().c_str());
+    const DetectorParams p = params(DetectorStrategy::kDefault);
+    QVERIFY(p.judgeSplitParts);
+    const auto dets = detect(*img, p);
+    QCOMPARE(static_cast<int>(dets.size()), 1);
+    QCOMPARE(static_cast<int>(dets[0].defectClass), cls);
+    DetectorParams asSplit = p;
+    asSplit.judgeSplitParts = false;
+    QCOMPARE(static_cast<int>(detect(*img, asSplit).size()), 2);
+  }
+
+  void scratchAtTheFrameEndIsWhole() {
+    // The last 208 lines of the simulated bottle pass 521 (seed 51): a wide scratch runs into the frame's
+    // end. Its edges raise the sigma of the last row of cells; continued beyond the end as a rising ramp,
+    // that sigma outlasted the noise's opening and raised the threshold there, and the scratch lost its
+    // middle (two detections, 124 and 40 px long).
+    auto img = loadImage(std::string(SPECSCAN_DETECTOR_DATA_DIR) + "/scratch_at_frame_end.png");
+    QVERIFY2(img.ok(), img ? "" : img.error().toString().c_str());
+    const auto dets = detect(*img, params(DetectorStrategy::kDefault));
+    QCOMPARE(static_cast<int>(dets.size()), 1);
+    QCOMPARE(dets[0].defectClass, DefectClass::kScratch);
+    const PixelBox& b = dets[0].box;
+    QVERIFY2(b.x == 0 && std::abs(b.width - 224) <= 4 && b.bottom() >= img->height() - 1,
+             qPrintable(QString("%1 %2 %3 x %4").arg(b.x).arg(b.y).arg(b.width).arg(b.height)));
   }
 
   void highlightAloneIsNotADentOnShading() {
@@ -1088,6 +1215,10 @@ class TestDefectDetector : public QObject {
     QCOMPARE(paper.splitBrightStrokeOnShading, false);
     QCOMPARE(paper.splitDentOnShading, false);
     QCOMPARE(paper.classifyCutDents, false);
+    QCOMPARE(paper.mergeRadialSpreadNear, false);
+    QCOMPARE(paper.judgeSplitParts, false);
+    QCOMPARE(paper.splitCutDentArc, false);
+    QCOMPARE(paper.splitCrossingOnShading, false);
     QCOMPARE(paper.splitJunctionGap, false);
     QCOMPARE(paper.splitJunctionGap, false);
     QCOMPARE(paper.splitBrightStrokeSharpness, 0.0);

@@ -126,6 +126,14 @@ class TestRecipe : public QObject {
     QVERIFY(dark.splitDentOnShading);
     QCOMPARE(presetBack->recipe.detection.classifyCutDents, dark.classifyCutDents);
     QVERIFY(dark.classifyCutDents);
+    QCOMPARE(presetBack->recipe.detection.mergeRadialSpreadNear, dark.mergeRadialSpreadNear);
+    QVERIFY(dark.mergeRadialSpreadNear);
+    QCOMPARE(presetBack->recipe.detection.judgeSplitParts, dark.judgeSplitParts);
+    QVERIFY(dark.judgeSplitParts);
+    QCOMPARE(presetBack->recipe.detection.splitCutDentArc, dark.splitCutDentArc);
+    QVERIFY(dark.splitCutDentArc);
+    QCOMPARE(presetBack->recipe.detection.splitCrossingOnShading, dark.splitCrossingOnShading);
+    QVERIFY(dark.splitCrossingOnShading);
     QCOMPARE(presetBack->recipe.detection.splitJunctionGap, dark.splitJunctionGap);
     QCOMPARE(presetBack->recipe.detection.splitBrightStrokeSharpness, dark.splitBrightStrokeSharpness);
     QCOMPARE(presetBack->recipe.detection.maxPeakRatioBlunt, dark.maxPeakRatioBlunt);

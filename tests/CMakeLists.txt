@@ -24,6 +24,9 @@ specscan_add_test(NAME core.DefectDetector SOURCES core/tst_defect_detector.cpp 
 target_compile_definitions(tst_core_DefectDetector PRIVATE
   SPECSCAN_DETECTOR_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/core/data")
 specscan_add_test(NAME core.StreamingDetector SOURCES core/tst_streaming_detector.cpp LIBS specscan_core LABELS core)
+# The same crops of simulated scans, streamed in tiles.
+target_compile_definitions(tst_core_StreamingDetector PRIVATE
+  SPECSCAN_DETECTOR_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/core/data")
 specscan_add_test(NAME core.GroundTruth SOURCES core/tst_ground_truth.cpp LIBS specscan_core LABELS core)
 specscan_add_test(NAME core.Evaluation SOURCES core/tst_evaluation.cpp LIBS specscan_core LABELS core)
 specscan_add_test(NAME core.DefectMapping SOURCES core/tst_defect_mapping.cpp LIBS specscan_core LABELS core)

@@ -259,11 +259,14 @@ Workspace& workspace() {
   return ws;
 }
 
-// A rows x cols header on `buf`, reallocating only when it is too small.
+// A rows x cols header on `buf`, reallocating only when it is too small. The header stands alone, not as a
+// region of `buf`: OpenCV's filters read the pixels beyond a region's edges where its parent has them, and
+// the rows below a shorter window hold an earlier window's data (a window's last rows then came out
+// differently from the whole image's).
 cv::Mat scratch(cv::Mat& buf, int rows, int cols, int type) {
   if (buf.empty() || buf.rows < rows || buf.cols != cols || buf.type() != type)
     buf.create(std::max(rows, buf.cols == cols && buf.type() == type ? buf.rows : 0), cols, type);
-  return buf.rowRange(0, rows);
+  return cv::Mat(rows, cols, type, buf.data, buf.step[0]);
 }
 
 // findContours copies its whole input; on a sparse mask, run it only on bands of rows that hold pixels.

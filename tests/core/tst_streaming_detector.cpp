@@ -7,6 +7,7 @@
 #include "core/inspection/defect_detector.h"
 #include "core/inspection/evaluation.h"
 #include "core/inspection/ground_truth.h"
+#include "core/inspection/image.h"
 #include "core/inspection/streaming_detector.h"
 
 using namespace specscan::core;
@@ -117,6 +118,44 @@ class TestStreamingDetector : public QObject {
     QVERIFY(stats.tiles >= 3000 / ((tileRows + 15) / 16 * 16));
     // Bounded memory: the ring and the windows are a fraction of a long frame, independent of its length.
     QVERIFY(stats.ringBytes <= static_cast<size_t>(2048) * (std::max(tileRows, 256) + 2 * stats.marginRows));
+  }
+
+  void simulatedCropsEqualWholeImage_data() {
+    QTest::addColumn<QString>("file");
+    // Crops of simulated scans that exercise the splits, the judged parts, the dent beside a highlight and
+    // the frame's end (tests/core/data; see tst_defect_detector.cpp), each stacked four times into one frame
+    // (a crop is shorter than a tile's context of 448-912 rows), so that tiles see parts of the frame. The
+    // workers' buffers, grown to a full window, are taller than a frame's last window: the rows below it held
+    // an earlier window's data, which the filters read (four of these frames differed at their last rows).
+    for (const char* f : {"crossing_highlight.png", "dent_beside_highlight.png", "scratch_along_side.png",
+                          "scratch_at_frame_end.png", "scratch_by_dent.png", "scratch_into_highlight.png",
+                          "shallow_crossing.png", "streak_on_dent.png", "wide_scratch_cut_piece.png"})
+      QTest::newRow(f) << QString(f);
+  }
+  void simulatedCropsEqualWholeImage() {
+    QFETCH(QString, file);
+    auto crop = loadImage(std::string(SPECSCAN_DETECTOR_DATA_DIR) + "/" + file.toStdString());
+    QVERIFY2(crop.ok(), crop ? "" : crop.error().toString().c_str());
+    QCOMPARE(crop->format(), PixelFormat::kMono8);
+    constexpr int kCopies = 4;
+    const int h = crop->height();
+    Image frame(crop->width(), kCopies * h);
+    for (int y = 0; y < kCopies * h; ++y)
+      std::copy(crop->row(y % h), crop->row(y % h) + crop->width(), frame.row(y));
+    const Image* img = &frame;
+    const DetectorParams p = params(DetectorStrategy::kDefault);
+    const auto b = whole(*img, p);
+    QVERIFY(!b.empty());
+    StreamingOptions o;
+    o.tileRows = 64;  // several tiles per crop, defects across their borders
+    o.threads = 2;
+    o.maxDefectRows = 0;
+    for (const Detection& d : b) o.maxDefectRows = std::max(o.maxDefectRows, d.box.height + 1);
+    StreamingStats stats;
+    const auto a = streamed(*img, p, 50, o, &stats);
+    QString why;
+    QVERIFY2(sameDetections(a, b, why), qPrintable(why));
+    QVERIFY(stats.tiles >= 3);
   }
 
   void borderStraddlingDefectFoundOnce() {

@@ -1361,6 +1361,10 @@ std::optional<Circle> fitCircle(std::vector<Eigen::Vector2d> pts, double extent,
   return Circle{centre.x() + mean.x(), centre.y() + mean.y(), r};
 }
 
+// A dent cut to a segment by the frame's side: its circle's radius is at most this times the segment's extent
+// along the side (cutSegmentArc, cutDentCircle).
+constexpr double kCutDentMaxRadiusRatio = 3.0;
+
 // Whether `blob` (a region's part, region coordinates, cut by the frame's sides `cut`: left, top, right,
 // bottom) is a dent the frame cuts to a segment: its outline off the cut sides, and off `strokes` (within 3
 // px: the cut to them is no rim), lies on one circle (fitCircle) centred beyond a cut side, with a radius at
@@ -1370,7 +1374,7 @@ std::optional<Circle> fitCircle(std::vector<Eigen::Vector2d> pts, double extent,
 // 79 px, bottle pass 955 at seed 51).
 bool cutSegmentArc(const cv::Mat& blob, const std::array<bool, 4>& cut,
                    const std::vector<cv::Point>& strokes) {
-  constexpr double kMaxRadiusRatio = 3.0, kMaxChordRatio = 1.25, kChordSlackPx = 4.0;
+  constexpr double kMaxChordRatio = 1.25, kChordSlackPx = 4.0;
   constexpr int kCutPx = 3;
   cv::Mat nearStroke = cv::Mat::zeros(blob.size(), CV_8U);
   for (const cv::Point& q : strokes) nearStroke.at<std::uint8_t>(q) = 255;
@@ -1393,7 +1397,7 @@ bool cutSegmentArc(const cv::Mat& blob, const std::array<bool, 4>& cut,
   const double beyond[4] = {-c->cx, -c->cy, c->cx - (W - 1), c->cy - (H - 1)};
   for (int k = 0; k < 4; ++k) {
     const double contact = k % 2 == 0 ? box.height : box.width;
-    if (!cut[k] || beyond[k] <= 0.0 || c->r > kMaxRadiusRatio * contact) continue;
+    if (!cut[k] || beyond[k] <= 0.0 || c->r > kCutDentMaxRadiusRatio * contact) continue;
     const double chord = 2.0 * std::sqrt(std::max(0.0, c->r * c->r - beyond[k] * beyond[k]));
     if (chord <= kMaxChordRatio * contact + kChordSlackPx) return true;
   }
@@ -1645,7 +1649,6 @@ std::vector<cv::Point> dentOnShading(const cv::Mat& region, const cv::Rect& rect
 // has a straight outline off it (no circle, or one far larger than the region).
 std::optional<Circle> cutDentCircle(const Detection& d, int width, int height) {
   constexpr double kMinContact = 0.7;
-  constexpr double kMaxRadiusRatio = 3.0;
   const std::vector<PixelPoint>& c = d.contour;
   double along[4] = {0.0, 0.0, 0.0, 0.0};  // left, right, top, bottom
   for (size_t i = 0; i < c.size(); ++i) {
@@ -1660,7 +1663,7 @@ std::optional<Circle> cutDentCircle(const Detection& d, int width, int height) {
   const double span = side < 2 ? d.box.height : d.box.width;
   if (along[side] < kMinContact * span || span < std::max(d.box.width, d.box.height)) return std::nullopt;
   const auto circle = fitOutlineCircle(d, width, height);
-  if (!circle || circle->r > kMaxRadiusRatio * span) return std::nullopt;
+  if (!circle || circle->r > kCutDentMaxRadiusRatio * span) return std::nullopt;
   const bool beyond = side == 0   ? circle->cx < 0.0
                       : side == 1 ? circle->cx > width - 1
                       : side == 2 ? circle->cy < 0.0

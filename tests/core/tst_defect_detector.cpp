@@ -42,6 +42,11 @@ DetectionCounts syntheticCounts(DetectorStrategy s, int scenes) {
 }
 
 // A dark, slightly noisy surface (seeded) of the dark-field cell.
+// A crop of a simulated scan from tests/core/data.
+Result<Image> fixture(const std::string& name) {
+  return loadImage(std::string(SPECSCAN_DETECTOR_DATA_DIR) + "/" + name);
+}
+
 Image darkSurface(int w, int h, unsigned seed) {
   Image img(w, h);
   unsigned state = seed;
@@ -296,7 +301,7 @@ class TestDefectDetector : public QObject {
     // A 240 x 600 px crop of the simulated bottle pass 955 (seed 51): a bent scratch runs 79 px along the
     // frame's left side. Continued beyond the side, its band there holds the dent's disk; its outline is an
     // arc whose chord at the side (171 px) is twice the contact, so it is no cut dent and stays one scratch.
-    auto img = loadImage(std::string(SPECSCAN_DETECTOR_DATA_DIR) + "/scratch_along_side.png");
+    auto img = fixture("scratch_along_side.png");
     QVERIFY2(img.ok(), img ? "" : img.error().toString().c_str());
     const DetectorParams p = params(DetectorStrategy::kDefault);
     const auto dets = detect(*img, p);
@@ -349,7 +354,7 @@ class TestDefectDetector : public QObject {
     // A thin and a wide curved scratch crossing at a shallow angle, cut from a simulated scan (mouse
     // pass 393 at seed 22): thinning leaves a 2 px cycle at the crossing, so the skeleton has two junctions
     // 2 px apart that no branch joins, each with a loop.
-    auto img = loadImage(std::string(SPECSCAN_DETECTOR_DATA_DIR) + "/shallow_crossing.png");
+    auto img = fixture("shallow_crossing.png");
     QVERIFY2(img.ok(), img.ok() ? "" : img.error().message.c_str());
     const DetectorParams p = params(DetectorStrategy::kDefault);
     QVERIFY(p.splitJunctionGap);
@@ -388,7 +393,7 @@ class TestDefectDetector : public QObject {
     // line's end, with a broad saturated highlight across its lower half that runs on to the left. Dent and
     // highlight are one region, whose soft outline the sharpness test rejects. The steep arc of the dent's
     // rim is found on the region's outline and the part inside its circle is kept as the dent.
-    auto img = loadImage(std::string(SPECSCAN_DETECTOR_DATA_DIR) + "/dent_beside_highlight.png");
+    auto img = fixture("dent_beside_highlight.png");
     QVERIFY2(img.ok(), img ? "" : img.error().toString().c_str());
     const DetectorParams p = params(DetectorStrategy::kDefault);
     QVERIFY(p.splitDentOnShading);
@@ -409,7 +414,7 @@ class TestDefectDetector : public QObject {
     // highlight streak about as thick. Scratch and streak are one region, rejected for the streak's soft
     // outline; split into its two crossing strokes, the scratch passes the sharpness test alone, the streak
     // does not.
-    auto img = loadImage(std::string(SPECSCAN_DETECTOR_DATA_DIR) + "/crossing_highlight.png");
+    auto img = fixture("crossing_highlight.png");
     QVERIFY2(img.ok(), img ? "" : img.error().toString().c_str());
     const DetectorParams p = params(DetectorStrategy::kDefault);
     QVERIFY(p.splitCrossingOnShading);
@@ -429,7 +434,7 @@ class TestDefectDetector : public QObject {
     // A 720 x 400 px crop of the simulated mouse pass 281 (seed 51): a bent scratch ends 1-2 px from a
     // whole dent. Within the fixed merge distance, yet it spans distances from the dent's centre far beyond
     // the dent's rim: two defects.
-    auto img = loadImage(std::string(SPECSCAN_DETECTOR_DATA_DIR) + "/scratch_by_dent.png");
+    auto img = fixture("scratch_by_dent.png");
     QVERIFY2(img.ok(), img ? "" : img.error().toString().c_str());
     const DetectorParams p = params(DetectorStrategy::kDefault);
     QVERIFY(p.mergeRadialSpreadNear);
@@ -451,7 +456,7 @@ class TestDefectDetector : public QObject {
     // The simulated bottle pass 418 (seed 11, 240 x 348 px): a scratch 30 px wide, of which the frame's side
     // leaves a compact, solid piece 35 x 29 px with a gap of a few pixels. The piece is no dent (it is hardly
     // wider than the stroke), so the fixed distance still joins them.
-    auto img = loadImage(std::string(SPECSCAN_DETECTOR_DATA_DIR) + "/wide_scratch_cut_piece.png");
+    auto img = fixture("wide_scratch_cut_piece.png");
     QVERIFY2(img.ok(), img ? "" : img.error().toString().c_str());
     const DetectorParams p = params(DetectorStrategy::kDefault);
     QVERIFY(p.mergeRadialSpreadNear);
@@ -475,7 +480,7 @@ class TestDefectDetector : public QObject {
   void highlightPartsOfSplitsAreDropped() {
     QFETCH(QString, file);
     QFETCH(int, cls);
-    auto img = loadImage(std::string(SPECSCAN_DETECTOR_DATA_DIR) + "/" + file.toStdString());
+    auto img = fixture(file.toStdString());
     QVERIFY2(img.ok(), img ? "" : img.error().toString().c_str());
     const DetectorParams p = params(DetectorStrategy::kDefault);
     QVERIFY(p.judgeSplitParts);
@@ -492,7 +497,7 @@ class TestDefectDetector : public QObject {
     // end. Its edges raise the sigma of the last row of cells; continued beyond the end as a rising ramp,
     // that sigma outlasted the noise's opening and raised the threshold there, and the scratch lost its
     // middle (two detections, 124 and 40 px long).
-    auto img = loadImage(std::string(SPECSCAN_DETECTOR_DATA_DIR) + "/scratch_at_frame_end.png");
+    auto img = fixture("scratch_at_frame_end.png");
     QVERIFY2(img.ok(), img ? "" : img.error().toString().c_str());
     const auto dets = detect(*img, params(DetectorStrategy::kDefault));
     QCOMPARE(static_cast<int>(dets.size()), 1);

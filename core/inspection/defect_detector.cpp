@@ -7,6 +7,7 @@
 #include <climits>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <numeric>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -124,6 +125,9 @@ DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy) 
     // Dents beside broad highlights at the frame's side (mirror pass 1595 at seed 41, 590 at seed 43) were
     // rejected with them.
     p.splitDentOnShading = true;
+    // A glint's steep core inside a highlight passed as such a dent (bottle pass 1233 at seed 72: peak ratio
+    // 2.52, sharpness 0.15); the dents found so measured peak ratios of 1.34-2.01.
+    p.dentOnShadingGlint = true;
     p.classifyCutDents = true;
     // A highlight streak across a dent (mouse pass 503 at seed 51) and highlights that scratches end in at
     // the frame's end (bottle passes 277 and 665 at seed 51) were kept as parts of splits.
@@ -131,8 +135,13 @@ DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy) 
     // A scratch running 79 px along the frame's side was split there as a cut dent (bottle pass 955 at seed
     // 51).
     p.splitCutDentArc = true;
+    // Two overlapping dents were one detection (mouse passes 169-170 and 249-250 at seed 71).
+    p.splitOverlappingDents = true;
     // A scratch as wide as the highlight streak it crosses (mouse pass 503 at seed 53) was rejected with it.
     p.splitCrossingOnShading = true;
+    // A scratch meeting another within its width of the frame's first line was one detection with it
+    // (mouse passes 137 and 235 at seed 72): the stub beyond the crossing ended at the side.
+    p.splitSideArms = true;
     p.maxPeakRatioAcross = 1.6;
     // Highlights of the mouse's surface (passes 144 and 632 at seeds 2, 5, 11-13) measured sharpness
     // 0.19-0.21 and peak ratio 1.65-2.0; true elongated regions under 0.23 (dents cut by the frame or seen
@@ -913,6 +922,7 @@ double ownHalfWidth(const std::vector<cv::Point>& path, const cv::Mat& dist, dou
 }
 
 std::vector<std::vector<cv::Point>> splitCrossingSkeleton(const cv::Mat& region, const Detection& d,
+                                                          const std::array<bool, 4>& cut,
                                                           const DetectorParams& p) {
   auto stroke = strokeRegion(region, d, p);
   if (!stroke) return {};
@@ -958,6 +968,7 @@ std::vector<std::vector<cv::Point>> splitCrossingSkeleton(const cv::Mat& region,
   };
   std::vector<Branch> branches;
   cv::Mat visited = cv::Mat::zeros(H, W, CV_8U);
+  cv::Mat owner(H, W, CV_32S, cv::Scalar(-1));  // the branch a traced pixel belongs to
   for (const cv::Point& s : skelPts) {
     const int a = nodeId.at<int>(s);
     if (a < 0) continue;
@@ -997,21 +1008,77 @@ std::vector<std::vector<cv::Point>> splitCrossingSkeleton(const cv::Mat& region,
           br.b = nextNode;
           break;
         }
-        if (next.x < 0) break;  // ran into pixels traced already: a stray step, no branch
+        if (next.x < 0) {
+          // Ran into pixels traced already. Where they are a small loop of a junction (thinning leaves one
+          // where strokes meet), the branch ends at that junction: the loop took the pixel that joined it
+          // there (mouse pass 137 at seed 72 lost a scratch's whole arm so). Otherwise a stray step, no
+          // branch.
+          for (int j = 0; j < 8 && br.b < 0; ++j) {
+            const cv::Point q(cur.x + kDx[j], cur.y + kDy[j]);
+            if (q == prev || !on(q.x, q.y) || nodeId.at<int>(q) >= 0) continue;
+            const int b = owner.at<int>(q);
+            if (b >= 0 && branches[static_cast<size_t>(b)].a == branches[static_cast<size_t>(b)].b)
+              br.b = branches[static_cast<size_t>(b)].a;
+          }
+          break;
+        }
         prev = cur;
         cur = next;
       }
-      if (br.b >= 0) branches.push_back(std::move(br));
+      if (br.b >= 0) {
+        for (const cv::Point& q : br.path) owner.at<int>(q) = static_cast<int>(branches.size());
+        branches.push_back(std::move(br));
+      }
     }
   }
   const int N = nodes;
   auto isEnd = [&](int id) { return id >= nJ; };
-  // Spurs: free-ending branches shorter than three half-widths (their own with splitOwnStrokeWidth).
+  // Spurs: free-ending branches shorter than three half-widths (their own with splitOwnStrokeWidth). With
+  // splitSideArms, one that ends at a side where the frame cuts the region (within its half-width and a
+  // pixel) is an arm the frame cuts: the stroke goes on beyond the frame.
+  // The side must cut a stroke, not run along the region: the region's run of pixels on the side there (the
+  // one nearest the point, within the reach) is at most kMaxSideContact half-widths long (a stroke crossing
+  // the side at 20 degrees meets it over 6; a dent cut to a segment along the side meets it over its length).
+  constexpr double kMaxSideContact = 6.0;
+  auto atCutSide = [&](const cv::Point& q, double own) {
+    const double reach = own + 1.0;  // skeleton coordinates: the region's pixel (x, y) is (x + 1, y + 1)
+    const int rx = q.x - 1, ry = q.y - 1;  // region coordinates
+    const int R = region.rows, C = region.cols;
+    const double dist[4] = {static_cast<double>(rx), static_cast<double>(ry), static_cast<double>(C - 1 - rx),
+                            static_cast<double>(R - 1 - ry)};
+    for (int k = 0; k < 4; ++k) {
+      if (!cut[k] || dist[k] > reach) continue;
+      // Pixels along side k: t runs along it, `on(t)` whether the region holds the side's pixel t.
+      const int len = k % 2 == 0 ? R : C;
+      auto onSide = [&](int t) {
+        return t >= 0 && t < len &&
+               region.at<std::uint8_t>(k % 2 == 0 ? t : (k == 1 ? 0 : R - 1),
+                                       k % 2 == 0 ? (k == 0 ? 0 : C - 1) : t);
+      };
+      const int t0 = k % 2 == 0 ? ry : rx;
+      int t = -1;
+      for (int dt = 0; dt <= static_cast<int>(reach) && t < 0; ++dt) {
+        if (onSide(t0 - dt))
+          t = t0 - dt;
+        else if (onSide(t0 + dt))
+          t = t0 + dt;
+      }
+      if (t < 0) continue;
+      int a = t, b = t;
+      while (onSide(a - 1)) --a;
+      while (onSide(b + 1)) ++b;
+      if (b - a + 1 <= kMaxSideContact * own) return true;
+    }
+    return false;
+  };
   std::vector<char> keep(branches.size(), 1);
   for (size_t i = 0; i < branches.size(); ++i) {
     const Branch& br = branches[i];
     const double own = p.splitOwnStrokeWidth ? ownHalfWidth(br.path, stroke->dist, hw) : hw;
-    if ((isEnd(br.a) || isEnd(br.b)) && static_cast<double>(br.path.size()) < 3.0 * own) keep[i] = 0;
+    if (!(isEnd(br.a) || isEnd(br.b)) || static_cast<double>(br.path.size()) >= 3.0 * own) continue;
+    const bool sideArm = p.splitSideArms && !br.path.empty() && !(isEnd(br.a) && isEnd(br.b)) &&
+                         atCutSide(isEnd(br.a) ? br.path.front() : br.path.back(), own);
+    if (!sideArm) keep[i] = 0;
   }
   // Junctions joined by a short branch are one crossing.
   UnionFind uf(N);
@@ -1193,9 +1260,13 @@ std::vector<std::vector<cv::Point>> splitCrossingSkeleton(const cv::Mat& region,
   // Each line at least a scratch's length; a line markedly thinner than the other (with own widths) is
   // another scratch whatever its length (a wide stroke grows no thin branches of its own): a stub of a
   // thin scratch that meets a wide one (the rest of it beyond a gap) only needs to outlast a spur.
+  // With splitSideArms, a crossing at a cut side (within a line's half-width and a pixel) cuts both lines
+  // there: each goes on beyond the frame and, like the stub, only needs to outlast a spur.
   for (int k = 0; k < 2; ++k) {
     const bool thinner = p.splitOwnStrokeWidth && own[k] < kThinnerStroke * own[1 - k];
-    if (len[k] < (thinner ? 3.0 : p.scratchElongation * 2.0) * own[k]) return {};
+    const bool cutAtCrossing =
+        p.splitSideArms && atCutSide(cv::Point(cvRound(centre.x), cvRound(centre.y)), own[k]);
+    if (len[k] < (thinner || cutAtCrossing ? 3.0 : p.scratchElongation * 2.0) * own[k]) return {};
   }
   // A pixel within a line's own half-width of its centre line belongs to it (to both at the crossing); one
   // outside both bands to the nearer line. With equal widths: within hw of either, or the nearer.
@@ -1449,6 +1520,203 @@ std::vector<std::vector<cv::Point>> splitBlobAndStroke(const cv::Mat& region, co
     return {};
   cv::findNonZero(blobPart, blobPts);
   return {blobPts, strokes};
+}
+
+// Two dents that overlap are one region, the union of two disks. Off the frame's cut sides its outline is
+// two arcs meeting at concave cusps, the circles' intersections (where a side cuts the region, one of them
+// may lie beyond it). The region is split when:
+// - it is solid (at least kMinSolidity of its hull) and not a disk: one or two cusps off the cut sides, each
+//   the deepest point of a cavity (a run of the outline more than kCuspRunDepth of the region's equivalent
+//   radius inside its hull) at least kMinCuspDepth of that radius deep,
+// - cutting the free outline at the cusps and the sides (less kCuspTrim of the radius on each side of a
+//   cusp, where the mask's closing rounds it) leaves arcs that two circles hold, each arc on one of them and
+//   the arcs on both sides of a cusp on different ones (fitCircle: RMS at most kMaxRmsPx over the points it
+//   keeps, spanning at least kMinSpanRad, radius at least kMinRadiusPx; and at most kMaxOffShare of all the
+//   points farther than kNearCirclePx or kNearCircleRatio of the radius from it; of the assignments that
+//   fit, the one leaving the fewest points off),
+// - the circles overlap without one holding the other, the deepest cusp is kMinCuspDepth of the smaller
+//   radius deep too, and the two disks (within the region's box) cover the region: intersection over union
+//   at least kMinCover.
+// Each pixel goes to the disk of lower power (|p - c|^2 - r^2), which parts the lens both disks hold along
+// the chord through the intersections. Returns the two parts' pixels (region coordinates) or nothing.
+// `cut` as for splitBlobAndStroke. Two overlapping disks fill half their box or more: a region that fills
+// less than kMinBoxFill of it (a diagonal scratch) is not searched.
+std::vector<std::vector<cv::Point>> splitOverlappingDisks(const cv::Mat& region,
+                                                          const std::array<bool, 4>& cut,
+                                                          const DetectorParams& p) {
+  constexpr double kMinRadiusPx = 12.0, kMinSolidity = 0.8, kCuspRunDepth = 0.02, kMinCuspDepth = 0.08,
+                   kCuspTrim = 0.2, kMaxRmsPx = 2.0, kNearCirclePx = 3.0, kNearCircleRatio = 0.02,
+                   kMaxOffShare = 0.25, kMinSpanRad = 0.8, kMinCover = 0.85, kMinBoxFill = 0.4;
+  if (std::min(region.cols, region.rows) < 2.0 * kMinRadiusPx) return {};
+  if (cv::countNonZero(region) < kMinBoxFill * region.total()) return {};
+  // The region closed along its cut sides and filled: a gap between its pixels on a cut side opens a
+  // cavity that the region closes beyond the frame (a dent's dark bowl centre reaching the frame's end,
+  // mouse pass 169 at seed 71, was a cusp as deep as the dents' own). The parts are the region's pixels.
+  cv::Mat framed;
+  cv::copyMakeBorder(region, framed, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  const cv::Rect inner(1, 1, region.cols, region.rows);
+  for (int k = 0; k < 4; ++k) {
+    if (!cut[k]) continue;
+    cv::Mat side = k == 0   ? framed(inner).col(0)
+                   : k == 1 ? framed(inner).row(0)
+                   : k == 2 ? framed(inner).col(region.cols - 1)
+                            : framed(inner).row(region.rows - 1);
+    std::vector<cv::Point> on;
+    cv::findNonZero(side, on);
+    if (on.size() < 2) continue;
+    const auto [lo, hi] = std::minmax_element(
+        on.begin(), on.end(),
+        [k](const cv::Point& a, const cv::Point& b) { return k % 2 == 0 ? a.y < b.y : a.x < b.x; });
+    cv::line(side, *lo, *hi, cv::Scalar(255));
+  }
+  cv::floodFill(framed, cv::Point(0, 0), cv::Scalar(128));
+  framed = framed != 128;  // the region, its holes and the closed cavities
+  const cv::Mat solid = framed(inner);
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(framed.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  if (contours.size() != 1 || contours[0].size() < 24) return {};
+  std::vector<cv::Point>& outline = contours[0];
+  for (cv::Point& q : outline) q -= cv::Point(1, 1);
+  std::vector<cv::Point> hull;
+  cv::convexHull(outline, hull);
+  const double area = static_cast<double>(cv::countNonZero(solid)), hullArea = cv::contourArea(hull);
+  if (hullArea <= 0.0 || area / hullArea < kMinSolidity) return {};
+  const double rEq = std::sqrt(area / CV_PI);
+  const int W = region.cols, H = region.rows, n = static_cast<int>(outline.size());
+  std::vector<char> offSide(static_cast<size_t>(n));
+  std::vector<double> depth(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const cv::Point& q = outline[static_cast<size_t>(i)];
+    offSide[static_cast<size_t>(i)] = !((cut[0] && q.x <= 0) || (cut[1] && q.y <= 0) ||
+                                        (cut[2] && q.x >= W - 1) || (cut[3] && q.y >= H - 1));
+    depth[static_cast<size_t>(i)] = cv::pointPolygonTest(hull, cv::Point2f(q), true);
+  }
+  // Cusps: the deepest point of each run of free points off the hull (deeper than kCuspRunDepth of the
+  // radius) that reaches the cusp depth. The run, not the cusp depth, bounds a cavity: its depth along an arc
+  // dips and rises where the hull has a vertex.
+  const double runDepth = std::max(2.0, kCuspRunDepth * rEq), minDepth = std::max(3.0, kMinCuspDepth * rEq);
+  int start = 0;  // begin the cyclic scan at a point outside every run, so no run wraps around
+  while (start < n && offSide[static_cast<size_t>(start)] && depth[static_cast<size_t>(start)] >= runDepth)
+    ++start;
+  if (start == n) return {};
+  std::vector<int> cusps;
+  for (int k = 0, best = -1; k <= n; ++k) {
+    const int i = (start + k) % n;
+    const bool inRun = k < n && offSide[static_cast<size_t>(i)] && depth[static_cast<size_t>(i)] >= runDepth;
+    if (inRun && (best < 0 || depth[static_cast<size_t>(i)] > depth[static_cast<size_t>(best)])) best = i;
+    if (!inRun && best >= 0) {
+      if (depth[static_cast<size_t>(best)] >= minDepth) cusps.push_back(best);
+      best = -1;
+    }
+  }
+  if (cusps.empty() || cusps.size() > 2) return {};
+  // The arcs: runs of points off the sides, cut at the cusps, less the points near a cusp. Each arc lies on
+  // one circle; arcs parted by a cusp lie on different circles, arcs parted by a side on either (a dent cut
+  // by the frame's side shows its outline on both sides of the other dent).
+  const double trim = std::max(3.0, kCuspTrim * rEq);
+  auto nearCusp = [&](const cv::Point& q) {
+    for (int c : cusps)
+      if (cv::norm(q - outline[static_cast<size_t>(c)]) < trim) return true;
+    return false;
+  };
+  struct Arc {
+    std::vector<Eigen::Vector2d> pts;
+    bool cuspBefore = false;  // a cusp lies between it and the previous arc
+  };
+  std::vector<Arc> arcs;
+  Arc arc;
+  bool cuspSeen = false;
+  const size_t minArc = static_cast<size_t>(std::max(12.0, 0.5 * rEq));
+  auto close = [&] {
+    if (arc.pts.size() >= minArc) {
+      arc.cuspBefore = cuspSeen;
+      arcs.push_back(std::move(arc));
+      cuspSeen = false;
+    }
+    arc = Arc();
+  };
+  for (int k = 0; k < n; ++k) {  // from a cusp, so that no arc wraps around the scan's start
+    const int i = (cusps.front() + k) % n;
+    const cv::Point& q = outline[static_cast<size_t>(i)];
+    const bool cusp = std::find(cusps.begin(), cusps.end(), i) != cusps.end();
+    if (cusp || !offSide[static_cast<size_t>(i)]) {
+      close();
+      cuspSeen = cuspSeen || cusp;
+      continue;
+    }
+    if (!nearCusp(q)) arc.pts.emplace_back(q.x, q.y);
+  }
+  close();
+  constexpr size_t kMaxArcs = 6;
+  if (arcs.size() < 2 || arcs.size() > kMaxArcs) return {};
+  arcs.front().cuspBefore = true;  // the scan began at a cusp
+  // Every assignment of the arcs to two circles that parts each cusp's neighbours; the one whose circles
+  // leave the smallest shares of their points off.
+  const size_t m = arcs.size();
+  Circle c[2];
+  double bestOff = std::numeric_limits<double>::infinity();
+  for (unsigned mask = 0; mask < (1u << (m - 1)); ++mask) {  // arc 0 on circle 0
+    auto group = [&](size_t k) { return k == 0 ? 0 : static_cast<int>((mask >> (k - 1)) & 1u); };
+    bool parted = true;
+    for (size_t k = 0; k < m; ++k)
+      if (arcs[k].cuspBefore && group(k) == group((k + m - 1) % m)) parted = false;
+    if (!parted) continue;
+    Circle fit[2];
+    double off = 0.0;
+    for (int g = 0; g < 2 && std::isfinite(off); ++g) {
+      std::vector<Eigen::Vector2d> pts;
+      for (size_t k = 0; k < m; ++k)
+        if (group(k) == g) pts.insert(pts.end(), arcs[k].pts.begin(), arcs[k].pts.end());
+      const auto circle = fitCircle(pts, std::max(W, H), kMaxRmsPx, kMinSpanRad);
+      if (!circle || circle->r < kMinRadiusPx) {
+        off = std::numeric_limits<double>::infinity();
+        break;
+      }
+      // The points of the group near the circle, not only those the fit kept: one circle holds nearly all
+      // of its arcs (a notch where the frame's side darkens the rim strays); two circles' arcs do not.
+      const double near = std::max(kNearCirclePx, kNearCircleRatio * circle->r);
+      size_t stray = 0;
+      for (const Eigen::Vector2d& q : pts)
+        stray += std::abs(std::hypot(q.x() - circle->cx, q.y() - circle->cy) - circle->r) > near ? 1 : 0;
+      const double offShare = static_cast<double>(stray) / static_cast<double>(pts.size());
+      if (offShare > kMaxOffShare) off = std::numeric_limits<double>::infinity();
+      off += offShare;
+      fit[g] = *circle;
+    }
+    if (off < bestOff) {
+      bestOff = off;
+      c[0] = fit[0];
+      c[1] = fit[1];
+    }
+  }
+  if (!std::isfinite(bestOff)) return {};
+  const double d = std::hypot(c[0].cx - c[1].cx, c[0].cy - c[1].cy);
+  if (d >= c[0].r + c[1].r || d <= std::abs(c[0].r - c[1].r) + 0.2 * std::min(c[0].r, c[1].r)) return {};
+  // The cusp as deep for the circles as for the region: a frame's side can cut two shallow arcs of one
+  // dent's wavy rim to a region only a few times their depth tall (mirror pass 1633 at seed 7: a cusp 4 px
+  // deep in a region 44 px tall, on circles of 99 and 126 px).
+  double deepest = 0.0;
+  for (int k : cusps) deepest = std::max(deepest, depth[static_cast<size_t>(k)]);
+  if (deepest < kMinCuspDepth * std::min(c[0].r, c[1].r)) return {};
+  std::vector<cv::Point> parts[2];
+  std::int64_t inter = 0, uni = 0;
+  for (int y = 0; y < H; ++y) {
+    const std::uint8_t* row = region.ptr<std::uint8_t>(y);
+    const std::uint8_t* filled = solid.ptr<std::uint8_t>(y);
+    for (int x = 0; x < W; ++x) {
+      double power[2];
+      for (int k = 0; k < 2; ++k)
+        power[k] = (x - c[k].cx) * (x - c[k].cx) + (y - c[k].cy) * (y - c[k].cy) - c[k].r * c[k].r;
+      const bool inDisks = power[0] <= 0.0 || power[1] <= 0.0;
+      inter += filled[x] && inDisks ? 1 : 0;
+      uni += filled[x] || inDisks ? 1 : 0;
+      if (row[x]) parts[power[0] <= power[1] ? 0 : 1].emplace_back(x, y);
+    }
+  }
+  if (uni == 0 || static_cast<double>(inter) < kMinCover * static_cast<double>(uni)) return {};
+  for (const auto& part : parts)
+    if (static_cast<double>(part.size()) < p.minAreaPx) return {};
+  return {parts[0], parts[1]};
 }
 
 // A scratch across a dent is brighter than the dent under it (it scatters more of the line light than the
@@ -1772,6 +2040,9 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
     const int top = rect.y + windowY0;
     if (top < ownY0 || top >= ownY1) continue;
     if (static_cast<double>(rect.area()) < keepArea) continue;  // cannot hold enough pixels: dust or noise
+    // Where the frame cuts the region (it goes on beyond the frame's left, top, right, bottom side).
+    const std::array<bool, 4> cutSides{rect.x == 0, rect.y == 0 && windowY0 == 0, rect.x + rect.width >= w,
+                                       rect.y + rect.height >= h && windowY0 + h >= imageHeight};
     // The filled outline is drawn once, kOutlineBand px beyond the box: the region's pixels (AND the
     // mask: holes stay out) for its statistics, the outline for the edge tests.
     const cv::Rect roi =
@@ -1885,6 +2156,18 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
                              other ? &cutOff : nullptr) /
              std::max(1.0, level);
     };
+    // With dentOnShadingGlint: whether a part (its pixels `pts`, region coordinates; its edgeSharpness set)
+    // peaks like a glint, by the glint test of a whole region (its peak ratio over its own contrast).
+    auto glintAlone = [&](Detection& part, const std::vector<cv::Point>& pts) {
+      if (!p.dentOnShadingGlint || !wantPeak) return false;
+      std::uint8_t peak = 0;
+      for (const cv::Point& q : pts) peak = std::max(peak, smooth.at<std::uint8_t>(q + rect.tl()));
+      const int pcx = std::min((part.box.x + part.box.width / 2) / f, ncx - 1);
+      const int pcy = std::min((part.box.y - windowY0 + part.box.height / 2) / f, ncy - 1);
+      const double under = bg8.at<std::uint8_t>(pcy, pcx);
+      part.peakRatio = (bright ? peak - under : under - peak) / std::max(1.0, part.contrast);
+      return part.peakRatio > p.maxPeakRatio && part.edgeSharpness < p.minPeakEdgeSharpness * part.peakRatio;
+    };
     // Whether a part (as aloneSharpness) passes the sharpness test for its shape.
     auto sharpAlone = [&](Detection& part, const std::vector<cv::Point>& pts,
                           const std::vector<cv::Point>* other) {
@@ -1901,10 +2184,12 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
             dentOnShading(region, rect, contours[i], smooth, windowY0 == 0, windowY0 + h >= imageHeight, p);
         if (!dent.empty()) {
           Detection part = partOf(det, dent, nullptr);
-          // Judged alone: its outline must be as steep as any region's (a cut one's limit where cut).
+          // Judged alone: its outline must be as steep as any region's (a cut one's limit where cut), and
+          // it must not peak like a glint (with dentOnShadingGlint).
           part.edgeSharpness = aloneSharpness(dent, nullptr);
-          if (part.edgeSharpness >=
-              sharpnessLimit(false, part.box.x == 0 || part.box.x + part.box.width >= w)) {
+          if (!glintAlone(part, dent) &&
+              part.edgeSharpness >=
+                  sharpnessLimit(false, part.box.x == 0 || part.box.x + part.box.width >= w)) {
             out.push_back(std::move(part));
             return;
           }
@@ -1918,8 +2203,8 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
         }
       }
       if (p.splitCrossingOnShading && p.splitMinAngleDeg > 0.0 && judged && det.areaPx >= 2.0 * p.minAreaPx) {
-        const auto lines =
-            p.splitBySkeleton ? splitCrossingSkeleton(region, det, p) : splitCrossingLines(region, det, p);
+        const auto lines = p.splitBySkeleton ? splitCrossingSkeleton(region, det, cutSides, p)
+                                             : splitCrossingLines(region, det, p);
         if (lines.size() == 2) {
           bool kept = false;
           for (int k = 0; k < 2; ++k) {
@@ -1986,15 +2271,14 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
     }
     d.clipped = windowEndsEarly && rect.y + rect.height > h - ctx;
     std::vector<std::vector<cv::Point>> lines;
-    if (p.splitBlobRadiusPx > 0 && judged)
-      lines = splitBlobAndStroke(region,
-                                 {rect.x == 0, rect.y == 0 && windowY0 == 0, rect.x + rect.width >= w,
-                                  rect.y + rect.height >= h && windowY0 + h >= imageHeight},
-                                 p);
+    if (p.splitBlobRadiusPx > 0 && judged) lines = splitBlobAndStroke(region, cutSides, p);
+    if (lines.empty() && p.splitOverlappingDents && judged)
+      lines = splitOverlappingDisks(region, cutSides, p);
     if (lines.empty() && p.splitBrightStrokeGrey > 0.0 && judged)
       lines = splitBrightStroke(region, smooth(rect), p.splitBrightStrokeGrey, p);
     if (lines.empty() && p.splitMinAngleDeg > 0.0 && judged && d.areaPx >= 2.0 * p.minAreaPx)
-      lines = p.splitBySkeleton ? splitCrossingSkeleton(region, d, p) : splitCrossingLines(region, d, p);
+      lines = p.splitBySkeleton ? splitCrossingSkeleton(region, d, cutSides, p)
+                                : splitCrossingLines(region, d, p);
     if (lines.size() == 2 && p.judgeSplitParts) {
       // A part that fails alone is no defect (a highlight a scratch ends in); the other is kept alone.
       Detection part0 = partOf(d, lines[0], &lines[1]), part1 = partOf(d, lines[1], &lines[0]);
@@ -2387,10 +2671,16 @@ std::vector<Detection> finalizeDetections(std::vector<Detection> raw, const Dete
   std::sort(raw.begin(), raw.end(), boxOrder);
   const bool isDefault = p.strategy == DetectorStrategy::kDefault;
   // Solidity once per region (the merging reads it; a merged detection computes its own).
+  // A particle at the image's edge spreads one pixel further towards it (the smoothing reflects the image
+  // there; a speck 5 rows tall at a frame's last rows gave a box of 8, mouse pass 288 at seed 73).
+  auto extent = [](int size, int start, int limit) {
+    return size - (start <= 0 || start + size >= limit ? 1 : 0);
+  };
   for (auto& d : raw) {
     shapeFeatures(d, isDefault);
     if (isDefault &&
-        (d.areaPx < p.minAreaPx || (d.box.width <= p.dustMaxExtentPx && d.box.height <= p.dustMaxExtentPx)))
+        (d.areaPx < p.minAreaPx || (extent(d.box.width, d.box.x, imageWidth) <= p.dustMaxExtentPx &&
+                                    extent(d.box.height, d.box.y, imageHeight) <= p.dustMaxExtentPx)))
       d.defectClass = DefectClass::kDust;
   }
   std::vector<Detection> dets =

@@ -193,6 +193,8 @@ struct DetectorParams {
   bool mergeEndTangent = false;
   /// Regions whose box fits in this many pixels in both directions are point-like (a particle smaller than
   /// a pixel, spread only by the optics and the smoothing kernel): dust, whatever their pixel count; 0 = off.
+  /// A box that touches the image's side is measured without its outermost pixel there: the smoothing
+  /// reflects the image at its edge, which spreads a particle by one more pixel towards it.
   int dustMaxExtentPx = 0;
   /// Smoothed grey level just inside a region's outline minus just outside (3 px bands) below which the
   /// region is shading (a specular lobe crossing the threshold), not a defect with an edge; 0 = off.
@@ -243,6 +245,10 @@ struct DetectorParams {
   /// when no branch joins them, and loops shorter than that are part of it (thinning leaves a small cycle
   /// where two strokes cross at a shallow angle). false = only junctions a short branch joins.
   bool splitJunctionGap = false;
+  /// With splitBySkeleton: a branch of the skeleton that ends at a side where the frame cuts the region is
+  /// an arm of its own however short (the stroke goes on beyond the frame), not a spur: two scratches that
+  /// cross just inside the frame split as a T. false = pruned as any short branch.
+  bool splitSideArms = false;
   /// A region holding a dent and a scratch that runs out of it (they overlap) is split in two: the dent is
   /// the part a disk of this radius fits in (a morphological opening), the scratch the rest where it is
   /// thinner than the disk, long (6 radii), elongated (twice scratchElongation) and runs out of the dent
@@ -270,6 +276,11 @@ struct DetectorParams {
   /// judged alone by the sharpness test and, when it passes, kept as a detection and the highlight dropped.
   /// Needs splitBlobRadiusPx. false = rejected regions are dropped whole (or kept as bridges).
   bool splitDentOnShading = false;
+  /// With splitDentOnShading (and maxPeakRatio): the dent found in a highlight must also pass the glint
+  /// test a whole region passes (its peak ratio over its own contrast at most maxPeakRatio, or an outline of
+  /// at least minPeakEdgeSharpness times it): a glint's steep core lies on a circle too. false = by the
+  /// sharpness test alone.
+  bool dentOnShadingGlint = false;
   /// An elongated detection the image's side cuts along its length, whose outline off that side is one arc
   /// of a circle centred beyond the side (a dent cut to a segment), is classed a pit, not a scratch, and
   /// centred on that circle. false = classed by its elongation alone.
@@ -286,6 +297,11 @@ struct DetectorParams {
   /// circle centred beyond the side: a scratch running along the side fills a band there that the
   /// continuation widens as much, with a straight outline. false = the disk alone decides.
   bool splitCutDentArc = false;
+  /// Two overlapping dents (one region, the union of two disks) are split into two detections: a solid
+  /// region whose outline off the frame's sides has one or two concave cusps and, cut there, is two arcs of
+  /// two overlapping circles whose disks cover the region; the lens goes to each along the chord through the
+  /// circles' intersections. false = one detection.
+  bool splitOverlappingDents = false;
   /// A region the shading or glint tests reject is split into two crossing strokes as an accepted one is
   /// (splitMinAngleDeg, splitBySkeleton): each stroke judged alone as with judgeSplitParts is kept (a
   /// scratch across a highlight streak, as wide as the streak), the others dropped. Nothing without

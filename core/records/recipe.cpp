@@ -256,14 +256,17 @@ Result<void> readDetection(const json& obj, DetectorParams& d, std::vector<std::
   SPECSCAN_TRY(r.boolean("merge_end_tangent", d.mergeEndTangent));
   SPECSCAN_TRY(r.boolean("split_own_stroke_width", d.splitOwnStrokeWidth));
   SPECSCAN_TRY(r.boolean("split_junction_gap", d.splitJunctionGap));
+  SPECSCAN_TRY(r.boolean("split_side_arms", d.splitSideArms));
   SPECSCAN_TRY(r.integer("split_blob_radius_px", d.splitBlobRadiusPx));
   SPECSCAN_TRY(r.number("split_bright_stroke_grey", d.splitBrightStrokeGrey));
   SPECSCAN_TRY(r.number("split_bright_stroke_sharpness", d.splitBrightStrokeSharpness));
   SPECSCAN_TRY(r.boolean("split_bright_stroke_on_shading", d.splitBrightStrokeOnShading));
   SPECSCAN_TRY(r.boolean("split_dent_on_shading", d.splitDentOnShading));
+  SPECSCAN_TRY(r.boolean("dent_on_shading_glint", d.dentOnShadingGlint));
   SPECSCAN_TRY(r.boolean("classify_cut_dents", d.classifyCutDents));
   SPECSCAN_TRY(r.boolean("judge_split_parts", d.judgeSplitParts));
   SPECSCAN_TRY(r.boolean("split_cut_dent_arc", d.splitCutDentArc));
+  SPECSCAN_TRY(r.boolean("split_overlapping_dents", d.splitOverlappingDents));
   SPECSCAN_TRY(r.boolean("split_crossing_on_shading", d.splitCrossingOnShading));
   SPECSCAN_TRY(r.number("max_peak_ratio_across", d.maxPeakRatioAcross));
   SPECSCAN_TRY(r.number("max_peak_ratio_blunt", d.maxPeakRatioBlunt));
@@ -353,14 +356,17 @@ json detectionJson(const DetectorParams& d) {
               {"merge_end_tangent", d.mergeEndTangent},
               {"split_own_stroke_width", d.splitOwnStrokeWidth},
               {"split_junction_gap", d.splitJunctionGap},
+              {"split_side_arms", d.splitSideArms},
               {"split_blob_radius_px", d.splitBlobRadiusPx},
               {"split_bright_stroke_grey", d.splitBrightStrokeGrey},
               {"split_bright_stroke_sharpness", d.splitBrightStrokeSharpness},
               {"split_bright_stroke_on_shading", d.splitBrightStrokeOnShading},
               {"split_dent_on_shading", d.splitDentOnShading},
+              {"dent_on_shading_glint", d.dentOnShadingGlint},
               {"classify_cut_dents", d.classifyCutDents},
               {"judge_split_parts", d.judgeSplitParts},
               {"split_cut_dent_arc", d.splitCutDentArc},
+              {"split_overlapping_dents", d.splitOverlappingDents},
               {"split_crossing_on_shading", d.splitCrossingOnShading},
               {"max_peak_ratio_across", d.maxPeakRatioAcross},
               {"max_peak_ratio_blunt", d.maxPeakRatioBlunt},

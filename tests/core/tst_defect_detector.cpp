@@ -492,6 +492,106 @@ class TestDefectDetector : public QObject {
     QCOMPARE(static_cast<int>(detect(*img, asSplit).size()), 2);
   }
 
+  void overlappingDentsAreTwoDetections() {
+    // Two dents 200 px across whose centres lie 150 px apart: one region, the union of two disks with a
+    // bright lens where both bowls add. Cut at its two cusps, its outline is two arcs of two circles: two
+    // pits, each centred on its own rim.
+    Image img = darkSurface(700, 500, 41);
+    addDent(img, 250, 250, 100);
+    addDent(img, 400, 250, 100);
+    const DetectorParams p = params(DetectorStrategy::kDefault);
+    QVERIFY(p.splitOverlappingDents);
+    auto dets = detect(img, p);
+    QCOMPARE(static_cast<int>(dets.size()), 2);
+    std::sort(dets.begin(), dets.end(),
+              [](const Detection& a, const Detection& b) { return a.centreX < b.centreX; });
+    const double cx[2] = {250.0, 400.0};
+    for (int k = 0; k < 2; ++k) {
+      const Detection& d = dets[static_cast<size_t>(k)];
+      QCOMPARE(d.defectClass, DefectClass::kPit);
+      QVERIFY2(std::abs(d.centreX - cx[k]) <= 4.0 && std::abs(d.centreY - 250.0) <= 4.0 &&
+                   std::abs(d.circleRadiusPx - 100.0) <= 5.0,
+               qPrintable(QString("%1, %2 r %3").arg(d.centreX).arg(d.centreY).arg(d.circleRadiusPx)));
+    }
+    DetectorParams whole = p;
+    whole.splitOverlappingDents = false;
+    QCOMPARE(static_cast<int>(detect(img, whole).size()), 1);
+  }
+
+  void singleDentIsNotSplit() {
+    // One dent: no cusp, nothing to split (its dark bowl centre is a hole, not a cavity of its outline).
+    Image one = darkSurface(500, 500, 43);
+    addDent(one, 250, 250, 120);
+    QCOMPARE(static_cast<int>(detect(one, params(DetectorStrategy::kDefault)).size()), 1);
+    // Cut by the frame's left side through its centre: the dark centre reaches the side.
+    Image cut = darkSurface(400, 500, 47);
+    addDent(cut, 0, 250, 120);
+    QCOMPARE(static_cast<int>(detect(cut, params(DetectorStrategy::kDefault)).size()), 1);
+  }
+
+  void overlappingDentsCutByTheFrameAreTwoDetections() {
+    // The last 363 lines of the simulated mouse pass 169 (seed 71, the first 800 px of its width): two dents
+    // overlap, the left one cut by the line's start, both by the frame's end. One cusp lies in the frame, the
+    // other beyond its end; the left dent's outline lies on both sides of the side it is cut by.
+    auto img = fixture("overlapping_dents_cut.png");
+    QVERIFY2(img.ok(), img ? "" : img.error().toString().c_str());
+    const DetectorParams p = params(DetectorStrategy::kDefault);
+    auto dets = detect(*img, p);
+    QCOMPARE(static_cast<int>(dets.size()), 2);
+    std::sort(dets.begin(), dets.end(),
+              [](const Detection& a, const Detection& b) { return a.box.x < b.box.x; });
+    QCOMPARE(dets[0].box.x, 0);
+    QVERIFY2(dets[1].box.x > 250 && dets[1].box.right() > 650,
+             qPrintable(QString("%1 .. %2").arg(dets[1].box.x).arg(dets[1].box.right())));
+    for (const Detection& d : dets) QCOMPARE(d.defectClass, DefectClass::kPit);
+    DetectorParams whole = p;
+    whole.splitOverlappingDents = false;
+    QCOMPARE(static_cast<int>(detect(*img, whole).size()), 1);
+  }
+
+  void scratchesCrossingAtTheFirstLineAreTwo() {
+    // The first 300 lines of the simulated mouse pass 137 (seed 72, columns 300-899): a thin scratch meets a
+    // wide one within the wide one's width of the frame's first line. The thin one's stub beyond the
+    // crossing ends at the line, and the wide one runs 44 px from the crossing: as the frame cuts both, the
+    // stub is an arm (no spur) and the wide one need not be a scratch's length. The thinning also leaves a
+    // small loop at the crossing that took the pixel joining the wide one's arm to it.
+    auto img = fixture("crossing_at_first_line.png");
+    QVERIFY2(img.ok(), img ? "" : img.error().toString().c_str());
+    const DetectorParams p = params(DetectorStrategy::kDefault);
+    QVERIFY(p.splitSideArms);
+    auto dets = detect(*img, p);
+    QCOMPARE(static_cast<int>(dets.size()), 2);
+    std::sort(dets.begin(), dets.end(),
+              [](const Detection& a, const Detection& b) { return a.box.x < b.box.x; });
+    QCOMPARE(dets[0].defectClass, DefectClass::kScratch);  // the thin one, 426 px across
+    QVERIFY2(dets[0].box.width > 400 && dets[1].box.x > 470 && dets[1].box.width < 40 && dets[1].box.y <= 1,
+             qPrintable(QString("%1 x %2 at %3; %4 x %5 at %6, %7")
+                            .arg(dets[0].box.width)
+                            .arg(dets[0].box.height)
+                            .arg(dets[0].box.x)
+                            .arg(dets[1].box.width)
+                            .arg(dets[1].box.height)
+                            .arg(dets[1].box.x)
+                            .arg(dets[1].box.y)));
+    DetectorParams pruned = p;
+    pruned.splitSideArms = false;
+    QCOMPARE(static_cast<int>(detect(*img, pruned).size()), 1);
+  }
+
+  void glintCoreInAHighlightIsNoDent() {
+    // The last 440 lines of the simulated bottle pass 1233 (seed 72): a glint, rejected as a highlight,
+    // whose steep core lies on a circle and passes the sharpness test alone (0.15). It peaks like a glint
+    // (peak ratio 2.5), so it is no dent in the highlight.
+    auto img = fixture("glint_lobe_core.png");
+    QVERIFY2(img.ok(), img ? "" : img.error().toString().c_str());
+    const DetectorParams p = params(DetectorStrategy::kDefault);
+    QVERIFY(p.dentOnShadingGlint);
+    QVERIFY(detect(*img, p).empty());
+    DetectorParams bySharpness = p;
+    bySharpness.dentOnShadingGlint = false;
+    QCOMPARE(static_cast<int>(detect(*img, bySharpness).size()), 1);
+  }
+
   void scratchAtTheFrameEndIsWhole() {
     // The last 208 lines of the simulated bottle pass 521 (seed 51): a wide scratch runs into the frame's
     // end. Its edges raise the sigma of the last row of cells; continued beyond the end as a rising ramp,
@@ -595,6 +695,22 @@ class TestDefectDetector : public QObject {
     const auto dust = detect(img, p);
     QCOMPARE(static_cast<int>(dust.size()), particles);
     for (const auto& d : dust) QCOMPARE(d.defectClass, DefectClass::kDust);
+  }
+
+  void dustAtTheFramesEndIsDust() {
+    // The last 177 lines of the simulated mouse pass 288 (seed 73, columns 200-599): a dust speck 5 rows tall
+    // 2 rows above the frame's end. The smoothing reflects the frame there, and the box reaches the last row:
+    // 6 x 8 px, 7 rows without the edge's own. Dust; the previous build reported a pit.
+    auto img = fixture("dust_at_frame_end.png");
+    QVERIFY2(img.ok(), img ? "" : img.error().toString().c_str());
+    DetectorParams p = params(DetectorStrategy::kDefault);
+    QVERIFY(detect(*img, p).empty());
+    p.reportDust = true;
+    const auto dust = detect(*img, p);
+    QCOMPARE(static_cast<int>(dust.size()), 1);
+    QCOMPARE(dust[0].defectClass, DefectClass::kDust);
+    QCOMPARE(dust[0].box.bottom(), img->height());  // one past its last row
+    QCOMPARE(dust[0].box.height, p.dustMaxExtentPx + 1);
   }
 
   void smoothShadingHasNoEdgeAndIsNotADefect() {
@@ -1223,6 +1339,9 @@ class TestDefectDetector : public QObject {
     QCOMPARE(paper.mergeRadialSpreadNear, false);
     QCOMPARE(paper.judgeSplitParts, false);
     QCOMPARE(paper.splitCutDentArc, false);
+    QCOMPARE(paper.splitOverlappingDents, false);
+    QCOMPARE(paper.splitSideArms, false);
+    QCOMPARE(paper.dentOnShadingGlint, false);
     QCOMPARE(paper.splitCrossingOnShading, false);
     QCOMPARE(paper.splitJunctionGap, false);
     QCOMPARE(paper.splitJunctionGap, false);

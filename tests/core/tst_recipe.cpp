@@ -132,6 +132,12 @@ class TestRecipe : public QObject {
     QVERIFY(dark.judgeSplitParts);
     QCOMPARE(presetBack->recipe.detection.splitCutDentArc, dark.splitCutDentArc);
     QVERIFY(dark.splitCutDentArc);
+    QCOMPARE(presetBack->recipe.detection.splitOverlappingDents, dark.splitOverlappingDents);
+    QVERIFY(dark.splitOverlappingDents);
+    QCOMPARE(presetBack->recipe.detection.splitSideArms, dark.splitSideArms);
+    QVERIFY(dark.splitSideArms);
+    QCOMPARE(presetBack->recipe.detection.dentOnShadingGlint, dark.dentOnShadingGlint);
+    QVERIFY(dark.dentOnShadingGlint);
     QCOMPARE(presetBack->recipe.detection.splitCrossingOnShading, dark.splitCrossingOnShading);
     QVERIFY(dark.splitCrossingOnShading);
     QCOMPARE(presetBack->recipe.detection.splitJunctionGap, dark.splitJunctionGap);

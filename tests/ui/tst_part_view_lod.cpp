@@ -1,12 +1,14 @@
 // The 3D view's level of detail while the user drags: a 1 M point plan with over 1,000 patches is drawn at
 // half the resolution while the view moves and at full resolution and detail when it stops; a click picks
 // on the full-resolution view, a small drag turns the camera a little (no jump when the resolution
-// changes), screenshots are full size, and the benchmark orbit reports what it drew. Needs an X display
+// changes), screenshots are full size, the benchmark orbit reports what it drew, and a scratch's marker
+// carries its axis line. Needs an X display
 // with OpenGL (run under xvfb-run).
 #include <QSignalSpy>
 #include <QSurfaceFormat>
 #include <QtTest>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <numeric>
 #include <random>
@@ -26,6 +28,7 @@ Q_CONSTRUCTOR_FUNCTION(setVtkSurfaceFormat)
 
 namespace {
 
+using specscan::uitest::outputDir;
 using specscan::uitest::waitFor;
 
 constexpr int kCloudPoints = 1000000;
@@ -112,6 +115,7 @@ class TestPartViewLod : public QObject {
   void clickPicksOnTheFullResolutionView();
   void screenshotWhileDraggingIsFullSize();
   void benchmarkOrbitReportsSizeAndCpuTime();
+  void scratchAxisIsDrawnAndPicked();
   void badInputsChangeNothing();
   void viewThatWasNeverShownDoesNotCrash();
   void cleanupTestCase();
@@ -254,6 +258,46 @@ void TestPartViewLod::benchmarkOrbitReportsSizeAndCpuTime() {
         mean(drag.cpuMs), drag.renderedSize.width(), drag.renderedSize.height(), mean(stillMs),
         mean(still.cpuMs), still.renderedSize.width(), still.renderedSize.height());
   view_->resetCamera();
+}
+
+void TestPartViewLod::scratchAxisIsDrawnAndPicked() {
+  // The geometry of a defect overlay with a scratch's axis: one line per marker that has one, recoloured with
+  // the markers, highlighted with its marker; bad axes are left out and the indices stay the points'.
+  using specscan::ui::OverlayLayer;
+  const Eigen::Vector3d middle(0.0, -0.07, 0.01);
+  const std::vector<Eigen::Vector3d> points{middle, middle + Eigen::Vector3d(0.06, 0.0, 0.0)};
+  const std::vector<QRgb> colours{PartView::defectClassColour(0).rgb(), PartView::defectClassColour(1).rgb()};
+  std::vector<PartView::OverlayAxis> axes(2);
+  axes[0] = {true, middle - Eigen::Vector3d(0.03, 0.0, 0.0), middle + Eigen::Vector3d(0.03, 0.0, 0.0)};
+  view_->setOverlay(OverlayLayer::kDefects, PartView::prepareOverlay(points, colours));
+  QCOMPARE(view_->overlayAxisCount(OverlayLayer::kDefects), 0);
+  view_->setOverlay(OverlayLayer::kDefects, PartView::prepareOverlay(points, colours, false, axes));
+  QCOMPARE(view_->overlayPointCount(OverlayLayer::kDefects), 2);
+  QCOMPARE(view_->overlayAxisCount(OverlayLayer::kDefects), 1);
+  QVERIFY(view_->setOverlayColours(OverlayLayer::kDefects, {qRgb(40, 200, 60), qRgb(40, 200, 60)}));
+  QCOMPARE(view_->overlayAxisCount(OverlayLayer::kDefects), 1);
+  view_->setHighlightedDefect(0);
+  QCOMPARE(view_->highlightedDefect(), 0);
+  QVERIFY(view_->grabFramebuffer().save(outputDir() + QStringLiteral("/scratch_axis.png")));
+  view_->clearHighlightedDefect();
+
+  // Bad axes are left out, the indices stay those of the points.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<PartView::OverlayAxis> bad(3);
+  bad[0] = {true, middle, middle};                                    // no length
+  bad[1] = {true, middle, Eigen::Vector3d(nan, 0.0, 0.0)};            // non-finite end
+  bad[2] = {true, middle, middle + Eigen::Vector3d::UnitX() * 0.01};  // its marker is non-finite
+  const std::vector<Eigen::Vector3d> badPoints{middle, middle, Eigen::Vector3d(nan, nan, nan)};
+  view_->setOverlay(OverlayLayer::kDefects, PartView::prepareOverlay(badPoints, {}, false, bad));
+  QCOMPARE(view_->overlayPointCount(OverlayLayer::kDefects), 2);
+  QCOMPARE(view_->overlayAxisCount(OverlayLayer::kDefects), 0);
+  view_->setOverlay(OverlayLayer::kDefects,
+                    PartView::prepareOverlay(points, colours, false, bad));  // sizes differ
+  QCOMPARE(view_->overlayAxisCount(OverlayLayer::kDefects), 0);
+  QVERIFY(!view_->setOverlayColours(OverlayLayer::kDefects, {qRgb(1, 2, 3)}));
+  view_->setOverlay(OverlayLayer::kDefects, nullptr);
+  QCOMPARE(view_->overlayAxisCount(OverlayLayer::kDefects), 0);
+  view_->grabFramebuffer();
 }
 
 void TestPartViewLod::badInputsChangeNothing() {

@@ -298,15 +298,17 @@ void MainWindow::updateReviewMarkers() {
   reviewMarkerIds_.clear();
   std::vector<Eigen::Vector3d> points;
   std::vector<QRgb> colours;
+  std::vector<PartView::OverlayAxis> axes;
   for (const ReviewMarker& m : review_->markers()) {
     if (!m.hasPosition) continue;
     reviewMarkerIds_ << m.defectId;
     points.emplace_back(m.xM, m.yM, m.zM);
     colours.push_back(reviewMarkerColour(m));
+    axes.push_back({m.hasAxis, m.axisA, m.axisB});
   }
   // A run has at most a few hundred flagged defects: building their markers is cheap.
   view_->setOverlay(OverlayLayer::kDefects,
-                    points.empty() ? nullptr : PartView::prepareOverlay(points, colours));
+                    points.empty() ? nullptr : PartView::prepareOverlay(points, colours, false, axes));
   if (stage_ == Stage::kReview) view_->setOverlayVisible(OverlayLayer::kDefects, true);
 }
 

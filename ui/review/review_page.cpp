@@ -541,6 +541,9 @@ std::vector<ReviewMarker> ReviewPage::markers() const {
     m.xM = it.defect.defect.position.x();
     m.yM = it.defect.defect.position.y();
     m.zM = it.defect.defect.position.z();
+    m.hasAxis = it.defect.defect.hasAxis;
+    m.axisA = it.defect.defect.axisA;
+    m.axisB = it.defect.defect.axisB;
     m.decision = it.defect.reviewDecision;
     m.defectClass = QString::fromStdString(it.defect.defect.defectClass);
     out.push_back(m);

@@ -37,7 +37,10 @@ class ReviewGalleryModel;
 struct ReviewMarker {
   long long defectId = 0;
   bool hasPosition = false;
-  double xM = 0.0, yM = 0.0, zM = 0.0;           ///< part frame, m
+  double xM = 0.0, yM = 0.0, zM = 0.0;              ///< part frame, m
+  bool hasAxis = false;                             ///< a scratch's long axis is known (axisA / axisB)
+  Eigen::Vector3d axisA = Eigen::Vector3d::Zero();  ///< the axis' ends, part frame, m
+  Eigen::Vector3d axisB = Eigen::Vector3d::Zero();
   std::optional<core::ReviewDecision> decision;  ///< newest decision; none = open
   QString defectClass;                           ///< "scratch", "pit", "dust", "other"
 };

@@ -348,13 +348,15 @@ void ScanController::refreshDefects() {
         if (detail) {
           std::vector<Eigen::Vector3d> points;
           std::vector<QRgb> colours;
+          std::vector<PartView::OverlayAxis> axes;
           for (const core::DefectRow& row : detail->defects) {
             if (!row.defect.hasPosition) continue;
             points.push_back(row.defect.position);
             colours.push_back(PartView::defectClassColour(row.defect.defectClass).rgb());
+            axes.push_back({row.defect.hasAxis, row.defect.axisA, row.defect.axisB});
           }
           count = static_cast<int>(points.size());
-          markers = PartView::prepareOverlay(points, colours);
+          markers = PartView::prepareOverlay(points, colours, false, axes);
         }
       }
     }

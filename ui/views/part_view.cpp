@@ -111,6 +111,10 @@ constexpr int kStillDelayMs = 150;
 // Defect markers: point size in px (times the device pixel ratio); the highlighted one grows to this.
 constexpr double kDefectMarkerPx = 13.0;
 constexpr double kHighlightMarkerPx = 22.0;
+// A marker's axis line (a scratch's length on the part), drawn as a tube this wide in px; the highlighted
+// one grows to the second.
+constexpr double kAxisLinePx = 5.0;
+constexpr double kHighlightAxisLinePx = 9.0;
 constexpr double kHighlightRingPx = 19.0;
 // Point sizes of the overlay layers in px (times the device pixel ratio): depth cloud, table plane,
 // boundaries before / after ICP, defects.
@@ -267,6 +271,13 @@ void addBox(LayerBuilder& b, const Eigen::Isometry3d& T_part_box, const Eigen::V
     const double shade = 0.45 + 0.75 * std::max(0.0, outward.dot(light));
     b.quad(q, c.lighter(static_cast<int>(std::lround(100.0 * shade))), id);
   }
+}
+
+/// Appends colour `c` as one RGB tuple (the "colours" arrays of the overlays).
+void appendColour(vtkUnsignedCharArray* rgb, QRgb c) {
+  const unsigned char v[3] = {static_cast<unsigned char>(qRed(c)), static_cast<unsigned char>(qGreen(c)),
+                              static_cast<unsigned char>(qBlue(c))};
+  rgb->InsertNextTypedTuple(v);
 }
 
 }  // namespace
@@ -440,6 +451,9 @@ struct PartView::PreparedOverlay {
   int count = 0;
   std::vector<int> sourceIndex;  // shown point -> index into the points given to prepareOverlay
   int sourceCount = 0;           // number of points given to prepareOverlay
+  // Axis line k -> index into the points given to prepareOverlay. Its two ends are points count + 2k and
+  // count + 2k + 1 of polyData (after the markers), joined by line cell k.
+  std::vector<int> axisSource;
 };
 
 struct PartView::Impl {
@@ -584,7 +598,9 @@ struct PartView::Impl {
     }
     for (int k = 0; k < kOverlayLayerCount; ++k)
       overlayActors[k]->GetProperty()->SetPointSize(px(kOverlayPointPx[k]));  // the subset shares it
+    overlayActors[static_cast<int>(OverlayLayer::kDefects)]->GetProperty()->SetLineWidth(px(kAxisLinePx));
     highlightActor->GetProperty()->SetPointSize(px(kHighlightMarkerPx));
+    highlightActor->GetProperty()->SetLineWidth(px(kHighlightAxisLinePx));
     buildRing(kHighlightRingPx * r);
     ringShadow->GetProperty()->SetLineWidth(px(5.0));
     ring->GetProperty()->SetLineWidth(px(2.5));
@@ -681,6 +697,15 @@ struct PartView::Impl {
       verts->InsertNextCell(1, &id);
       highlightGeometry->SetPoints(pts);
       highlightGeometry->SetVerts(verts);
+      const auto axis = std::find(o->axisSource.begin(), o->axisSource.end(), highlightedDefect);
+      if (axis != o->axisSource.end()) {
+        const vtkIdType first = o->count + 2 * static_cast<vtkIdType>(axis - o->axisSource.begin());
+        const vtkIdType ends[2] = {pts->InsertNextPoint(o->polyData->GetPoint(first)),
+                                   pts->InsertNextPoint(o->polyData->GetPoint(first + 1))};
+        vtkNew<vtkCellArray> lines;
+        lines->InsertNextCell(2, ends);
+        highlightGeometry->SetLines(lines);
+      }
       ring->GetPositionCoordinate()->SetValue(p);
       ringShadow->GetPositionCoordinate()->SetValue(p);
     }
@@ -699,22 +724,40 @@ struct PartView::Impl {
     int best = -1;
     double bestDepth = 2.0;
     vtkPoints* pts = o->polyData->GetPoints();
-    for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i) {
+    auto toDisplay = [&](vtkIdType i, double d[3]) {
       double p[3];
       pts->GetPoint(i, p);
       renderer->SetWorldPoint(p[0], p[1], p[2], 1.0);
       renderer->WorldToDisplay();
-      double d[3];
       renderer->GetDisplayPoint(d);
-      if (d[2] < 0.0 || d[2] > 1.0) continue;  // outside the clipping range
+      return d[2] >= 0.0 && d[2] <= 1.0;  // inside the clipping range
+    };
+    for (vtkIdType i = 0; i < o->count; ++i) {
+      double d[3];
+      if (!toDisplay(i, d)) continue;
       if (std::hypot(d[0] - x, d[1] - y) <= radius && d[2] < bestDepth) {
         bestDepth = d[2];
-        best = static_cast<int>(i);
+        best = o->sourceIndex[static_cast<size_t>(i)];
       }
     }
-    return best >= 0 && static_cast<size_t>(best) < o->sourceIndex.size()
-               ? o->sourceIndex[static_cast<size_t>(best)]
-               : -1;
+    // An axis line is picked within its half width (plus a margin) of the segment between its projected
+    // ends; its depth at the nearest point competes with the markers'.
+    const double lineRadius = (kAxisLinePx / 2.0 + 3.0) * renderPixelRatio();
+    for (size_t line = 0; line < o->axisSource.size(); ++line) {
+      double a[3], b[3];
+      const vtkIdType first = o->count + 2 * static_cast<vtkIdType>(line);
+      if (!toDisplay(first, a) || !toDisplay(first + 1, b)) continue;
+      const double ux = b[0] - a[0], uy = b[1] - a[1];
+      const double length2 = ux * ux + uy * uy;
+      const double t =
+          length2 > 0.0 ? std::clamp(((x - a[0]) * ux + (y - a[1]) * uy) / length2, 0.0, 1.0) : 0.0;
+      const double depth = a[2] + t * (b[2] - a[2]);
+      if (std::hypot(a[0] + t * ux - x, a[1] + t * uy - y) <= lineRadius && depth < bestDepth) {
+        bestDepth = depth;
+        best = o->axisSource[line];
+      }
+    }
+    return best;
   }
 
   // The scale bar shows a round length at the focal plane, about a sixth of the view wide.
@@ -988,7 +1031,10 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
     a->GetProperty()->SetRenderPointsAsSpheres(k >= static_cast<int>(OverlayLayer::kBoundaryBefore));
     a->GetProperty()->LightingOff();
     if (k == static_cast<int>(OverlayLayer::kTablePlane)) a->GetProperty()->SetOpacity(0.28);
-    if (k == static_cast<int>(OverlayLayer::kDefects)) a->GetProperty()->LightingOn();
+    if (k == static_cast<int>(OverlayLayer::kDefects)) {
+      a->GetProperty()->LightingOn();
+      a->GetProperty()->SetRenderLinesAsTubes(true);  // scratch axes: shaded like the markers
+    }
     a->SetVisibility(false);
     r->AddActor(a);
     vtkMapper* lm = d_->overlayLodMappers[k];
@@ -1011,6 +1057,7 @@ PartView::PartView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>
   d_->highlightActor->PickableOff();
   d_->highlightActor->GetProperty()->SetColor(1.0, 0.92, 0.23);
   d_->highlightActor->GetProperty()->SetRenderPointsAsSpheres(true);
+  d_->highlightActor->GetProperty()->SetRenderLinesAsTubes(true);
   d_->highlightActor->SetVisibility(false);
   r->AddActor(d_->highlightActor);
   vtkActor2D* rings[2] = {d_->ringShadow, d_->ring};
@@ -1186,7 +1233,8 @@ bool PartView::hasPlan() const {
 }
 
 std::shared_ptr<const PartView::PreparedOverlay> PartView::prepareOverlay(
-    const std::vector<Eigen::Vector3d>& pointsM, const std::vector<QRgb>& colours, bool polygon) {
+    const std::vector<Eigen::Vector3d>& pointsM, const std::vector<QRgb>& colours, bool polygon,
+    const std::vector<OverlayAxis>& axes) {
   auto out = std::make_shared<PreparedOverlay>();
   vtkNew<vtkPoints> points;
   points->SetDataTypeToFloat();
@@ -1194,19 +1242,32 @@ std::shared_ptr<const PartView::PreparedOverlay> PartView::prepareOverlay(
   rgb->SetName("colours");
   rgb->SetNumberOfComponents(3);
   const bool perPoint = colours.size() == pointsM.size();
+  auto colourOf = [&](size_t i) { return perPoint ? colours[i] : qRgb(170, 174, 180); };
+  auto insert = [&](const Eigen::Vector3d& p) {
+    return points->InsertNextPoint(p.x() * kMmPerMetre, p.y() * kMmPerMetre, p.z() * kMmPerMetre);
+  };
   out->sourceCount = static_cast<int>(pointsM.size());
   out->sourceIndex.reserve(pointsM.size());
   for (size_t i = 0; i < pointsM.size(); ++i) {
     const Eigen::Vector3d& p = pointsM[i];
     if (!p.allFinite()) continue;
     out->sourceIndex.push_back(static_cast<int>(i));
-    points->InsertNextPoint(p.x() * kMmPerMetre, p.y() * kMmPerMetre, p.z() * kMmPerMetre);
-    const QRgb c = perPoint ? colours[i] : qRgb(170, 174, 180);
-    const unsigned char v[3] = {static_cast<unsigned char>(qRed(c)), static_cast<unsigned char>(qGreen(c)),
-                                static_cast<unsigned char>(qBlue(c))};
-    rgb->InsertNextTypedTuple(v);
+    insert(p);
+    appendColour(rgb, colourOf(i));
   }
   const vtkIdType n = points->GetNumberOfPoints();
+  vtkNew<vtkCellArray> lines;
+  if (!polygon && axes.size() == pointsM.size()) {
+    for (int i : out->sourceIndex) {
+      const OverlayAxis& axis = axes[static_cast<size_t>(i)];
+      if (!axis.has || !axis.aM.allFinite() || !axis.bM.allFinite() || axis.aM == axis.bM) continue;
+      out->axisSource.push_back(i);
+      const vtkIdType ends[2] = {insert(axis.aM), insert(axis.bM)};
+      appendColour(rgb, colourOf(static_cast<size_t>(i)));
+      appendColour(rgb, colourOf(static_cast<size_t>(i)));
+      lines->InsertNextCell(2, ends);
+    }
+  }
   vtkNew<vtkCellArray> cells;
   if (polygon && n >= 3) {
     std::vector<vtkIdType> ids(static_cast<size_t>(n));
@@ -1222,6 +1283,7 @@ std::shared_ptr<const PartView::PreparedOverlay> PartView::prepareOverlay(
   } else {
     out->polyData->SetVerts(cells);
   }
+  if (lines->GetNumberOfCells() > 0) out->polyData->SetLines(lines);
   out->polyData->GetPointData()->AddArray(rgb);
   out->count = static_cast<int>(n);
   if (!polygon) out->lod = decimatedCloud(out->polyData, kLodPoints);
@@ -1265,12 +1327,11 @@ bool PartView::setOverlayColours(OverlayLayer layer, const std::vector<QRgb>& co
   vtkNew<vtkUnsignedCharArray> rgb;
   rgb->SetName("colours");
   rgb->SetNumberOfComponents(3);
-  rgb->SetNumberOfTuples(static_cast<vtkIdType>(old->sourceIndex.size()));
-  for (size_t i = 0; i < old->sourceIndex.size(); ++i) {
-    const QRgb c = colours[static_cast<size_t>(old->sourceIndex[i])];
-    const unsigned char v[3] = {static_cast<unsigned char>(qRed(c)), static_cast<unsigned char>(qGreen(c)),
-                                static_cast<unsigned char>(qBlue(c))};
-    rgb->SetTypedTuple(static_cast<vtkIdType>(i), v);
+  rgb->Allocate(3 * static_cast<vtkIdType>(old->sourceIndex.size() + 2 * old->axisSource.size()));
+  for (int i : old->sourceIndex) appendColour(rgb, colours[static_cast<size_t>(i)]);
+  for (int i : old->axisSource) {  // both ends of each axis line
+    appendColour(rgb, colours[static_cast<size_t>(i)]);
+    appendColour(rgb, colours[static_cast<size_t>(i)]);
   }
   out->polyData = vtkSmartPointer<vtkPolyData>::New();
   out->polyData->ShallowCopy(old->polyData);     // the same points and cells
@@ -1316,6 +1377,11 @@ void PartView::focusPoint(const Eigen::Vector3d& pointPartM) {
 int PartView::overlayPointCount(OverlayLayer layer) const {
   const auto& o = d_->overlays[static_cast<int>(layer)];
   return o ? o->count : 0;
+}
+
+int PartView::overlayAxisCount(OverlayLayer layer) const {
+  const auto& o = d_->overlays[static_cast<int>(layer)];
+  return o ? static_cast<int>(o->axisSource.size()) : 0;
 }
 
 void PartView::setOverlayVisible(OverlayLayer layer, bool visible) {

@@ -38,7 +38,7 @@ enum class OverlayLayer {
   kTablePlane = 1,      ///< the fitted table plane, a translucent square under the part
   kBoundaryBefore = 2,  ///< the measured hole boundary placed with the nominal pose (before ICP), orange
   kBoundaryAfter = 3,   ///< the same boundary placed with the localised pose (after ICP), green
-  kDefects = 4,         ///< defects found by the scan, one marker each, coloured by class
+  kDefects = 4,         ///< defects found by the scan, one marker each (scratches with their axis), by class
 };
 constexpr int kOverlayLayerCount = 5;
 
@@ -79,13 +79,23 @@ class PartView : public QWidget {
 
   /// Render-ready overlay geometry (points or one polygon, mm, part frame). Opaque; immutable once built.
   class PreparedOverlay;
+  /// A marker's extent on the part, drawn as a line through the marker in its colour: a scratch's long
+  /// axis (its two ends in the part frame, m). has = false: the marker is a point only.
+  struct OverlayAxis {
+    bool has = false;
+    Eigen::Vector3d aM = Eigen::Vector3d::Zero();
+    Eigen::Vector3d bM = Eigen::Vector3d::Zero();
+  };
   /// Builds an overlay from points in the part frame (metres) with one colour each (`colours` empty: all
   /// grey; otherwise the same size as `pointsM`). polygon = true joins the points into one filled polygon
-  /// (the table plane). Non-finite points are left out, but indices (defectPicked, setHighlightedDefect,
-  /// setOverlayColours) stay those of `pointsM`. Pure and thread-safe: call it on a worker.
+  /// (the table plane). `axes` (empty, or the same size as `pointsM`; otherwise ignored) adds a line per
+  /// marker that has one; an axis with a non-finite end, or both ends equal, is left out. Non-finite points
+  /// are left out (with their axes), but indices (defectPicked, setHighlightedDefect, setOverlayColours) stay
+  /// those of `pointsM`. Pure and thread-safe: call it on a worker.
   static std::shared_ptr<const PreparedOverlay> prepareOverlay(const std::vector<Eigen::Vector3d>& pointsM,
                                                                const std::vector<QRgb>& colours,
-                                                               bool polygon = false);
+                                                               bool polygon = false,
+                                                               const std::vector<OverlayAxis>& axes = {});
   /// The marker colour of a defect class (core::DefectClass as int: scratch, pit, dust, other).
   static QColor defectClassColour(int defectClass);
   /// The same by the stored class name (core::defectClassName(): "scratch", "pit", "dust"; anything else:
@@ -117,6 +127,8 @@ class PartView : public QWidget {
   void setOverlay(OverlayLayer layer, std::shared_ptr<const PreparedOverlay> overlay);
   /// Number of points (markers) of an overlay layer; 0 when none is shown.
   int overlayPointCount(OverlayLayer layer) const;
+  /// Number of axis lines (OverlayAxis) drawn in an overlay layer; 0 when none is shown.
+  int overlayAxisCount(OverlayLayer layer) const;
   void setOverlayVisible(OverlayLayer layer, bool visible);
   bool overlayVisible(OverlayLayer layer) const;
   /// Recolours the shown overlay of `layer` without rebuilding its geometry (e.g. defect markers by review
@@ -126,9 +138,9 @@ class PartView : public QWidget {
   bool setOverlayColours(OverlayLayer layer, const std::vector<QRgb>& colours);
 
   /// Emphasises marker `index` of the kDefects overlay (index into the points given to prepareOverlay): the
-  /// marker grows and turns highlight yellow, and a ring drawn on top circles it, so it shows without colour
-  /// alone and even behind the part. Kept across setOverlay / setOverlayColours; shows nothing while the
-  /// overlay is hidden or lacks the index. A negative index clears it.
+  /// marker (and its axis line) grows and turns highlight yellow, and a ring drawn on top circles it, so it
+  /// shows without colour alone and even behind the part. Kept across setOverlay / setOverlayColours; shows
+  /// nothing while the overlay is hidden or lacks the index. A negative index clears it.
   void setHighlightedDefect(int index);
   void clearHighlightedDefect();
   /// The highlighted defect's index, -1 when none.
@@ -178,8 +190,8 @@ class PartView : public QWidget {
   /// A click (no drag) on a patch outline / frustum / tour, or on a point of the region cloud.
   void patchPicked(int patch);
   void regionPicked(int region);
-  /// A click on a marker of the kDefects overlay (while it is shown); `index` into the points given to
-  /// prepareOverlay. Takes precedence over the plan layers under the same pixel.
+  /// A click on a marker of the kDefects overlay, or on its axis line (while it is shown); `index` into the
+  /// points given to prepareOverlay. Takes precedence over the plan layers under the same pixel.
   void defectPicked(int index);
   /// A click on empty space.
   void pickCleared();

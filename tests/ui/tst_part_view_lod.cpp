@@ -2,7 +2,7 @@
 // half the resolution while the view moves and at full resolution and detail when it stops; a click picks
 // on the full-resolution view, a small drag turns the camera a little (no jump when the resolution
 // changes), screenshots are full size, the benchmark orbit reports what it drew, and a scratch's marker
-// carries its axis line. Needs an X display
+// carries its axis line (its geometry). Needs an X display
 // with OpenGL (run under xvfb-run).
 #include <QSignalSpy>
 #include <QSurfaceFormat>
@@ -115,7 +115,7 @@ class TestPartViewLod : public QObject {
   void clickPicksOnTheFullResolutionView();
   void screenshotWhileDraggingIsFullSize();
   void benchmarkOrbitReportsSizeAndCpuTime();
-  void scratchAxisIsDrawnAndPicked();
+  void scratchAxisGeometryFollowsItsMarker();
   void badInputsChangeNothing();
   void viewThatWasNeverShownDoesNotCrash();
   void cleanupTestCase();
@@ -260,9 +260,10 @@ void TestPartViewLod::benchmarkOrbitReportsSizeAndCpuTime() {
   view_->resetCamera();
 }
 
-void TestPartViewLod::scratchAxisIsDrawnAndPicked() {
-  // The geometry of a defect overlay with a scratch's axis: one line per marker that has one, recoloured with
-  // the markers, highlighted with its marker; bad axes are left out and the indices stay the points'.
+void TestPartViewLod::scratchAxisGeometryFollowsItsMarker() {
+  // The geometry of a defect overlay with a scratch's axis: one line per marker that has one, kept through
+  // recolouring and highlighting; bad axes are left out and the indices stay the points'. The drawn pixels
+  // and the pick along the line are not checked here: no overlay shows in this standalone view.
   using specscan::ui::OverlayLayer;
   const Eigen::Vector3d middle(0.0, -0.07, 0.01);
   const std::vector<Eigen::Vector3d> points{middle, middle + Eigen::Vector3d(0.06, 0.0, 0.0)};

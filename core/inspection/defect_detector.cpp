@@ -142,6 +142,9 @@ DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy) 
     // A scratch meeting another within its width of the frame's first line was one detection with it
     // (mouse passes 137 and 235 at seed 72): the stub beyond the crossing ended at the side.
     p.splitSideArms = true;
+    // Dents cut to caps 97 rows tall by the frame's first or last line measured sharpness 0.167-0.170 at
+    // elongation 4.0-4.1 (mirror pass 765 at seed 83, mouse pass 373 at seed 81), under the elongated limit.
+    p.cutDentAtFrameEnd = true;
     p.maxPeakRatioAcross = 1.6;
     // Highlights of the mouse's surface (passes 144 and 632 at seeds 2, 5, 11-13) measured sharpness
     // 0.19-0.21 and peak ratio 1.65-2.0; true elongated regions under 0.23 (dents cut by the frame or seen
@@ -1698,6 +1701,10 @@ std::vector<std::vector<cv::Point>> splitOverlappingDisks(const cv::Mat& region,
   double deepest = 0.0;
   for (int k : cusps) deepest = std::max(deepest, depth[static_cast<size_t>(k)]);
   if (deepest < kMinCuspDepth * std::min(c[0].r, c[1].r)) return {};
+  // Each circle's centre in its own part (on its side of the chord): one dent seen across a bend of the
+  // surface shows a small lobe whose circle's centre lies inside the large one's part (mirror pass 1825 at
+  // seed 81: circles of 83 and 246 px, 193 px apart), where two dents each keep their own centre.
+  if (d * d < std::abs(c[0].r * c[0].r - c[1].r * c[1].r)) return {};
   std::vector<cv::Point> parts[2];
   std::int64_t inter = 0, uni = 0;
   for (int y = 0; y < H; ++y) {
@@ -2218,6 +2225,12 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
       }
       if (bridge && p.mergeThroughShading) keepAsBridge(det);
     };
+    // With cutDentAtFrameEnd: whether the region is a dent's cap cut by the frame's first or last line
+    // (cutDentCircle: one arc off that line, its circle's centre beyond it).
+    auto cutDentAtEnd = [&] {
+      return p.cutDentAtFrameEnd && (cutSides[1] || cutSides[3]) &&
+             cutDentCircle(d, w, imageHeight).has_value();
+    };
     bool weakStep = false;  // kept by minEdgeStepCut only: its rim must then be as steep as a cut dent's
     if (p.minEdgeStep > 0.0 && judged) {
       const double step = edgeStep(filled, roi, smooth);
@@ -2238,8 +2251,9 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
                         std::max(1.0, d.contrast);
       const bool elongated = d.elongation >= p.scratchElongation;
       // A region cut by the frame's left or right border has the shape of the cut, not its own (a dent
-      // cut down its length looks elongated).
-      const bool cut = rect.x == 0 || rect.x + rect.width >= w;
+      // cut down its length looks elongated); with cutDentAtFrameEnd so has a dent's cap at the frame's
+      // first or last line.
+      const bool cut = rect.x == 0 || rect.x + rect.width >= w || cutDentAtEnd();
       double limit = sharpnessLimit(elongated, cut);
       // Kept by the border's lower step limit: the weaker step is only a defect's behind a rim as steep as
       // the cut limit asks, whatever the region's shape (a compact highlight cut by the border passes the

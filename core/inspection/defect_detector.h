@@ -249,6 +249,10 @@ struct DetectorParams {
   /// an arm of its own however short (the stroke goes on beyond the frame), not a spur: two scratches that
   /// cross just inside the frame split as a T. false = pruned as any short branch.
   bool splitSideArms = false;
+  /// A region cut by the frame's first or last line whose outline off that line is one arc, its circle's
+  /// centre beyond the line (a dent's cap, as cutDentCircle), needs at most minEdgeSharpnessCut, as a
+  /// region cut by the left or right border: its elongation is the cut's. false = the limit of its shape.
+  bool cutDentAtFrameEnd = false;
   /// A region holding a dent and a scratch that runs out of it (they overlap) is split in two: the dent is
   /// the part a disk of this radius fits in (a morphological opening), the scratch the rest where it is
   /// thinner than the disk, long (6 radii), elongated (twice scratchElongation) and runs out of the dent

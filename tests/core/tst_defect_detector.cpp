@@ -549,6 +549,55 @@ class TestDefectDetector : public QObject {
     QCOMPARE(static_cast<int>(detect(*img, whole).size()), 1);
   }
 
+  void dentAcrossABendIsOneDetection() {
+    // The first 400 lines of the simulated mirror pass 1825 (seed 81): one dent, cut by the line's start and
+    // the frame's first line, shows a small lobe where the surface bends. Its outline has a cusp and two
+    // arcs, but the small arc's circle (83 px) has its centre inside the large one's (246 px, 193 px away):
+    // one dent, not two overlapping (the previous build split off a sliver of 45 x 117 px).
+    auto img = fixture("dent_across_bend.png");
+    QVERIFY2(img.ok(), img ? "" : img.error().toString().c_str());
+    const auto dets = detect(*img, params(DetectorStrategy::kDefault));
+    QCOMPARE(static_cast<int>(dets.size()), 1);
+    QCOMPARE(dets[0].defectClass, DefectClass::kPit);
+    QVERIFY2(dets[0].box.x < 310 && dets[0].box.right() >= img->width() - 1 && dets[0].box.y == 0,
+             qPrintable(QString("%1 %2 %3 x %4")
+                            .arg(dets[0].box.x)
+                            .arg(dets[0].box.y)
+                            .arg(dets[0].box.width)
+                            .arg(dets[0].box.height)));
+  }
+
+  void dentCapsAtTheFramesEndsAreDents() {
+    // Dents cut to caps 97 rows tall by the frame's last line (mouse pass 373 at seed 81: its last 300
+    // lines, columns 150-949) and by its first line (mirror pass 765 at seed 83: its first 300 lines,
+    // columns 940-1739). Each cap is elongated by the cut (4.0-4.1) and its rim measures sharpness
+    // 0.167-0.170, under the elongated limit: as for a region cut by the left or right border, the cut limit.
+    for (const char* name : {"dent_cap_at_frame_end.png", "dent_cap_at_first_line.png"}) {
+      auto img = fixture(name);
+      QVERIFY2(img.ok(), img ? "" : img.error().toString().c_str());
+      const DetectorParams p = params(DetectorStrategy::kDefault);
+      QVERIFY(p.cutDentAtFrameEnd);
+      const auto dets = detect(*img, p);
+      QCOMPARE(static_cast<int>(dets.size()), 1);
+      QCOMPARE(dets[0].defectClass, DefectClass::kPit);
+      QVERIFY(dets[0].box.y == 0 || dets[0].box.bottom() == img->height());
+      QVERIFY2(std::abs(dets[0].box.height - 97) <= 2 && dets[0].box.width > 380, name);
+      // The cap's circle: its centre beyond the cut line, its radius at least half the cap's chord.
+      const Detection& cap = dets[0];
+      const bool atEnd = cap.box.bottom() == img->height();
+      QVERIFY2((atEnd ? cap.centreY > img->height() : cap.centreY < 0.0) &&
+                   cap.circleRadiusPx >= 0.5 * cap.box.width && cap.circleRadiusPx < cap.box.width,
+               qPrintable(QString("%1: r %2 centre %3, %4")
+                              .arg(name)
+                              .arg(cap.circleRadiusPx)
+                              .arg(cap.centreX)
+                              .arg(cap.centreY)));
+      DetectorParams byShape = p;
+      byShape.cutDentAtFrameEnd = false;
+      QVERIFY2(detect(*img, byShape).empty(), name);
+    }
+  }
+
   void scratchesCrossingAtTheFirstLineAreTwo() {
     // The first 300 lines of the simulated mouse pass 137 (seed 72, columns 300-899): a thin scratch meets a
     // wide one within the wide one's width of the frame's first line. The thin one's stub beyond the
@@ -1341,6 +1390,7 @@ class TestDefectDetector : public QObject {
     QCOMPARE(paper.splitCutDentArc, false);
     QCOMPARE(paper.splitOverlappingDents, false);
     QCOMPARE(paper.splitSideArms, false);
+    QCOMPARE(paper.cutDentAtFrameEnd, false);
     QCOMPARE(paper.dentOnShadingGlint, false);
     QCOMPARE(paper.splitCrossingOnShading, false);
     QCOMPARE(paper.splitJunctionGap, false);

@@ -136,6 +136,8 @@ class TestRecipe : public QObject {
     QVERIFY(dark.splitOverlappingDents);
     QCOMPARE(presetBack->recipe.detection.splitSideArms, dark.splitSideArms);
     QVERIFY(dark.splitSideArms);
+    QCOMPARE(presetBack->recipe.detection.cutDentAtFrameEnd, dark.cutDentAtFrameEnd);
+    QVERIFY(dark.cutDentAtFrameEnd);
     QCOMPARE(presetBack->recipe.detection.dentOnShadingGlint, dark.dentOnShadingGlint);
     QVERIFY(dark.dentOnShadingGlint);
     QCOMPARE(presetBack->recipe.detection.splitCrossingOnShading, dark.splitCrossingOnShading);

@@ -2,8 +2,8 @@
 // half the resolution while the view moves and at full resolution and detail when it stops; a click picks
 // on the full-resolution view, a small drag turns the camera a little (no jump when the resolution
 // changes), screenshots are full size, the benchmark orbit reports what it drew, and a scratch's marker
-// carries its axis line (its geometry). Needs an X display
-// with OpenGL (run under xvfb-run).
+// carries its axis line, drawn in the marker's colour, highlighted with it and picked anywhere along it.
+// Needs an X display with OpenGL (run under xvfb-run).
 #include <QSignalSpy>
 #include <QSurfaceFormat>
 #include <QtTest>
@@ -115,7 +115,7 @@ class TestPartViewLod : public QObject {
   void clickPicksOnTheFullResolutionView();
   void screenshotWhileDraggingIsFullSize();
   void benchmarkOrbitReportsSizeAndCpuTime();
-  void scratchAxisGeometryFollowsItsMarker();
+  void scratchAxisIsDrawnHighlightedAndPickedAlongItsLength();
   void badInputsChangeNothing();
   void viewThatWasNeverShownDoesNotCrash();
   void cleanupTestCase();
@@ -124,6 +124,7 @@ class TestPartViewLod : public QObject {
   std::unique_ptr<PartView> view_;
   std::shared_ptr<const PartView::PreparedPlan> plan_;
   QSize fullSize_;
+  Eigen::Vector3d front_ = Eigen::Vector3d::Zero();  ///< the plan's point nearest the default camera
 
   double changedByDrag(int dx);
 
@@ -137,6 +138,10 @@ void TestPartViewLod::initTestCase() {
   const specscan::core::ScanPlan plan = syntheticPlan(mesh);
   QElapsedTimer clock;
   clock.start();
+  // resetCamera() looks along -(0.55, -1, 0.75): nothing of the part lies in front of this point.
+  const Eigen::Vector3d towardsCamera = Eigen::Vector3d(0.55, -1.0, 0.75).normalized();
+  for (const Eigen::Vector3d& q : plan.points)
+    if (q.dot(towardsCamera) > front_.dot(towardsCamera)) front_ = q;
   plan_ = PartView::preparePlan(plan, specscan::core::CellDescription());
   qInfo("preparePlan (1 M points, %d patches): %lld ms", kPatches, static_cast<long long>(clock.elapsed()));
   view_ = std::make_unique<PartView>();
@@ -260,27 +265,73 @@ void TestPartViewLod::benchmarkOrbitReportsSizeAndCpuTime() {
   view_->resetCamera();
 }
 
-void TestPartViewLod::scratchAxisGeometryFollowsItsMarker() {
-  // The geometry of a defect overlay with a scratch's axis: one line per marker that has one, kept through
-  // recolouring and highlighting; bad axes are left out and the indices stay the points'. The drawn pixels
-  // and the pick along the line are not checked here: no overlay shows in this standalone view.
+void TestPartViewLod::scratchAxisIsDrawnHighlightedAndPickedAlongItsLength() {
+  // A scratch's marker with its axis, 5 mm in front of the part's nearest point and 20 mm long across the
+  // view (so nothing hides it), and a second marker without one: one line, drawn in the marker's colour,
+  // yellow when highlighted, picked 7 mm from its marker, where only the line is.
   using specscan::ui::OverlayLayer;
-  const Eigen::Vector3d middle(0.0, -0.07, 0.01);
-  const std::vector<Eigen::Vector3d> points{middle, middle + Eigen::Vector3d(0.06, 0.0, 0.0)};
+  const Eigen::Vector3d towardsCamera = Eigen::Vector3d(0.55, -1.0, 0.75).normalized();
+  const Eigen::Vector3d across = Eigen::Vector3d::UnitZ().cross(towardsCamera).normalized();  // screen x
+  const Eigen::Vector3d middle = front_ + 0.005 * towardsCamera;
+  const std::vector<Eigen::Vector3d> points{middle, middle - 0.03 * across};
   const std::vector<QRgb> colours{PartView::defectClassColour(0).rgb(), PartView::defectClassColour(1).rgb()};
   std::vector<PartView::OverlayAxis> axes(2);
-  axes[0] = {true, middle - Eigen::Vector3d(0.03, 0.0, 0.0), middle + Eigen::Vector3d(0.03, 0.0, 0.0)};
+  axes[0] = {true, middle - 0.01 * across, middle + 0.01 * across};
   view_->setOverlay(OverlayLayer::kDefects, PartView::prepareOverlay(points, colours));
   QCOMPARE(view_->overlayAxisCount(OverlayLayer::kDefects), 0);
   view_->setOverlay(OverlayLayer::kDefects, PartView::prepareOverlay(points, colours, false, axes));
   QCOMPARE(view_->overlayPointCount(OverlayLayer::kDefects), 2);
   QCOMPARE(view_->overlayAxisCount(OverlayLayer::kDefects), 1);
-  QVERIFY(view_->setOverlayColours(OverlayLayer::kDefects, {qRgb(40, 200, 60), qRgb(40, 200, 60)}));
+  const QRgb green = qRgb(40, 200, 60);
+  QVERIFY(view_->setOverlayColours(OverlayLayer::kDefects, {green, green}));
   QCOMPARE(view_->overlayAxisCount(OverlayLayer::kDefects), 1);
+
+  // The view centred on the line 7 mm from the marker; pixels within 12 px of the middle of the frame.
+  view_->resetCamera();
+  const Eigen::Vector3d onLine = middle + 0.007 * across;
+  view_->focusPoint(onLine);
+  auto countNearMiddle = [&](const QImage& frame, auto&& isColour) {
+    const QImage rgb = frame.convertToFormat(QImage::Format_RGB32);
+    const int reach = static_cast<int>(12 * view_->devicePixelRatioF());
+    int n = 0;
+    for (int y = rgb.height() / 2 - reach; y <= rgb.height() / 2 + reach; ++y)
+      for (int x = rgb.width() / 2 - reach; x <= rgb.width() / 2 + reach; ++x)
+        if (rgb.rect().contains(x, y) && isColour(rgb.pixel(x, y))) ++n;
+    return n;
+  };
+  auto isGreen = [](QRgb c) {
+    return qGreen(c) > 120 && qGreen(c) > qRed(c) + 60 && qGreen(c) > qBlue(c) + 60;
+  };
+  auto isYellow = [](QRgb c) { return qRed(c) > 200 && qGreen(c) > 180 && qBlue(c) < 120; };
+  QTest::qWait(100);  // the view renders at the next event-loop turn
+  const QImage plain = view_->grabFramebuffer();
+  const int greenLine = countNearMiddle(plain, isGreen);
+  QVERIFY2(greenLine > 30, qPrintable(QString::number(greenLine)));
   view_->setHighlightedDefect(0);
   QCOMPARE(view_->highlightedDefect(), 0);
-  QVERIFY(view_->grabFramebuffer().save(outputDir() + QStringLiteral("/scratch_axis.png")));
+  QTest::qWait(100);
+  const QImage highlighted = view_->grabFramebuffer();
+  QVERIFY(highlighted.save(outputDir() + QStringLiteral("/scratch_axis.png")));
+  const int yellowLine = countNearMiddle(highlighted, isYellow);
+  qInfo("scratch axis near the middle of the view: %d green px, %d yellow px highlighted", greenLine,
+        yellowLine);
+  QVERIFY2(yellowLine > 30, qPrintable(QString::number(yellowLine)));
+  QCOMPARE(countNearMiddle(plain, isYellow), 0);
+
+  // A click on the line, far from any marker, picks its defect; off the line nothing is picked.
+  QSignalSpy picked(view_.get(), &PartView::defectPicked);
+  QWidget* gl = view_->renderWidget();
+  QTest::mousePress(gl, Qt::LeftButton, Qt::NoModifier, gl->rect().center());
+  QTest::mouseRelease(gl, Qt::LeftButton, Qt::NoModifier, gl->rect().center());
+  QCOMPARE(picked.size(), 1);
+  QCOMPARE(picked.first().first().toInt(), 0);
+  const QPoint offLine = gl->rect().center() + QPoint(0, 40);
+  QTest::mousePress(gl, Qt::LeftButton, Qt::NoModifier, offLine);
+  QTest::mouseRelease(gl, Qt::LeftButton, Qt::NoModifier, offLine);
+  QCOMPARE(picked.size(), 1);
   view_->clearHighlightedDefect();
+  view_->resetCamera();
+  waitStill();
 
   // Bad axes are left out, the indices stay those of the points.
   const double nan = std::numeric_limits<double>::quiet_NaN();

@@ -115,7 +115,9 @@ class AravisLineCamera : public LineScanCamera {
   LineCameraConfig config() const override;
   core::Result<void> start() override;
   void stop() override;
-  bool isAcquiring() const override { return running_.load(); }
+  /// False from the moment the camera is lost (the fault that popFrame reports), though the acquisition
+  /// thread may still be winding down until stop().
+  bool isAcquiring() const override { return running_.load() && !controlLost_.load(); }
   core::Result<LineFrame> popFrame(double timeoutS) override;
   LineCameraStats stats() const override;
 

@@ -324,6 +324,7 @@ class TestAravisLineCamera : public QObject {
     auto ok = cam.start();
     QVERIFY2(ok, ok ? "" : ok.error().toString().c_str());
     QCOMPARE(cam.status().state, ConnectionState::kConnected);
+    QVERIFY(cam.isAcquiring());
     auto again = cam.popFrame(3.0);
     QVERIFY2(again, again ? "" : again.error().toString().c_str());
     QCOMPARE(again->lines, lineConfig().linesPerFrame);

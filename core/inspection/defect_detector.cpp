@@ -145,6 +145,9 @@ DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy) 
     // Dents cut to caps 97 rows tall by the frame's first or last line measured sharpness 0.167-0.170 at
     // elongation 4.0-4.1 (mirror pass 765 at seed 83, mouse pass 373 at seed 81), under the elongated limit.
     p.cutDentAtFrameEnd = true;
+    // thinLineMinLengthPx stays off: 40 px finds a scratch 1 px wide that the smoothed threshold sees only in
+    // dashes (mouse pass 634 at seed 81), but the whole window's dilation and labelling cut the throughput to
+    // 77-101 Mpx/s, below the camera's need of twice 98 Mpx/s (docs/detection.md).
     p.maxPeakRatioAcross = 1.6;
     // Highlights of the mouse's surface (passes 144 and 632 at seeds 2, 5, 11-13) measured sharpness
     // 0.19-0.21 and peak ratio 1.65-2.0; true elongated regions under 0.23 (dents cut by the frame or seen
@@ -243,6 +246,8 @@ Result<void> validateParams(const DetectorParams& p) {
     return bad("maxPeakRatioAcross must be 0 (off) or in [1, 100]");
   if (!(p.maxPeakRatioBlunt == 0.0 || (p.maxPeakRatioBlunt >= 1.0 && p.maxPeakRatioBlunt <= 100.0)))
     return bad("maxPeakRatioBlunt must be 0 (off) or in [1, 100]");
+  if (!(p.thinLineMinLengthPx >= 0.0 && p.thinLineMinLengthPx <= 100000.0))
+    return bad("thinLineMinLengthPx must be in [0, 100000] px (0 = off)");
   if (!(p.bluntEdgeSharpness >= 0.0 && p.bluntEdgeSharpness <= 10.0))
     return bad("bluntEdgeSharpness must be in [0, 10]");
   if (!(p.minPeakEdgeSharpness >= 0.0 && p.minPeakEdgeSharpness <= 10.0))
@@ -264,7 +269,7 @@ constexpr double kStdScale = 4.0;
 // cost more in page faults than the filters themselves (measured: ~3x slower per frame). Bounded by the
 // largest window a thread processes; freed at thread exit.
 struct Workspace {
-  cv::Mat src8, smooth, mask, hiRows, loRows, edges;
+  cv::Mat src8, smooth, mask, hiRows, loRows, edges, thinMask;
 };
 Workspace& workspace() {
   thread_local Workspace ws;
@@ -2006,7 +2011,9 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
   const int cellsGlobalY = (imageHeight + f - 1) / f;
   const int cellY0 = windowY0 / f;
   cv::Mat mask = scratch(ws.mask, h, w, CV_8U);
-  std::vector<float> thr(static_cast<size_t>(w));
+  // thinLineMinLengthPx: the unsmoothed image against the same threshold (thin lines, see below).
+  const bool wantLines = wantBright && p.thinLineMinLengthPx > 0.0;
+  cv::Mat thinMask = wantLines ? scratch(ws.thinMask, h, w, CV_8U) : cv::Mat();
   for (int y = 0; y < h; ++y) {
     const Lerp ly = cellLerp(windowY0 + y, f, cellsGlobalY, imageHeight);
     // Outside the window's cells only inside the inexact margin (see contextRows()).
@@ -2019,6 +2026,11 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
       const float* a = hiRows.ptr<float>(c0);
       const float* b = hiRows.ptr<float>(c1);
       for (int x = 0; x < w; ++x) m[x] = static_cast<float>(s[x]) > a[x] + wy * (b[x] - a[x]) ? 255 : 0;
+      if (wantLines) {
+        const std::uint8_t* r = src8.ptr<std::uint8_t>(y);
+        std::uint8_t* l = thinMask.ptr<std::uint8_t>(y);
+        for (int x = 0; x < w; ++x) l[x] = static_cast<float>(r[x]) > a[x] + wy * (b[x] - a[x]) ? 255 : 0;
+      }
     } else {
       std::memset(m, 0, static_cast<size_t>(w));
     }
@@ -2318,6 +2330,87 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
       continue;
     }
     out.push_back(std::move(d));
+  }
+  if (wantLines) {
+    // Thin lines (DetectorParams::thinLineMinLengthPx): a scratch a pixel or two wide keeps only a third of
+    // its height through the 5 x 5 smoothing, and only its brightest dashes cross the threshold there, each
+    // too small to be judged. In the unsmoothed image it crosses the same threshold along its length, in
+    // dashes where it is thinner than a pixel. Pixels of that mask within kGroupPx of each other are one
+    // group (a dilation's components). A group is a line where it is long, at most kMaxMeanWidthPx wide on
+    // average, elongated like a scratch twice over, and lies mostly outside the boxes of the regions judged
+    // above (else it is theirs; the dashes too small to be judged do not count), and is a ridge (below).
+    // Noise does not line up over that length.
+    constexpr int kGroupPx = 3;
+    constexpr double kMaxMeanWidthPx = 4.0;
+    constexpr double kMaxInRegions = 0.5;
+    constexpr int kSidePx = 4;
+    constexpr double kMinRidge = 0.5;
+    const cv::Rect frame(0, 0, w, h);
+    std::vector<cv::Rect> judgedBoxes;  // the regions found above that were large enough to be judged
+    for (const Detection& d : out)
+      if (d.areaPx >= p.minAreaPx)
+        judgedBoxes.emplace_back(d.box.x, d.box.y - windowY0, d.box.width, d.box.height);
+    cv::Mat grouped, labels, stats, centroids;
+    cv::dilate(thinMask, grouped,
+               cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * kGroupPx + 1, 2 * kGroupPx + 1)));
+    const int n = cv::connectedComponentsWithStats(grouped, labels, stats, centroids, 8, CV_32S);
+    for (int k = 1; k < n; ++k) {
+      const cv::Rect gb(stats.at<int>(k, cv::CC_STAT_LEFT), stats.at<int>(k, cv::CC_STAT_TOP),
+                        stats.at<int>(k, cv::CC_STAT_WIDTH), stats.at<int>(k, cv::CC_STAT_HEIGHT));
+      // The group's box is kGroupPx larger than its pixels' on each side the image does not cut.
+      if (std::hypot(gb.width, gb.height) < p.thinLineMinLengthPx) continue;
+      const cv::Mat inGroup = (labels(gb) == k) & thinMask(gb);
+      std::vector<cv::Point> pts, hull;
+      cv::findNonZero(inGroup, pts);
+      const double area = static_cast<double>(pts.size());
+      if (area < p.minAreaPx) continue;
+      const cv::Rect bb = cv::boundingRect(pts) + gb.tl();
+      const double extent = std::hypot(bb.width, bb.height);
+      if (extent < p.thinLineMinLengthPx || area > kMaxMeanWidthPx * extent) continue;
+      const int top = bb.y + windowY0;
+      if (top < ownY0 || top >= ownY1) continue;
+      const cv::Mat own = inGroup(bb - gb.tl());
+      int inRegions = 0;
+      for (const cv::Point& q : pts) {
+        const cv::Point g = q + gb.tl();
+        for (const cv::Rect& r : judgedBoxes)
+          if (r.contains(g)) {
+            ++inRegions;
+            break;
+          }
+      }
+      if (inRegions > kMaxInRegions * area) continue;
+      for (cv::Point& q : pts) q += cv::Point(gb.x, gb.y + windowY0);
+      Detection d;
+      setOrientation(d, pts);
+      if (d.elongation < 2.0 * p.scratchElongation) continue;
+      // A ridge: most of its pixels stand minContrast / 2 above the image kSidePx to either side across it.
+      // The top of a ramp is not one (a band of shading along the frame's end rises to its last line).
+      const double nx = -std::sin(d.orientedBox.angle), ny = std::cos(d.orientedBox.angle);
+      int ridge = 0;
+      for (const cv::Point& q : pts) {
+        const cv::Point wq(q.x, q.y - windowY0);
+        const cv::Point off(cvRound(kSidePx * nx), cvRound(kSidePx * ny));
+        const cv::Point s1 = wq + off, s2 = wq - off;
+        if (!frame.contains(s1) || !frame.contains(s2)) continue;
+        const double side = std::max(src8.at<std::uint8_t>(s1), src8.at<std::uint8_t>(s2));
+        if (src8.at<std::uint8_t>(wq) - side >= 0.5 * p.minContrast) ++ridge;
+      }
+      if (ridge < kMinRidge * area) continue;
+      cv::convexHull(pts, hull);
+      for (const cv::Point& q : hull) d.contour.push_back(PixelPoint{q.x, q.y});
+      double minV = 0.0, maxV = 0.0;
+      cv::minMaxLoc(src(bb), &minV, &maxV, nullptr, nullptr, own);
+      d.meanIntensity = cv::mean(src(bb), own)[0];
+      d.maxIntensity = maxV;
+      d.areaPx = area;
+      d.box = toBox(bb, windowY0);
+      const int ccx = std::min((bb.x + bb.width / 2) / f, ncx - 1);
+      const int ccy = std::min((bb.y + bb.height / 2) / f, ncy - 1);
+      d.contrast = std::max(0.0, cv::mean(src8(bb), own)[0] - bg8.at<std::uint8_t>(ccy, ccx));
+      d.clipped = windowEndsEarly && bb.y + bb.height > h - ctx;
+      out.push_back(std::move(d));
+    }
   }
   return out;
 }

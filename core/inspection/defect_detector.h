@@ -253,6 +253,13 @@ struct DetectorParams {
   /// centre beyond the line (a dent's cap, as cutDentCircle), needs at most minEdgeSharpnessCut, as a
   /// region cut by the left or right border: its elongation is the cut's. false = the limit of its shape.
   bool cutDentAtFrameEnd = false;
+  /// Bright defects: a thin line the smoothing spreads below the threshold is found in the unsmoothed image
+  /// against the same threshold. Its pixels within 3 px of each other are one group; a group at least this
+  /// long (its pixels' box's diagonal), at most 4 px wide on average, elongated at least twice
+  /// scratchElongation, mostly outside the boxes of the regions judged on the smoothed image, and a ridge
+  /// (most of its pixels minContrast / 2 above the image 4 px to either side across it) is a detection.
+  /// 0 = off (the dark-field preset's too: 40 finds such lines but costs about 3.5x the throughput).
+  double thinLineMinLengthPx = 0.0;
   /// A region holding a dent and a scratch that runs out of it (they overlap) is split in two: the dent is
   /// the part a disk of this radius fits in (a morphological opening), the scratch the rest where it is
   /// thinner than the disk, long (6 radii), elongated (twice scratchElongation) and runs out of the dent

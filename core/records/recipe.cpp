@@ -258,6 +258,7 @@ Result<void> readDetection(const json& obj, DetectorParams& d, std::vector<std::
   SPECSCAN_TRY(r.boolean("split_junction_gap", d.splitJunctionGap));
   SPECSCAN_TRY(r.boolean("split_side_arms", d.splitSideArms));
   SPECSCAN_TRY(r.boolean("cut_dent_at_frame_end", d.cutDentAtFrameEnd));
+  SPECSCAN_TRY(r.number("thin_line_min_length_px", d.thinLineMinLengthPx));
   SPECSCAN_TRY(r.integer("split_blob_radius_px", d.splitBlobRadiusPx));
   SPECSCAN_TRY(r.number("split_bright_stroke_grey", d.splitBrightStrokeGrey));
   SPECSCAN_TRY(r.number("split_bright_stroke_sharpness", d.splitBrightStrokeSharpness));
@@ -359,6 +360,7 @@ json detectionJson(const DetectorParams& d) {
               {"split_junction_gap", d.splitJunctionGap},
               {"split_side_arms", d.splitSideArms},
               {"cut_dent_at_frame_end", d.cutDentAtFrameEnd},
+              {"thin_line_min_length_px", d.thinLineMinLengthPx},
               {"split_blob_radius_px", d.splitBlobRadiusPx},
               {"split_bright_stroke_grey", d.splitBrightStrokeGrey},
               {"split_bright_stroke_sharpness", d.splitBrightStrokeSharpness},

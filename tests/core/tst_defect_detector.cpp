@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <limits>
 
 #include "core/inspection/defect_detector.h"
 #include "core/inspection/evaluation.h"
@@ -596,6 +597,76 @@ class TestDefectDetector : public QObject {
       byShape.cutDentAtFrameEnd = false;
       QVERIFY2(detect(*img, byShape).empty(), name);
     }
+  }
+
+  void thinScratchIsFoundInTheUnsmoothedImage() {
+    // Columns 0-239 of the last 321 lines of the simulated mouse pass 634 (seed 81): a scratch 1 px wide,
+    // 19-60 grey levels above a surface of 4-6, drawn in dashes of 9 rows 3-4 rows apart. The smoothing
+    // leaves only dashes too small to judge; the unsmoothed image's dashes group into one line, the truth's
+    // box.
+    auto img = fixture("thin_scratch.png");
+    QVERIFY2(img.ok(), img ? "" : img.error().toString().c_str());
+    DetectorParams p = params(DetectorStrategy::kDefault);
+    QCOMPARE(p.thinLineMinLengthPx, 0.0);  // off in the preset (its cost: docs/detection.md)
+    QVERIFY(detect(*img, p).empty());
+    p.thinLineMinLengthPx = 40.0;
+    const auto dets = detect(*img, p);
+    QCOMPARE(static_cast<int>(dets.size()), 1);
+    QCOMPARE(dets[0].defectClass, DefectClass::kScratch);
+    const PixelBox& b = dets[0].box;
+    QVERIFY2(std::abs(b.x - 46) <= 2 && std::abs(b.y - 88) <= 2 && std::abs(b.width - 19) <= 2 &&
+                 std::abs(b.height - 233) <= 2,
+             qPrintable(QString("%1 %2 %3 x %4").arg(b.x).arg(b.y).arg(b.width).arg(b.height)));
+  }
+
+  void shadingRisingToTheFramesEndIsNoThinLine() {
+    // The last 240 lines of the simulated bottle pass 1168 (seed 73): the surface brightens from 20 to 27
+    // grey levels over the frame's last 5 lines. Its pixels above the threshold lie in a band 131 x 5 px
+    // along the end, as thin and long as a line, but not a ridge: nothing beyond the end, the surface
+    // only a little darker before it.
+    auto img = fixture("ramp_at_frame_end.png");
+    QVERIFY2(img.ok(), img ? "" : img.error().toString().c_str());
+    DetectorParams p = params(DetectorStrategy::kDefault);
+    p.thinLineMinLengthPx = 40.0;
+    QVERIFY(detect(*img, p).empty());
+  }
+
+  void thinLinesAreNeitherNoiseNorDuplicates() {
+    DetectorParams p = params(DetectorStrategy::kDefault);
+    p.thinLineMinLengthPx = 40.0;
+    DetectorParams off = p;
+    off.thinLineMinLengthPx = 0.0;
+    // A dashed line 1 px wide, 30 grey levels: one scratch, which the smoothed image alone misses.
+    Image dashed = darkSurface(600, 600, 5);
+    for (int y = 100; y < 400; ++y)
+      if (y % 12 < 9) addAt(dashed, 200 + (y - 100) / 12, y, 30.0);
+    const auto line = detect(dashed, p);
+    QCOMPARE(static_cast<int>(line.size()), 1);
+    QCOMPARE(line[0].defectClass, DefectClass::kScratch);
+    QVERIFY(line[0].box.y <= 101 && line[0].box.bottom() >= 395);
+    QVERIFY(detect(dashed, off).empty());
+    // The same dots 8 px apart do not group into a line.
+    Image dots = darkSurface(600, 600, 5);
+    for (int y = 100; y < 400; y += 8) addAt(dots, 200 + (y - 100) / 12, y, 30.0);
+    QVERIFY(detect(dots, p).empty());
+    // Noise of sigma 4.6 (10..38): a few pixels above the threshold, never a line.
+    Image noisy(800, 800);
+    unsigned state = 17;
+    for (int y = 0; y < noisy.height(); ++y)
+      for (int x = 0; x < noisy.width(); ++x) {
+        int v = 10;
+        for (int k = 0; k < 4; ++k) {
+          state = state * 1664525u + 1013904223u;
+          v += static_cast<int>(state >> 29);
+        }
+        noisy.row(y)[x] = static_cast<std::uint8_t>(v);
+      }
+    QVERIFY(detect(noisy, p).empty());
+    // A scratch the smoothed image finds is found once.
+    Image wide = darkSurface(600, 600, 5);
+    stroke(wide, 100, 150, 450, 420, 3.0, 60.0);
+    QCOMPARE(static_cast<int>(detect(wide, p).size()), 1);
+    QCOMPARE(static_cast<int>(detect(wide, off).size()), 1);
   }
 
   void scratchesCrossingAtTheFirstLineAreTwo() {
@@ -1331,6 +1402,8 @@ class TestDefectDetector : public QObject {
             [](DetectorParams& q, double v) { q.minEdgeSharpnessCut = v; });
     refused("minEdgeStepCut", {-0.5, 256.0, std::nan("")},
             [](DetectorParams& q, double v) { q.minEdgeStepCut = v; });
+    refused("thinLineMinLengthPx", {-1.0, 1e6, std::nan(""), std::numeric_limits<double>::infinity()},
+            [](DetectorParams& q, double v) { q.thinLineMinLengthPx = v; });
     refused("mergeCurveTurnDeg", {-1.0, 46.0, std::nan("")},
             [](DetectorParams& q, double v) { q.mergeCurveTurnDeg = v; });
     refused("mergeDashMinElongation", {-1.0, 0.5, 101.0, std::nan("")},
@@ -1391,6 +1464,7 @@ class TestDefectDetector : public QObject {
     QCOMPARE(paper.splitOverlappingDents, false);
     QCOMPARE(paper.splitSideArms, false);
     QCOMPARE(paper.cutDentAtFrameEnd, false);
+    QCOMPARE(paper.thinLineMinLengthPx, 0.0);
     QCOMPARE(paper.dentOnShadingGlint, false);
     QCOMPARE(paper.splitCrossingOnShading, false);
     QCOMPARE(paper.splitJunctionGap, false);

@@ -138,6 +138,15 @@ class TestRecipe : public QObject {
     QVERIFY(dark.splitSideArms);
     QCOMPARE(presetBack->recipe.detection.cutDentAtFrameEnd, dark.cutDentAtFrameEnd);
     QVERIFY(dark.cutDentAtFrameEnd);
+    QCOMPARE(presetBack->recipe.detection.thinLineMinLengthPx, dark.thinLineMinLengthPx);
+    {
+      // A field off in the preset, switched on in a recipe.
+      Recipe thin = withPreset;
+      thin.detection.thinLineMinLengthPx = 40.0;
+      auto back = parseRecipe(recipeToJson(thin), "thin.json");
+      QVERIFY2(back.ok(), back.ok() ? "" : back.error().toString().c_str());
+      QCOMPARE(back->recipe.detection.thinLineMinLengthPx, 40.0);
+    }
     QCOMPARE(presetBack->recipe.detection.dentOnShadingGlint, dark.dentOnShadingGlint);
     QVERIFY(dark.dentOnShadingGlint);
     QCOMPARE(presetBack->recipe.detection.splitCrossingOnShading, dark.splitCrossingOnShading);

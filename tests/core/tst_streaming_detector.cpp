@@ -187,6 +187,30 @@ class TestStreamingDetector : public QObject {
     }
   }
 
+  void thinLineAcrossATileBorderFoundOnce() {
+    // A dashed line 1 px wide, 30 grey levels above the surface, across the tile border at row 512: only the
+    // unsmoothed image finds it (thinLineMinLengthPx); once, as the whole image does.
+    Image img(1024, 1024);
+    for (int y = 0; y < img.height(); ++y) std::fill(img.row(y), img.row(y) + img.width(), std::uint8_t(20));
+    for (int y = 400; y < 640; ++y)
+      if (y % 12 < 9) img.at8(300 + (y - 400) / 12, y) = 50;
+    DetectorParams p = params(DetectorStrategy::kDefault);
+    p.thinLineMinLengthPx = 40.0;
+    StreamingOptions o;
+    o.tileRows = 512;
+    for (int block : {512, 64, 1000}) {
+      const auto dets = streamed(img, p, block, o);
+      QCOMPARE(static_cast<int>(dets.size()), 1);
+      QCOMPARE(dets[0].defectClass, DefectClass::kScratch);
+      QVERIFY(dets[0].box.y <= 400 && dets[0].box.bottom() >= 636);
+      QString why;
+      QVERIFY2(sameDetections(dets, whole(img, p), why), qPrintable(why));
+    }
+    DetectorParams off = p;
+    off.thinLineMinLengthPx = 0.0;
+    QVERIFY(streamed(img, off, 512, o).empty());
+  }
+
   void largeDentAcrossTileBordersFoundOnce() {
     // A ring-profile dent 240 px across (background opening, relative fragment merging) straddling a tile
     // border, next to shading at the frame's bottom edge: streamed exactly as on the whole frame.

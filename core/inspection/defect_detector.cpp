@@ -12,6 +12,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <optional>
+#include <unordered_map>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -145,9 +146,9 @@ DetectorParams detectorPreset(DetectorPreset preset, DetectorStrategy strategy) 
     // Dents cut to caps 97 rows tall by the frame's first or last line measured sharpness 0.167-0.170 at
     // elongation 4.0-4.1 (mirror pass 765 at seed 83, mouse pass 373 at seed 81), under the elongated limit.
     p.cutDentAtFrameEnd = true;
-    // thinLineMinLengthPx stays off: 40 px finds a scratch 1 px wide that the smoothed threshold sees only in
-    // dashes (mouse pass 634 at seed 81), but the whole window's dilation and labelling cut the throughput to
-    // 77-101 Mpx/s, below the camera's need of twice 98 Mpx/s (docs/detection.md).
+    // A scratch 1 px wide, 19-60 grey levels above the surface and 233 rows long (mouse pass 634 at seed 81)
+    // crossed the smoothed threshold only in dashes below the area limit.
+    p.thinLineMinLengthPx = 40.0;
     p.maxPeakRatioAcross = 1.6;
     // Highlights of the mouse's surface (passes 144 and 632 at seeds 2, 5, 11-13) measured sharpness
     // 0.19-0.21 and peak ratio 1.65-2.0; true elongated regions under 0.23 (dents cut by the frame or seen
@@ -2025,11 +2026,16 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
     if (wantBright) {
       const float* a = hiRows.ptr<float>(c0);
       const float* b = hiRows.ptr<float>(c1);
-      for (int x = 0; x < w; ++x) m[x] = static_cast<float>(s[x]) > a[x] + wy * (b[x] - a[x]) ? 255 : 0;
-      if (wantLines) {
+      if (wantLines) {  // one threshold for the smoothed and the unsmoothed pixel
         const std::uint8_t* r = src8.ptr<std::uint8_t>(y);
         std::uint8_t* l = thinMask.ptr<std::uint8_t>(y);
-        for (int x = 0; x < w; ++x) l[x] = static_cast<float>(r[x]) > a[x] + wy * (b[x] - a[x]) ? 255 : 0;
+        for (int x = 0; x < w; ++x) {
+          const float t = a[x] + wy * (b[x] - a[x]);
+          m[x] = static_cast<float>(s[x]) > t ? 255 : 0;
+          l[x] = static_cast<float>(r[x]) > t ? 255 : 0;
+        }
+      } else {
+        for (int x = 0; x < w; ++x) m[x] = static_cast<float>(s[x]) > a[x] + wy * (b[x] - a[x]) ? 255 : 0;
       }
     } else {
       std::memset(m, 0, static_cast<size_t>(w));
@@ -2335,52 +2341,79 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
     // Thin lines (DetectorParams::thinLineMinLengthPx): a scratch a pixel or two wide keeps only a third of
     // its height through the 5 x 5 smoothing, and only its brightest dashes cross the threshold there, each
     // too small to be judged. In the unsmoothed image it crosses the same threshold along its length, in
-    // dashes where it is thinner than a pixel. Pixels of that mask within kGroupPx of each other are one
-    // group (a dilation's components). A group is a line where it is long, at most kMaxMeanWidthPx wide on
-    // average, elongated like a scratch twice over, and lies mostly outside the boxes of the regions judged
-    // above (else it is theirs; the dashes too small to be judged do not count), and is a ridge (below).
-    // Noise does not line up over that length.
-    constexpr int kGroupPx = 3;
+    // dashes where it is thinner than a pixel. Outside the boxes of the regions judged above (those are
+    // theirs; the dashes too small to be judged stay), that mask's pixels at most kJoinPx apart (in x and
+    // in y) are one group. A group is a line where it is long, at most kMaxMeanWidthPx wide on average,
+    // elongated like a scratch twice over, and a ridge (below). Noise does not line up over that length. The
+    // pixels left are few (116-154 of a 10 Mpx window on the throughput benchmark's frames), so they are
+    // grouped as points; a window with more than kMaxPointShare of its pixels left is noise and has no lines.
+    constexpr int kJoinPx = 7;
     constexpr double kMaxMeanWidthPx = 4.0;
-    constexpr double kMaxInRegions = 0.5;
     constexpr int kSidePx = 4;
     constexpr double kMinRidge = 0.5;
+    constexpr double kMaxPointShare = 0.01;
     const cv::Rect frame(0, 0, w, h);
-    std::vector<cv::Rect> judgedBoxes;  // the regions found above that were large enough to be judged
     for (const Detection& d : out)
       if (d.areaPx >= p.minAreaPx)
-        judgedBoxes.emplace_back(d.box.x, d.box.y - windowY0, d.box.width, d.box.height);
-    cv::Mat grouped, labels, stats, centroids;
-    cv::dilate(thinMask, grouped,
-               cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * kGroupPx + 1, 2 * kGroupPx + 1)));
-    const int n = cv::connectedComponentsWithStats(grouped, labels, stats, centroids, 8, CV_32S);
-    for (int k = 1; k < n; ++k) {
-      const cv::Rect gb(stats.at<int>(k, cv::CC_STAT_LEFT), stats.at<int>(k, cv::CC_STAT_TOP),
-                        stats.at<int>(k, cv::CC_STAT_WIDTH), stats.at<int>(k, cv::CC_STAT_HEIGHT));
-      // The group's box is kGroupPx larger than its pixels' on each side the image does not cut.
-      if (std::hypot(gb.width, gb.height) < p.thinLineMinLengthPx) continue;
-      const cv::Mat inGroup = (labels(gb) == k) & thinMask(gb);
-      std::vector<cv::Point> pts, hull;
-      cv::findNonZero(inGroup, pts);
+        thinMask(cv::Rect(d.box.x, d.box.y - windowY0, d.box.width, d.box.height) & frame).setTo(0);
+    std::vector<cv::Point> left;
+    const size_t maxPoints = static_cast<size_t>(kMaxPointShare * static_cast<double>(w) * h);
+    for (int y = 0; y < h && left.size() <= maxPoints; ++y) {
+      const std::uint8_t* l = thinMask.ptr<std::uint8_t>(y);
+      for (const void* q = std::memchr(l, 255, static_cast<size_t>(w)); q != nullptr;) {
+        const int x = static_cast<int>(static_cast<const std::uint8_t*>(q) - l);
+        left.emplace_back(x, y);
+        q = x + 1 < w ? std::memchr(l + x + 1, 255, static_cast<size_t>(w - x - 1)) : nullptr;
+      }
+    }
+    if (left.size() > maxPoints) left.clear();
+    // Union-find over the points; cells of kJoinPx + 1 px hold the candidates within kJoinPx.
+    std::vector<int> parent(left.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    auto findRoot = [&](int a) {
+      while (parent[static_cast<size_t>(a)] != a) {
+        parent[static_cast<size_t>(a)] = parent[static_cast<size_t>(parent[static_cast<size_t>(a)])];
+        a = parent[static_cast<size_t>(a)];
+      }
+      return a;
+    };
+    constexpr int kCell = kJoinPx + 1;
+    const long long cellsX = w / kCell + 1;
+    std::unordered_map<long long, std::vector<int>> cells;
+    for (size_t k = 0; k < left.size(); ++k)
+      cells[(left[k].y / kCell) * cellsX + left[k].x / kCell].push_back(static_cast<int>(k));
+    for (size_t k = 0; k < left.size(); ++k) {
+      const cv::Point a = left[k];
+      for (int cy = a.y / kCell - 1; cy <= a.y / kCell + 1; ++cy)
+        for (int cx = a.x / kCell - 1; cx <= a.x / kCell + 1; ++cx) {
+          const auto it = cells.find(static_cast<long long>(cy) * cellsX + cx);
+          if (cx < 0 || it == cells.end()) continue;
+          for (int o : it->second) {
+            const cv::Point b = left[static_cast<size_t>(o)];
+            if (std::abs(b.x - a.x) <= kJoinPx && std::abs(b.y - a.y) <= kJoinPx)
+              parent[static_cast<size_t>(findRoot(o))] = findRoot(static_cast<int>(k));
+          }
+        }
+    }
+    std::unordered_map<int, std::vector<cv::Point>> groups;
+    for (size_t k = 0; k < left.size(); ++k) groups[findRoot(static_cast<int>(k))].push_back(left[k]);
+    std::vector<std::vector<cv::Point>> ordered;  // in the order of their first point (row-major)
+    ordered.reserve(groups.size());
+    for (size_t k = 0; k < left.size(); ++k) {
+      auto it = groups.find(static_cast<int>(k));
+      if (it != groups.end()) ordered.push_back(std::move(it->second));
+    }
+    for (std::vector<cv::Point>& pts : ordered) {
       const double area = static_cast<double>(pts.size());
       if (area < p.minAreaPx) continue;
-      const cv::Rect bb = cv::boundingRect(pts) + gb.tl();
+      const cv::Rect bb = cv::boundingRect(pts);
       const double extent = std::hypot(bb.width, bb.height);
       if (extent < p.thinLineMinLengthPx || area > kMaxMeanWidthPx * extent) continue;
       const int top = bb.y + windowY0;
       if (top < ownY0 || top >= ownY1) continue;
-      const cv::Mat own = inGroup(bb - gb.tl());
-      int inRegions = 0;
-      for (const cv::Point& q : pts) {
-        const cv::Point g = q + gb.tl();
-        for (const cv::Rect& r : judgedBoxes)
-          if (r.contains(g)) {
-            ++inRegions;
-            break;
-          }
-      }
-      if (inRegions > kMaxInRegions * area) continue;
-      for (cv::Point& q : pts) q += cv::Point(gb.x, gb.y + windowY0);
+      cv::Mat own = cv::Mat::zeros(bb.size(), CV_8U);
+      for (const cv::Point& q : pts) own.at<std::uint8_t>(q - bb.tl()) = 255;
+      for (cv::Point& q : pts) q.y += windowY0;
       Detection d;
       setOrientation(d, pts);
       if (d.elongation < 2.0 * p.scratchElongation) continue;
@@ -2397,6 +2430,7 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
         if (src8.at<std::uint8_t>(wq) - side >= 0.5 * p.minContrast) ++ridge;
       }
       if (ridge < kMinRidge * area) continue;
+      std::vector<cv::Point> hull;
       cv::convexHull(pts, hull);
       for (const cv::Point& q : hull) d.contour.push_back(PixelPoint{q.x, q.y});
       double minV = 0.0, maxV = 0.0;

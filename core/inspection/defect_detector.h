@@ -254,11 +254,11 @@ struct DetectorParams {
   /// region cut by the left or right border: its elongation is the cut's. false = the limit of its shape.
   bool cutDentAtFrameEnd = false;
   /// Bright defects: a thin line the smoothing spreads below the threshold is found in the unsmoothed image
-  /// against the same threshold. Its pixels within 3 px of each other are one group; a group at least this
-  /// long (its pixels' box's diagonal), at most 4 px wide on average, elongated at least twice
-  /// scratchElongation, mostly outside the boxes of the regions judged on the smoothed image, and a ridge
-  /// (most of its pixels minContrast / 2 above the image 4 px to either side across it) is a detection.
-  /// 0 = off (the dark-field preset's too: 40 finds such lines but costs about 3.5x the throughput).
+  /// against the same threshold. Outside the boxes of the regions judged on the smoothed image, its pixels
+  /// at most 7 px apart (in x and in y) are one group; a group at least this long (its box's diagonal), at
+  /// most 4 px wide on average, elongated at least twice scratchElongation, and a ridge (most of its pixels
+  /// minContrast / 2 above the image 4 px to either side across it) is a detection. A window with more than
+  /// 1 % of its pixels left is noise and has none. 0 = off.
   double thinLineMinLengthPx = 0.0;
   /// A region holding a dent and a scratch that runs out of it (they overlap) is split in two: the dent is
   /// the part a disk of this radius fits in (a morphological opening), the scratch the rest where it is

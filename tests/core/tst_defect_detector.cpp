@@ -607,9 +607,7 @@ class TestDefectDetector : public QObject {
     auto img = fixture("thin_scratch.png");
     QVERIFY2(img.ok(), img ? "" : img.error().toString().c_str());
     DetectorParams p = params(DetectorStrategy::kDefault);
-    QCOMPARE(p.thinLineMinLengthPx, 0.0);  // off in the preset (its cost: docs/detection.md)
-    QVERIFY(detect(*img, p).empty());
-    p.thinLineMinLengthPx = 40.0;
+    QVERIFY(p.thinLineMinLengthPx > 0.0);
     const auto dets = detect(*img, p);
     QCOMPARE(static_cast<int>(dets.size()), 1);
     QCOMPARE(dets[0].defectClass, DefectClass::kScratch);
@@ -617,6 +615,8 @@ class TestDefectDetector : public QObject {
     QVERIFY2(std::abs(b.x - 46) <= 2 && std::abs(b.y - 88) <= 2 && std::abs(b.width - 19) <= 2 &&
                  std::abs(b.height - 233) <= 2,
              qPrintable(QString("%1 %2 %3 x %4").arg(b.x).arg(b.y).arg(b.width).arg(b.height)));
+    p.thinLineMinLengthPx = 0.0;
+    QVERIFY(detect(*img, p).empty());
   }
 
   void shadingRisingToTheFramesEndIsNoThinLine() {

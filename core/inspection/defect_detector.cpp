@@ -2395,17 +2395,13 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
           }
         }
     }
-    std::unordered_map<int, std::vector<cv::Point>> groups;
-    for (size_t k = 0; k < left.size(); ++k) groups[findRoot(static_cast<int>(k))].push_back(left[k]);
-    std::vector<std::vector<cv::Point>> ordered;  // in the order of their first point (row-major)
-    ordered.reserve(groups.size());
-    for (size_t k = 0; k < left.size(); ++k) {
-      auto it = groups.find(static_cast<int>(k));
-      if (it != groups.end()) ordered.push_back(std::move(it->second));
-    }
-    for (std::vector<cv::Point>& pts : ordered) {
+    // Each group under its root's index: visited in index order, the same in every run.
+    std::vector<std::vector<cv::Point>> groups(left.size());
+    for (size_t k = 0; k < left.size(); ++k)
+      groups[static_cast<size_t>(findRoot(static_cast<int>(k)))].push_back(left[k]);
+    for (std::vector<cv::Point>& pts : groups) {
       const double area = static_cast<double>(pts.size());
-      if (area < p.minAreaPx) continue;
+      if (area < p.minAreaPx) continue;  // also every index that is no root
       const cv::Rect bb = cv::boundingRect(pts);
       const double extent = std::hypot(bb.width, bb.height);
       if (extent < p.thinLineMinLengthPx || area > kMaxMeanWidthPx * extent) continue;
@@ -2419,11 +2415,11 @@ std::vector<Detection> defaultRegions(const cv::Mat& src, int windowY0, int imag
       if (d.elongation < 2.0 * p.scratchElongation) continue;
       // A ridge: most of its pixels stand minContrast / 2 above the image kSidePx to either side across it.
       // The top of a ramp is not one (a band of shading along the frame's end rises to its last line).
-      const double nx = -std::sin(d.orientedBox.angle), ny = std::cos(d.orientedBox.angle);
+      const cv::Point off(cvRound(-kSidePx * std::sin(d.orientedBox.angle)),
+                          cvRound(kSidePx * std::cos(d.orientedBox.angle)));
       int ridge = 0;
       for (const cv::Point& q : pts) {
         const cv::Point wq(q.x, q.y - windowY0);
-        const cv::Point off(cvRound(kSidePx * nx), cvRound(kSidePx * ny));
         const cv::Point s1 = wq + off, s2 = wq - off;
         if (!frame.contains(s1) || !frame.contains(s2)) continue;
         const double side = std::max(src8.at<std::uint8_t>(s1), src8.at<std::uint8_t>(s2));
